@@ -1,0 +1,21 @@
+// Trivariate tensor-product Bernstein polynomials: evaluation and de Casteljau subdivision.
+// Coefficients are rows (any number of components), index a + (p0+1)*(b + (p1+1)*c).
+#pragma once
+
+#include <Eigen/Dense>
+#include <array>
+#include <utility>
+
+namespace pillow
+{
+
+/// Value (one row) of the tensor Bernstein polynomial at local coordinates s in [0,1]^3.
+Eigen::RowVectorXd evaluateBernstein3(const Eigen::MatrixXd& coefs, const std::array<int, 3>& degree,
+  const Eigen::Vector3d& s);
+
+/// Split the polynomial at parameter t of direction dir (de Casteljau): the coefficients of the
+/// pieces on [0,t] and [t,1] of that direction, each reparameterized to [0,1].
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
+  const std::array<int, 3>& degree, int dir, double t = 0.5);
+
+} // namespace pillow

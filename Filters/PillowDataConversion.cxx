@@ -1,0 +1,186 @@
+#include "PillowDataConversion.h"
+
+#include "BezierExtraction.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellType.h>
+#include <vtkCompositeDataIterator.h>
+#include <vtkCompositeDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkHigherOrderHexahedron.h>
+#include <vtkIdTypeArray.h>
+#include <vtkInformation.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkStructuredGrid.h>
+#include <vtkUnstructuredGrid.h>
+
+namespace pillow
+{
+namespace vtk
+{
+
+namespace
+{
+const char* const knotNames[3] = { "KnotsU", "KnotsV", "KnotsW" };
+}
+
+vtkSmartPointer<vtkStructuredGrid> toControlNet(const BSplineSolid& h, int patchId)
+{
+  auto grid = vtkSmartPointer<vtkStructuredGrid>::New();
+  const auto n = h.sizes();
+  grid->SetDimensions(n[0], n[1], n[2]);
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  pts->SetNumberOfPoints(h.numCoefs());
+  for (int i = 0; i < h.numCoefs(); ++i)
+    pts->SetPoint(i, h.coefs(i, 0), h.coefs(i, 1), h.coefs(i, 2));
+  grid->SetPoints(pts);
+  vtkNew<vtkIntArray> deg;
+  deg->SetName("Degrees");
+  for (int d = 0; d < 3; ++d)
+    deg->InsertNextValue(h.basis[d].degree);
+  grid->GetFieldData()->AddArray(deg);
+  for (int d = 0; d < 3; ++d)
+  {
+    vtkNew<vtkDoubleArray> k;
+    k->SetName(knotNames[d]);
+    for (double t : h.basis[d].knots)
+      k->InsertNextValue(t);
+    grid->GetFieldData()->AddArray(k);
+  }
+  vtkNew<vtkIntArray> pid;
+  pid->SetName("PatchId");
+  pid->InsertNextValue(patchId);
+  grid->GetFieldData()->AddArray(pid);
+  return grid;
+}
+
+bool fromControlNet(vtkStructuredGrid* grid, BSplineSolid& h, std::string& error)
+{
+  vtkFieldData* fd = grid->GetFieldData();
+  auto* deg = vtkIntArray::SafeDownCast(fd->GetArray("Degrees"));
+  if (!deg || deg->GetNumberOfTuples() * deg->GetNumberOfComponents() != 3)
+  {
+    error = "control net has no field array 'Degrees' with 3 values";
+    return false;
+  }
+  for (int d = 0; d < 3; ++d)
+  {
+    vtkDataArray* k = fd->GetArray(knotNames[d]);
+    if (!k)
+    {
+      error = std::string("control net has no field array '") + knotNames[d] + "'";
+      return false;
+    }
+    h.basis[d].degree = deg->GetValue(d);
+    h.basis[d].knots.resize(k->GetNumberOfTuples());
+    for (vtkIdType i = 0; i < k->GetNumberOfTuples(); ++i)
+      h.basis[d].knots[i] = k->GetComponent(i, 0);
+  }
+  int dims[3];
+  grid->GetDimensions(dims);
+  h.coefs.resize(grid->GetNumberOfPoints(), 3);
+  for (vtkIdType i = 0; i < grid->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    grid->GetPoint(i, x);
+    h.coefs.row(i) = Eigen::RowVector3d(x[0], x[1], x[2]);
+  }
+  if (!h.isConsistent() || h.sizes() != std::array<int, 3>{ dims[0], dims[1], dims[2] })
+  {
+    error = "control net: knot vectors, degrees and grid dimensions do not match";
+    return false;
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkMultiBlockDataSet> toMultiBlock(const std::vector<BSplineSolid>& patches)
+{
+  auto mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  mb->SetNumberOfBlocks(static_cast<unsigned>(patches.size()));
+  for (size_t p = 0; p < patches.size(); ++p)
+  {
+    mb->SetBlock(static_cast<unsigned>(p), toControlNet(patches[p], static_cast<int>(p)));
+    mb->GetMetaData(static_cast<unsigned>(p))
+      ->Set(vtkCompositeDataSet::NAME(), ("Patch " + std::to_string(p)).c_str());
+  }
+  return mb;
+}
+
+bool fromDataObject(vtkDataObject* data, std::vector<BSplineSolid>& patches, std::string& error)
+{
+  patches.clear();
+  auto take = [&](vtkDataObject* obj) {
+    auto* grid = vtkStructuredGrid::SafeDownCast(obj);
+    if (!grid)
+      return true;
+    BSplineSolid h;
+    if (!fromControlNet(grid, h, error))
+      return false;
+    patches.push_back(std::move(h));
+    return true;
+  };
+  if (auto* cds = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(cds->NewIterator());
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+      if (!take(it->GetCurrentDataObject()))
+        return false;
+  }
+  else if (!take(data))
+    return false;
+  if (patches.empty())
+  {
+    error = "input holds no B-spline control net (vtkStructuredGrid with 'Degrees' and knots)";
+    return false;
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> toBezierHexahedra(const std::vector<BSplineSolid>& patches)
+{
+  auto ug = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkIntArray> degrees;
+  degrees->SetName("HigherOrderDegrees");
+  degrees->SetNumberOfComponents(3);
+  vtkNew<vtkIntArray> pid;
+  pid->SetName("PatchId");
+  for (size_t p = 0; p < patches.size(); ++p)
+    for (const BezierElement& e : extractBezier(patches[p]))
+    {
+      const auto& q = e.degree;
+      const vtkIdType nPts = (q[0] + 1) * (q[1] + 1) * (q[2] + 1);
+      std::vector<vtkIdType> ids(nPts);
+      const vtkIdType base = pts->GetNumberOfPoints();
+      for (int c = 0; c <= q[2]; ++c)
+        for (int b = 0; b <= q[1]; ++b)
+          for (int a = 0; a <= q[0]; ++a)
+          {
+            const Eigen::RowVector3d x = e.coefs.row(a + (q[0] + 1) * (b + (q[1] + 1) * c));
+            const int vtkIndex = vtkHigherOrderHexahedron::PointIndexFromIJK(a, b, c, q.data());
+            pts->InsertNextPoint(x[0], x[1], x[2]);
+            ids[vtkIndex] = base + (a + (q[0] + 1) * (b + (q[1] + 1) * c));
+          }
+      cells->InsertNextCell(nPts, ids.data());
+      degrees->InsertNextTuple3(q[0], q[1], q[2]);
+      pid->InsertNextValue(static_cast<int>(p));
+    }
+  ug->SetPoints(pts);
+  ug->SetCells(VTK_BEZIER_HEXAHEDRON, cells);
+  ug->GetCellData()->AddArray(degrees);
+  ug->GetCellData()->SetHigherOrderDegrees(degrees);
+  ug->GetCellData()->AddArray(pid);
+  return ug;
+}
+
+} // namespace vtk
+} // namespace pillow

@@ -1,0 +1,41 @@
+// How B-spline solids travel through a VTK pipeline.
+//  - One solid: its control net as a vtkStructuredGrid (point (i,j,k) = control point, i fastest)
+//    with field data "Degrees" (3 ints), "KnotsU", "KnotsV", "KnotsW" (doubles), "PatchId".
+//  - A set of solids: a vtkMultiBlockDataSet of such grids, blocks named "Patch <n>".
+//  - For display: the exact Bézier-hexahedron vtkUnstructuredGrid (VTK_BEZIER_HEXAHEDRON,
+//    cell data "HigherOrderDegrees" and "PatchId").
+#pragma once
+
+#include "MultiPatch.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkDataObject;
+class vtkMultiBlockDataSet;
+class vtkStructuredGrid;
+class vtkUnstructuredGrid;
+
+namespace pillow
+{
+namespace vtk
+{
+
+vtkSmartPointer<vtkStructuredGrid> toControlNet(const BSplineSolid& h, int patchId);
+
+/// Reads a control net back; false (and a reason in error) when the grid lacks the arrays or
+/// they do not match its dimensions.
+bool fromControlNet(vtkStructuredGrid* grid, BSplineSolid& h, std::string& error);
+
+vtkSmartPointer<vtkMultiBlockDataSet> toMultiBlock(const std::vector<BSplineSolid>& patches);
+
+/// Every control net found in a composite (depth-first) or a single structured grid.
+bool fromDataObject(vtkDataObject* data, std::vector<BSplineSolid>& patches, std::string& error);
+
+/// The solids as exact Bézier hexahedra, one cell per Bézier element, with cell data PatchId.
+vtkSmartPointer<vtkUnstructuredGrid> toBezierHexahedra(const std::vector<BSplineSolid>& patches);
+
+} // namespace vtk
+} // namespace pillow

@@ -1,0 +1,7 @@
+# One server-manager XML file per filter, reader and writer.
+file(GLOB pillow_sm_xml CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.xml")
+paraview_add_plugin(PillowSplines
+  VERSION "0.1"
+  MODULES PillowSplines::Filters
+  MODULE_FILES "${CMAKE_SOURCE_DIR}/Filters/vtk.module"
+  SERVER_MANAGER_XML ${pillow_sm_xml})

@@ -1,0 +1,1 @@
+# VTK filter regression tests
