@@ -1,1 +1,29 @@
-# pvpython pipeline tests
+# pvpython pipeline tests. test_*.py run under pvpython + pytest (no display needed);
+# render_*.py run under pvbatch inside Xvfb (rendering; retried by `ctest --repeat`).
+set(pillow_plugin "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/PillowSplines/PillowSplines.so")
+set(pillow_py_env
+  "PILLOW_PLUGIN=${pillow_plugin}"
+  "PILLOW_SOURCE_DIR=${CMAKE_SOURCE_DIR}"
+  "PILLOW_SHARED_DIR=${CMAKE_SOURCE_DIR}/../shared"
+  "PILLOW_BIN=${CMAKE_BINARY_DIR}/bin"
+  "PILLOW_TEST_OUT=${CMAKE_BINARY_DIR}/Testing/out")
+
+file(GLOB pillow_py_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
+foreach(test_file IN LISTS pillow_py_tests)
+  get_filename_component(name "${test_file}" NAME_WE)
+  add_test(NAME python.${name}
+    COMMAND ParaView::pvpython -m pytest -q -p no:cacheprovider "${test_file}")
+  set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS python
+    TIMEOUT 600)
+endforeach()
+
+find_program(XVFB_RUN xvfb-run REQUIRED)
+file(GLOB pillow_render_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/render_*.py")
+foreach(test_file IN LISTS pillow_render_tests)
+  get_filename_component(name "${test_file}" NAME_WE)
+  add_test(NAME render.${name}
+    COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
+      $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering "${test_file}")
+  set_tests_properties(render.${name} PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS render
+    TIMEOUT 600)
+endforeach()
