@@ -34,3 +34,7 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(Testing)
 endif()
+
+if(EXISTS "${CMAKE_SOURCE_DIR}/Tools/CMakeLists.txt")
+  add_subdirectory(Tools)
+endif()
