@@ -2,6 +2,7 @@
 // and the point locator reproducing a piecewise-linear map.
 #include "PillowTopology.h"
 #include "TetLocator.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
@@ -41,30 +42,9 @@ TEST(PillowTopology, RejectsGridsTooSmallForTheDegree)
 
 TEST(TetLocator, ReproducesAPiecewiseLinearMap)
 {
-  // A 4x4x4 grid of cubes split into 6 tets each, mapped by an affine map.
-  const int n = 4;
-  TetMesh m;
-  m.vertices.resize((n + 1) * (n + 1) * (n + 1), 3);
-  auto vid = [&](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        m.vertices.row(vid(i, j, k)) = Eigen::RowVector3d(i, j, k) / n;
-  std::vector<std::array<int, 4>> tets;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
-      {
-        const int c[8] = { vid(i, j, k), vid(i + 1, j, k), vid(i, j + 1, k), vid(i + 1, j + 1, k),
-          vid(i, j, k + 1), vid(i + 1, j, k + 1), vid(i, j + 1, k + 1), vid(i + 1, j + 1, k + 1) };
-        const int path[6][2] = { { 1, 3 }, { 3, 2 }, { 2, 6 }, { 6, 4 }, { 4, 5 }, { 5, 1 } };
-        for (auto& p : path)
-          tets.push_back({ c[0], c[p[0]], c[p[1]], c[7] });
-      }
-  m.tets.resize(tets.size(), 4);
-  for (size_t t = 0; t < tets.size(); ++t)
-    for (int c = 0; c < 4; ++c)
-      m.tets(t, c) = tets[t][c];
+  const TetMesh m = test::unitCubeTetMesh(4);
+  for (int t = 0; t < m.tets.rows(); ++t)
+    ASSERT_NEAR(test::signedVolume(m.vertices, m, t), 1.0 / (64 * 6), 1e-15);
   Eigen::Matrix3d A;
   A << 2, 0.3, 0, -0.1, 1, 0.2, 0, 0.4, 3;
   const Eigen::MatrixXd phys = (m.vertices * A.transpose()).rowwise() + Eigen::RowVector3d(1, 2, 3);
