@@ -1,0 +1,337 @@
+"""The PillowSplines filter chain as a ParaView pipeline (pvbatch/pvpython, builtin session).
+
+reader -> [TetGenMesh] -> PillowPartition -> CurveFit -> SurfaceFit -> TBSFit -> SmoothFair
+       -> ScaledJacobian, or PillowPartition -> SingleSolidFit -> ScaledJacobian (--method single).
+Used by run.py (./pillow run), demo.py and bench.py.
+"""
+import argparse
+import json
+import os
+import resource
+import sys
+import time
+
+STAGES = ["partition", "curves", "surfaces", "solids", "smooth"]
+# --weights keys: the paper's symbols (Table 3) or their spelled-out names.
+WEIGHT_KEYS = {
+    "lambda_c": ("λc", "lambda_c", "LambdaC"),
+    "lambda_s": ("λs", "lambda_s", "LambdaS"),
+    "mu_s": ("μs", "mu_s", "MuS"),
+    "lambda_h": ("λh", "lambda_h", "LambdaH"),
+    "mu_h": ("μh", "mu_h", "MuH"),
+    "lambda_f": ("λf", "lambda_f", "LambdaF"),
+}
+SURFACE_EXTENSIONS = (".stl", ".ply", ".obj", ".vtp", ".off", ".g")
+
+
+class PillowError(Exception):
+    """A failure to report as one line on stderr."""
+
+
+def fail(message):
+    print("pillow: " + message, file=sys.stderr)
+    sys.stderr.flush()
+    return 2
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise PillowError(message)
+
+
+def _grid(text):
+    try:
+        g = [int(v) for v in text.split(",")]
+    except ValueError:
+        raise PillowError("--grid must be four integers M,N,K,L, got '%s'" % text)
+    if len(g) != 4:
+        raise PillowError("--grid must be four integers M,N,K,L, got '%s'" % text)
+    return g
+
+
+def parse_run_args(argv):
+    p = _Parser(prog="pillow run", add_help=False)
+    p.add_argument("mesh")
+    p.add_argument("-o", "--out", required=True)
+    p.add_argument("--grid", type=str, default=None)
+    p.add_argument("--degree", type=int, default=3)
+    p.add_argument("--method", choices=["pillow", "single"], default="pillow")
+    p.add_argument("--patches", default=None)
+    p.add_argument("--until", choices=STAGES, default="smooth")
+    p.add_argument("--weights", default=None)
+    p.add_argument("--validity", choices=["paper", "certified"], default="certified")
+    try:
+        opts = p.parse_args(argv)
+    except SystemExit:
+        raise PillowError("bad arguments: " + " ".join(argv))
+    if not 1 <= opts.degree <= 5:
+        raise PillowError("--degree must be in 1..5, got %d" % opts.degree)
+    if opts.grid is not None:
+        opts.grid = _grid(opts.grid)
+        for g in opts.grid:
+            if g < opts.degree + 1 or g > 200:
+                raise PillowError("--grid values must be in %d..200 for degree %d, got %s"
+                                  % (opts.degree + 1, opts.degree, ",".join(map(str, opts.grid))))
+    opts.weights = read_weights(opts.weights) if opts.weights else {}
+    if not os.path.isfile(opts.mesh):
+        raise PillowError("cannot read '%s': no such file" % opts.mesh)
+    if opts.patches and not os.path.isfile(opts.patches):
+        raise PillowError("cannot read patches '%s': no such file" % opts.patches)
+    return opts
+
+
+def read_weights(path):
+    try:
+        with open(path, encoding="utf-8") as f:
+            raw = json.load(f)
+    except (OSError, ValueError) as e:
+        raise PillowError("cannot read weights '%s': %s" % (path, e))
+    if not isinstance(raw, dict):
+        raise PillowError("weights '%s' must be a JSON object" % path)
+    out = {}
+    for key, value in raw.items():
+        name = next((k for k, alias in WEIGHT_KEYS.items() if key in alias), None)
+        if name is None:
+            raise PillowError("weights '%s': unknown key '%s' (use %s)"
+                              % (path, key, ", ".join(WEIGHT_KEYS)))
+        if not isinstance(value, (int, float)) or not 0.0 <= value <= 1.0:
+            raise PillowError("weights '%s': %s must be a number in [0, 1]" % (path, key))
+        out[name] = float(value)
+    if out.get("lambda_s", 0) + out.get("mu_s", 0) > 1 or out.get("lambda_h", 0) + out.get("mu_h", 0) > 1:
+        raise PillowError("weights '%s': λ + μ must not exceed 1 (eqs. 20, 24)" % path)
+    return out
+
+
+OUR_CLASSES = ("vtkPillow", "vtkCurveFit", "vtkSurfaceFit", "vtkTBSFit", "vtkSmoothFair",
+               "vtkSingleSolidFit", "vtkScaledJacobian", "vtkTetGenMesh", "vtkGismo")
+
+
+class _Messages:
+    """Collects VTK's errors in a log file instead of letting them print multi-line noise."""
+
+    def __init__(self):
+        import tempfile
+        from vtkmodules.vtkCommonCore import vtkLogger
+        fd, self.path = tempfile.mkstemp(prefix="pillow-vtk-", suffix=".log")
+        os.close(fd)
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+        vtkLogger.LogToFile(self.path, vtkLogger.TRUNCATE, vtkLogger.VERBOSITY_WARNING)
+        self.offset = 0
+
+    def take_error(self):
+        """The most telling new error: the first from one of our filters, else the first one."""
+        with open(self.path, encoding="utf-8", errors="replace") as f:
+            f.seek(self.offset)
+            lines = f.readlines()
+            self.offset = f.tell()
+        errors = [l.split("ERR| ", 1)[1].strip() for l in lines if "ERR| " in l]
+        ours = [e for e in errors if e.startswith(OUR_CLASSES)]
+        chosen = (ours or errors or [None])[0]
+        if chosen and "): " in chosen:
+            chosen = chosen.split("): ", 1)[1]
+        return chosen
+
+
+def load_plugin(ns):
+    from paraview.simple import LoadPlugin
+    plugin = os.environ.get("PILLOW_PLUGIN")
+    if not plugin or not os.path.isfile(plugin):
+        raise PillowError("plugin not found (PILLOW_PLUGIN=%s); build with ./pillow test first" % plugin)
+    LoadPlugin(plugin, remote=False, ns=ns)
+
+
+def _update(proxy, messages, what, port=0):
+    proxy.UpdatePipeline()
+    err = messages.take_error()
+    info = proxy.GetDataInformation(port)
+    if err or info.GetNumberOfPoints() == 0:
+        raise PillowError("%s: %s" % (what, err or "empty output"))
+    return info
+
+
+def _field(data, name, default=None):
+    arr = data.GetFieldData().GetAbstractArray(name)
+    if arr is None:
+        return default
+    if arr.IsA("vtkStringArray"):
+        return arr.GetValue(0)
+    if arr.GetNumberOfTuples() * arr.GetNumberOfComponents() == 1:
+        return arr.GetTuple1(0)
+    return [arr.GetComponent(0, c) for c in range(arr.GetNumberOfComponents())]
+
+
+def peak_rss_mb():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
+
+
+def run_chain(opts):
+    """Runs the chain, writes the contract files into opts.out, returns the report dict."""
+    import paraview.simple as pv
+    from paraview import servermanager as sm
+
+    ns = vars(pv)
+    messages = _Messages()
+    load_plugin(ns)
+    os.makedirs(opts.out, exist_ok=True)
+    for stale in ("solids.xml", "solids.vtu", "report.json", "jacobian.png"):
+        path = os.path.join(opts.out, stale)
+        if os.path.exists(path):
+            os.remove(path)
+    t0 = time.time()
+    stage_seconds = {}
+    model = os.path.splitext(os.path.basename(opts.mesh))[0]
+
+    def timed(name, fn):
+        start = time.time()
+        result = fn()
+        stage_seconds[name] = round(time.time() - start, 3)
+        return result
+
+    reader = pv.OpenDataFile(opts.mesh)
+    if reader is None:
+        raise PillowError("cannot read '%s': no reader for this file type" % opts.mesh)
+    info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
+    mesh = reader
+    if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
+        mesh = ns["TetGenMesh"](Input=reader)
+        timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
+    partition_args = {"Input": mesh}
+    if opts.patches:
+        patches = pv.OpenDataFile(opts.patches)
+        if patches is None:
+            raise PillowError("cannot read patches '%s': no reader for this file type" % opts.patches)
+        _update(patches, messages, "cannot read patches '%s'" % opts.patches)
+        partition_args["Patches"] = patches
+    partition = ns["PillowPartition"](**partition_args)
+    timed("partition", lambda: _update(partition, messages, "partition failed"))
+    pv.SaveData(os.path.join(opts.out, "partition.vtm"), proxy=partition)
+    mesh_info = partition.GetDataInformation(1)
+
+    report = {
+        "model": model,
+        "method": opts.method,
+        "input_vertices": int(mesh.GetDataInformation().GetNumberOfPoints()),
+        "input_tets": int(mesh.GetDataInformation().GetNumberOfCells()),
+        "degree": opts.degree,
+        "validity": opts.validity,
+    }
+    if opts.until == "partition":
+        report.update(status="ok", stage_seconds=stage_seconds,
+                      total_seconds=round(time.time() - t0, 3), peak_rss_mb=round(peak_rss_mb(), 1))
+        _write_json(os.path.join(opts.out, "report.json"), report)
+        return report
+
+    fit_props = {"Degree": opts.degree, "Validity": 1 if opts.validity == "certified" else 0}
+    if opts.grid:
+        fit_props["Grid"] = opts.grid
+    weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
+                    "lambda_h": "LambdaH", "mu_h": "MuH", "lambda_f": "LambdaF"}
+    last = None
+    if opts.method == "single":
+        last = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1), Degree=opts.degree,
+                                    **({"Grid": opts.grid} if opts.grid else {}))
+        timed("single", lambda: _update(last, messages, "single-solid fit failed"))
+    else:
+        chain = [("curves", "CurveFit", ("lambda_c",)),
+                 ("surfaces", "SurfaceFit", ("lambda_s", "mu_s")),
+                 ("solids", "TBSFit", ("lambda_h", "mu_h")),
+                 ("smooth", "SmoothFair", ("lambda_f",))]
+        upstream = partition
+        for stage, proxy_name, weights in chain:
+            props = dict(fit_props) if stage == "curves" else {}
+            for w in weights:
+                if w in opts.weights:
+                    props[weight_props[w]] = opts.weights[w]
+            proxy = ns[proxy_name](Input=upstream, **props)
+            timed(stage, lambda p=proxy, s=stage: _update(p, messages, "%s stage failed" % s))
+            upstream = last = proxy
+            if stage == opts.until:
+                break
+    sj = ns["ScaledJacobian"](Input=last)
+    timed("quality", lambda: _update(sj, messages, "quality analysis failed"))
+
+    fit_data = sm.Fetch(last)
+    solids_block = fit_data.GetBlock(0) if fit_data.IsA("vtkMultiBlockDataSet") else fit_data
+    stats = sm.Fetch(sj, 1)
+    quality = _table_row(stats)
+    report.update({
+        "grid": _field(solids_block, "Grid", opts.grid),
+        "weights": _field_json(solids_block, "Weights", opts.weights),
+        "fitting_error_rms_rel": _field(solids_block, "FittingErrorRMS"),
+        "fitting_error_max_rel": _field(solids_block, "FittingErrorMax"),
+        "quality": {
+            "min_scaled_jacobian": quality.get("MinScaledJacobian"),
+            "avg_scaled_jacobian": quality.get("AvgScaledJacobian"),
+            "low_sj_volume_ratio": quality.get("LowSJVolumeRatio"),
+            "certified_positive": bool(quality.get("CertifiedPositive")),
+            "uncertified_elements": int(quality.get("UncertifiedElements", 0)),
+            "volume": quality.get("Volume"),
+            "elements": int(quality.get("Elements", 0)),
+        },
+        "g1_kink_mean_deg": _field(solids_block, "G1KinkMean"),
+        "g1_kink_max_deg": _field(solids_block, "G1KinkMax"),
+        "solver_seconds": _field_json(solids_block, "StageSeconds", {}),
+    })
+    if report["grid"] is not None:
+        report["grid"] = [int(g) for g in report["grid"]]
+
+    _write_vtu(sm.Fetch(sj, 0), os.path.join(opts.out, "solids.vtu"))
+    try:
+        import pillow_render
+        pillow_render.render_jacobian(sj, os.path.join(opts.out, "jacobian.png"))
+    except Exception as e:  # a picture must not hide the numbers; say it
+        print("pillow: warning: jacobian.png not rendered (%s)" % e, file=sys.stderr)
+    certified = report["quality"]["certified_positive"]
+    report["status"] = "ok" if certified else "invalid"
+    stage_seconds["total_wall"] = round(time.time() - t0, 3)
+    report["stage_seconds"] = stage_seconds
+    report["total_seconds"] = round(time.time() - t0, 3)
+    report["peak_rss_mb"] = round(peak_rss_mb(), 1)
+    if certified:
+        writer = ns["GismoWriter"](Input=last, FileName=os.path.join(opts.out, "solids.xml"))
+        writer.UpdatePipeline()
+        err = messages.take_error()
+        if err or not os.path.isfile(os.path.join(opts.out, "solids.xml")):
+            raise PillowError("writing solids.xml failed: %s" % (err or "no file written"))
+    _write_json(os.path.join(opts.out, "report.json"), report)
+    if not certified:
+        fail("result NOT certified valid: %d Bézier elements without a proof of det J > 0, "
+             "min scaled Jacobian %.4g; no solids.xml written (see report.json)"
+             % (report["quality"]["uncertified_elements"], report["quality"]["min_scaled_jacobian"] or 0))
+    return report
+
+
+def _table_row(table):
+    row = {}
+    for c in range(table.GetNumberOfColumns()):
+        col = table.GetColumn(c)
+        row[col.GetName()] = col.GetVariantValue(0).ToDouble() if col.GetNumberOfTuples() else None
+    return row
+
+
+def _field_json(data, name, default):
+    value = _field(data, name)
+    if isinstance(value, str):
+        try:
+            return json.loads(value)
+        except ValueError:
+            return default
+    return default if value is None else value
+
+
+def _write_vtu(grid, path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(path + ".tmp")
+    w.SetInputData(grid)
+    w.SetDataModeToBinary()
+    if not w.Write():
+        raise PillowError("cannot write '%s'" % path)
+    os.replace(path + ".tmp", path)
+
+
+def _write_json(path, obj):
+    with open(path + ".tmp", "w", encoding="utf-8") as f:
+        json.dump(obj, f, indent=2, sort_keys=False)
+        f.write("\n")
+    os.replace(path + ".tmp", path)

@@ -1,0 +1,28 @@
+"""`./pillow run MESH -o DIR [options]`: the whole PillowSplines chain through ParaView.
+
+Runs under pvbatch with the plugin (env PILLOW_PLUGIN). Writes DIR/partition.vtm,
+DIR/solids.xml, DIR/solids.vtu, DIR/report.json and DIR/jacobian.png (see the contract).
+Any failure: one line "pillow: ..." on stderr, a non-zero exit, and no solids.xml.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+
+import pillow_pipeline as pp  # noqa: E402
+
+
+def main(argv):
+    try:
+        opts = pp.parse_run_args(argv)
+    except pp.PillowError as e:
+        return pp.fail(str(e))
+    try:
+        report = pp.run_chain(opts)
+    except pp.PillowError as e:
+        return pp.fail(str(e))
+    return 0 if report.get("status") == "ok" else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
