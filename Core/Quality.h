@@ -20,21 +20,26 @@ struct QualityOptions
 {
   int maxSubdivision = 6;  // de Casteljau subdivision depth per element for the certificate
   int gaussPoints = 4;     // Gauss–Legendre points per direction per element
+  int threads = 0;         // worker threads over elements; 0: std::thread::hardware_concurrency()
 };
 
 struct QualityReport
 {
-  double minScaledJacobian = 0;  // sampled: element corners, face centres, Gauss points
+  double minScaledJacobian = 0;  // sampled per element: {0,1/2,1}^3 and the Gauss points
   double avgScaledJacobian = 0;  // volume-weighted (Gauss quadrature of SJ·|det J|)
   double lowSJVolumeRatio = 0;   // share of volume with SJ in (0, 0.2]
-  double volume = 0;             // total volume (∫|det J|)
+  double volume = 0;             // ∫|det J|: exact on certified elements, else Gauss
   bool certifiedPositive = false; // det J > 0 proven on every Bézier element
   int elements = 0;
   int uncertifiedElements = 0;   // elements where positivity could not be proven
   int negativeElements = 0;      // elements with a point where det J <= 0 was found
   std::string sampling;          // how minScaledJacobian was sampled
+  double jacobianLowerBound = 0; // certified: det J >= this everywhere (min over all elements)
+  int maxCertificateDepth = 0;   // deepest subdivision the certificate needed
 };
 
+/// Quality of a set of solids (every Bézier element of every patch, in parallel; the result does
+/// not depend on the thread count). Throws std::invalid_argument on an inconsistent patch.
 QualityReport assessQuality(const std::vector<BSplineSolid>& patches,
   const QualityOptions& options = {});
 

@@ -1,0 +1,271 @@
+#include "CertifiedJacobian.h"
+
+#include "Bernstein.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace pillow
+{
+
+namespace
+{
+std::vector<double> binomialRow(int n)
+{
+  std::vector<double> r(n + 1, 1.0);
+  for (int k = 1; k < n; ++k)
+    r[k] = r[k - 1] * (n - k + 1) / k;
+  return r;
+}
+
+int count(const std::array<int, 3>& deg) { return (deg[0] + 1) * (deg[1] + 1) * (deg[2] + 1); }
+
+// The three components of a Bernstein field of degree deg, each coefficient multiplied by
+// C(deg0,a) C(deg1,b) C(deg2,c): in this scaled basis t^a (1-t)^(deg-a) a product of
+// polynomials is the plain convolution of their coefficients.
+std::array<std::vector<double>, 3> scaledComponents(const Eigen::MatrixXd& D,
+  const std::array<int, 3>& deg)
+{
+  const auto b0 = binomialRow(deg[0]), b1 = binomialRow(deg[1]), b2 = binomialRow(deg[2]);
+  std::array<std::vector<double>, 3> out;
+  for (int comp = 0; comp < static_cast<int>(D.cols()); ++comp)
+  {
+    out[comp].resize(count(deg));
+    for (int c = 0, r = 0; c <= deg[2]; ++c)
+      for (int b = 0; b <= deg[1]; ++b)
+        for (int a = 0; a <= deg[0]; ++a, ++r)
+          out[comp][r] = D(r, comp) * b0[a] * b1[b] * b2[c];
+  }
+  return out;
+}
+
+// Offset of each coefficient index of degree deg inside the row layout of degree N >= deg:
+// index sums map to offset sums, so the convolution target of (i, j) is off_f[i] + off_g[j].
+std::vector<int> offsetsIn(const std::array<int, 3>& deg, const std::array<int, 3>& N)
+{
+  std::vector<int> off;
+  off.reserve(count(deg));
+  for (int c = 0; c <= deg[2]; ++c)
+    for (int b = 0; b <= deg[1]; ++b)
+      for (int a = 0; a <= deg[0]; ++a)
+        off.push_back(a + (N[0] + 1) * (b + (N[1] + 1) * c));
+  return off;
+}
+
+// Offsets of the rows (fixed second and third index) of degree deg inside the layout of degree N.
+std::vector<int> rowOffsetsIn(const std::array<int, 3>& deg, const std::array<int, 3>& N)
+{
+  return offsetsIn({ 0, deg[1], deg[2] }, N);
+}
+
+std::array<int, 3> sum(const std::array<int, 3>& a, const std::array<int, 3>& b)
+{
+  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
+}
+
+std::array<int, 3> derivativeDegree(const std::array<int, 3>& p, int d)
+{
+  std::array<int, 3> q = p;
+  --q[d];
+  return q;
+}
+
+int flat(const std::array<int, 3>& N, int a, int b, int c)
+{
+  return a + (N[0] + 1) * (b + (N[1] + 1) * c);
+}
+
+// Split direction of a piece: the largest second difference of the coefficients (the
+// coefficient-to-value gap shrinks fastest there), else the largest first difference.
+int splitDirection(const Eigen::MatrixXd& c, const std::array<int, 3>& N)
+{
+  std::array<double, 3> d1{ 0, 0, 0 }, d2{ 0, 0, 0 };
+  const int stride[3] = { 1, N[0] + 1, (N[0] + 1) * (N[1] + 1) };
+  for (int k = 0; k <= N[2]; ++k)
+    for (int j = 0; j <= N[1]; ++j)
+      for (int i = 0; i <= N[0]; ++i)
+      {
+        const int r = flat(N, i, j, k);
+        const int ijk[3] = { i, j, k };
+        for (int d = 0; d < 3; ++d)
+        {
+          if (ijk[d] + 1 <= N[d])
+            d1[d] = std::max(d1[d], std::abs(c(r + stride[d], 0) - c(r, 0)));
+          if (ijk[d] + 2 <= N[d])
+            d2[d] = std::max(d2[d],
+              std::abs(c(r + 2 * stride[d], 0) - 2 * c(r + stride[d], 0) + c(r, 0)));
+        }
+      }
+  const auto& score = *std::max_element(d2.begin(), d2.end()) > 0 ? d2 : d1;
+  return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
+}
+} // namespace
+
+std::array<ControlPoints, 3> derivativeBernstein(const BezierElement& e)
+{
+  const auto& p = e.degree;
+  std::array<ControlPoints, 3> D;
+  for (int d = 0; d < 3; ++d)
+  {
+    const auto q = derivativeDegree(p, d);
+    const double scale = p[d] / (e.hi[d] - e.lo[d]);
+    const int step = d == 0 ? 1 : (d == 1 ? p[0] + 1 : (p[0] + 1) * (p[1] + 1));
+    D[d].resize(count(q), 3);
+    for (int c = 0, r = 0; c <= q[2]; ++c)
+      for (int b = 0; b <= q[1]; ++b)
+        for (int a = 0; a <= q[0]; ++a, ++r)
+        {
+          const int i = flat(p, a, b, c);
+          D[d].row(r) = scale * (e.coefs.row(i + step) - e.coefs.row(i));
+        }
+  }
+  return D;
+}
+
+JacobianPolynomial jacobianDeterminantBernstein(const std::array<ControlPoints, 3>& D,
+  const std::array<int, 3>& p)
+{
+  const auto du = derivativeDegree(p, 0), dv = derivativeDegree(p, 1), dw = derivativeDegree(p, 2);
+  const auto m = sum(dv, dw);  // degree of H_v × H_w
+  const auto N = sum(du, m);   // degree of det J = 3p - 1
+  const auto U = scaledComponents(D[0], du), V = scaledComponents(D[1], dv),
+             W = scaledComponents(D[2], dw);
+  // X = H_v × H_w by convolution (scaled basis of degree m). Inner loops run along the
+  // contiguous first index so that they vectorize: this is the hot spot of the quality pass.
+  const std::vector<int> offV = offsetsIn(dv, m), rowsW = rowOffsetsIn(dw, m);
+  const int lenW = dw[0] + 1;
+  std::array<std::vector<double>, 3> X;
+  for (auto& x : X)
+    x.assign(count(m), 0.0);
+  for (size_t i = 0; i < offV.size(); ++i)
+  {
+    const double vx = V[0][i], vy = V[1][i], vz = V[2][i];
+    for (size_t row = 0; row < rowsW.size(); ++row)
+    {
+      double* X0 = X[0].data() + offV[i] + rowsW[row];
+      double* X1 = X[1].data() + offV[i] + rowsW[row];
+      double* X2 = X[2].data() + offV[i] + rowsW[row];
+      const double* wx = W[0].data() + row * lenW;
+      const double* wy = W[1].data() + row * lenW;
+      const double* wz = W[2].data() + row * lenW;
+      for (int j = 0; j < lenW; ++j)
+      {
+        X0[j] += vy * wz[j] - vz * wy[j];
+        X1[j] += vz * wx[j] - vx * wz[j];
+        X2[j] += vx * wy[j] - vy * wx[j];
+      }
+    }
+  }
+  // det J = H_u · X, then back from the scaled basis to Bernstein coefficients.
+  const std::vector<int> offU = offsetsIn(du, N), rowsX = rowOffsetsIn(m, N);
+  const int lenX = m[0] + 1;
+  JacobianPolynomial out;
+  out.degree = N;
+  out.coefs = Eigen::VectorXd::Zero(count(N));
+  double* R = out.coefs.data();
+  for (size_t i = 0; i < offU.size(); ++i)
+  {
+    const double ux = U[0][i], uy = U[1][i], uz = U[2][i];
+    for (size_t row = 0; row < rowsX.size(); ++row)
+    {
+      double* Ri = R + offU[i] + rowsX[row];
+      const double* x0 = X[0].data() + row * lenX;
+      const double* x1 = X[1].data() + row * lenX;
+      const double* x2 = X[2].data() + row * lenX;
+      for (int j = 0; j < lenX; ++j)
+        Ri[j] += ux * x0[j] + uy * x1[j] + uz * x2[j];
+    }
+  }
+  const auto b0 = binomialRow(N[0]), b1 = binomialRow(N[1]), b2 = binomialRow(N[2]);
+  for (int c = 0, r = 0; c <= N[2]; ++c)
+    for (int b = 0; b <= N[1]; ++b)
+      for (int a = 0; a <= N[0]; ++a, ++r)
+        R[r] /= b0[a] * b1[b] * b2[c];
+  return out;
+}
+
+JacobianPolynomial jacobianDeterminantBernstein(const BezierElement& e)
+{
+  return jacobianDeterminantBernstein(derivativeBernstein(e), e.degree);
+}
+
+ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth)
+{
+  struct Piece
+  {
+    Eigen::MatrixXd c;
+    Eigen::Vector3d lo, size;
+    int depth;
+  };
+  const auto& N = detJ.degree;
+  ElementCertificate cert;
+  cert.sign = JacobianSign::Positive;
+  cert.lowerBound = std::numeric_limits<double>::infinity();
+  cert.minValue = std::numeric_limits<double>::infinity();
+  std::vector<Piece> stack;
+  stack.push_back({ detJ.coefs, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0 });
+  while (!stack.empty())
+  {
+    Piece piece = std::move(stack.back());
+    stack.pop_back();
+    ++cert.pieces;
+    const double low = piece.c.minCoeff();
+    // The 8 corner coefficients are exact values of det J.
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const int s[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
+      const double v = piece.c(flat(N, s[0] * N[0], s[1] * N[1], s[2] * N[2]), 0);
+      if (v < cert.minValue)
+      {
+        cert.minValue = v;
+        cert.minPoint = piece.lo + piece.size.cwiseProduct(Eigen::Vector3d(s[0], s[1], s[2]));
+      }
+    }
+    if (cert.minValue <= 0)
+    {
+      cert.sign = JacobianSign::NonPositive;
+      // The current piece and the pending ones cover the element: their minima bound it.
+      cert.lowerBound = std::min(cert.lowerBound, low);
+      for (const Piece& rest : stack)
+        cert.lowerBound = std::min(cert.lowerBound, rest.c.minCoeff());
+      return cert;
+    }
+    if (low > 0 || piece.depth >= maxDepth)
+    {
+      // A leaf; an inner piece's minimum is no bound of interest, as its halves' coefficients
+      // are convex combinations of its own and only tighter.
+      cert.lowerBound = std::min(cert.lowerBound, low);
+      if (low <= 0)
+        cert.sign = JacobianSign::Undecided;
+      continue;
+    }
+    const int dir = splitDirection(piece.c, N);
+    auto [left, right] = subdivideBernstein3(piece.c, N, dir);
+    Eigen::Vector3d half = piece.size;
+    half[dir] *= 0.5;
+    Eigen::Vector3d mid = piece.lo;
+    mid[dir] += half[dir];
+    cert.depth = std::max(cert.depth, piece.depth + 1);
+    stack.push_back({ std::move(right), mid, half, piece.depth + 1 });
+    stack.push_back({ std::move(left), piece.lo, half, piece.depth + 1 });
+  }
+  return cert;
+}
+
+ElementCertificate certifyElement(const BezierElement& e, int maxDepth)
+{
+  return certifyJacobian(jacobianDeterminantBernstein(e), maxDepth);
+}
+
+std::vector<ElementCertificate> certifySolid(const BSplineSolid& h, int maxDepth)
+{
+  const SolidExtraction ops = bezierExtractionOperators(h);
+  std::vector<ElementCertificate> out;
+  for (int c = 0; c < ops[2].numElements(); ++c)
+    for (int b = 0; b < ops[1].numElements(); ++b)
+      for (int a = 0; a < ops[0].numElements(); ++a)
+        out.push_back(certifyElement(extractElement(h, ops, { a, b, c }), maxDepth));
+  return out;
+}
+
+} // namespace pillow

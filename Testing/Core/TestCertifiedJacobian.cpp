@@ -1,0 +1,113 @@
+// Exact Bernstein coefficients of det J and the subdivision certificate of its sign.
+#include "Bernstein.h"
+#include "CertifiedJacobian.h"
+#include "QualityTestSolids.h"
+
+#include <gtest/gtest.h>
+
+using namespace pillow;
+using namespace pillow::testing;
+
+TEST(CertifiedJacobian, BernsteinProductIsExact)
+{
+  srand(5);
+  for (const std::array<int, 3>& p : { std::array<int, 3>{ 3, 3, 3 }, { 1, 2, 3 }, { 1, 1, 1 } })
+  {
+    const BSplineSolid h = randomSolid(p);
+    const SolidExtraction ops = bezierExtractionOperators(h);
+    for (const std::array<int, 3>& el : { std::array<int, 3>{ 0, 0, 0 }, { 2, 1, 3 }, { 3, 3, 2 } })
+    {
+      const BezierElement e = extractElement(h, ops, el);
+      const JacobianPolynomial det = jacobianDeterminantBernstein(e);
+      EXPECT_EQ(det.degree, (std::array<int, 3>{ 3 * p[0] - 1, 3 * p[1] - 1, 3 * p[2] - 1 }));
+      EXPECT_EQ(det.coefs.size(), 3 * p[0] * 3 * p[1] * 3 * p[2]); // 729 for cubics, 8 trilinear
+      for (int s = 0; s < 20; ++s)
+      {
+        const Eigen::Vector3d loc = 0.5 * (Eigen::Vector3d::Random() + Eigen::Vector3d::Ones());
+        const Eigen::Matrix3d J = evaluateSolid(h, e.lo + loc.cwiseProduct(e.hi - e.lo)).jacobian;
+        const double exact = J.determinant();
+        EXPECT_NEAR(evaluateBernstein3(det.coefs, det.degree, loc)(0), exact, 1e-12 * (1 + std::abs(exact)));
+      }
+    }
+  }
+}
+
+TEST(CertifiedJacobian, AffineCoefficientsAllEqualDetA)
+{
+  srand(9);
+  const Eigen::Matrix3d A = Eigen::Matrix3d::Identity() + 0.4 * Eigen::Matrix3d::Random();
+  const double detA = A.determinant();
+  ASSERT_GT(detA, 0.1);
+  const BSplineSolid h = affineSolid({ nonUniformKnots(3), nonUniformKnots(2),
+    knotsWithInterior(1, { 0.3, 0.8 }, 0.0, 2.0) }, A, Eigen::Vector3d(0.5, -1, 2));
+  const SolidExtraction ops = bezierExtractionOperators(h);
+  const BezierElement e = extractElement(h, ops, { 3, 1, 2 });
+  const JacobianPolynomial det = jacobianDeterminantBernstein(e);
+  EXPECT_LT((det.coefs.array() - detA).abs().maxCoeff(), 1e-12 * detA);
+  const std::vector<ElementCertificate> certs = certifySolid(h);
+  ASSERT_EQ(certs.size(), 4u * 4u * 3u);
+  for (const ElementCertificate& c : certs)
+  {
+    EXPECT_EQ(c.sign, JacobianSign::Positive);
+    EXPECT_EQ(c.depth, 0);
+    EXPECT_NEAR(c.lowerBound, detA, 1e-12 * detA);
+  }
+}
+
+TEST(CertifiedJacobian, SubdivisionProvesPositivity)
+{
+  const double eps = 0.01;
+  const BSplineSolid h = quadraticJacobianSolid(eps);
+  const BezierElement e = extractBezier(h).front();
+  const JacobianPolynomial det = jacobianDeterminantBernstein(e);
+  EXPECT_EQ(det.degree, (std::array<int, 3>{ 8, 2, 2 }));
+  // Depth 0: the coefficients k(k-1)/56 - k/8 + 1/4 + eps dip below 0 at k = 4.
+  const ElementCertificate none = certifyJacobian(det, 0);
+  EXPECT_EQ(none.sign, JacobianSign::Undecided);
+  EXPECT_NEAR(none.lowerBound, eps - 1.0 / 28, 1e-14);
+  EXPECT_NEAR(none.minValue, 0.25 + eps, 1e-14); // the corner values
+  // One split at u = 1/2 leaves (1-s)^2/4 + eps and s^2/4 + eps: coefficients >= eps.
+  const ElementCertificate cert = certifyJacobian(det, 6);
+  EXPECT_EQ(cert.sign, JacobianSign::Positive);
+  EXPECT_EQ(cert.depth, 1);
+  EXPECT_EQ(cert.pieces, 3);
+  EXPECT_NEAR(cert.lowerBound, eps, 1e-14);
+  EXPECT_NEAR(cert.minValue, eps, 1e-14); // det J(1/2, ., .) = eps, a corner of both halves
+}
+
+TEST(CertifiedJacobian, SubdivisionFindsNegativeValue)
+{
+  const double eps = -0.01;
+  const ElementCertificate cert = certifyElement(extractBezier(quadraticJacobianSolid(eps)).front());
+  EXPECT_EQ(cert.sign, JacobianSign::NonPositive);
+  EXPECT_NEAR(cert.minValue, eps, 1e-14);
+  EXPECT_NEAR(cert.minPoint.x(), 0.5, 1e-15);
+  EXPECT_NEAR(cert.lowerBound, eps, 1e-14); // both halves dip to eps at u = 1/2
+}
+
+TEST(CertifiedJacobian, LocalRecheckAfterMovingOnePoint)
+{
+  // The GFD use: move one control point, re-certify only the elements it touches.
+  BSplineSolid h = warpedSolid();
+  const SolidExtraction ops = bezierExtractionOperators(h);
+  const std::array<int, 3> moved = { 1, 2, 2 };
+  h.coefs(h.index(1, 2, 2), 0) = -1.0; // through the face u = 0
+  const std::vector<ElementCertificate> all = certifySolid(h);
+  const auto range = elementsOfControlPoint(ops, moved);
+  int negative = 0;
+  for (int c = range[2][0]; c <= range[2][1]; ++c)
+    for (int b = range[1][0]; b <= range[1][1]; ++b)
+      for (int a = range[0][0]; a <= range[0][1]; ++a)
+      {
+        const ElementCertificate local = certifyElement(extractElement(h, ops, { a, b, c }));
+        const ElementCertificate& global = all[a + 4 * (b + 4 * c)];
+        EXPECT_EQ(local.sign, global.sign);
+        EXPECT_EQ(local.lowerBound, global.lowerBound);
+        negative += local.sign == JacobianSign::NonPositive;
+      }
+  int negativeAll = 0;
+  for (const ElementCertificate& c : all)
+    negativeAll += c.sign == JacobianSign::NonPositive;
+  EXPECT_GT(negative, 0);
+  EXPECT_EQ(negative, negativeAll); // nothing outside the touched elements went wrong
+}
