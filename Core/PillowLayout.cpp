@@ -52,6 +52,8 @@ int blockOfCubePoint(const Eigen::Vector3d& x)
   for (int b = 0; b < kPillowBlocks; ++b)
   {
     const Eigen::Vector3d s = cubeToBlock(b, x);
+    if (!s.allFinite()) // the frustum's apex plane: far outside it
+      continue;
     const double excess =
       std::max(0.0, std::max((-s).maxCoeff(), (s - Eigen::Vector3d::Ones()).maxCoeff()));
     if (excess <= eps)

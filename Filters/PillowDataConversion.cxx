@@ -1,6 +1,8 @@
 #include "PillowDataConversion.h"
 
+#include "Bernstein.h"
 #include "BezierExtraction.h"
+#include "Quality.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -10,11 +12,13 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkHigherOrderHexahedron.h>
+#include <vtkIdList.h>
 #include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkIntArray.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkStructuredGrid.h>
 #include <vtkUnstructuredGrid.h>
@@ -90,6 +94,16 @@ bool fromControlNet(vtkStructuredGrid* grid, BSplineSolid& h, std::string& error
     double x[3];
     grid->GetPoint(i, x);
     h.coefs.row(i) = Eigen::RowVector3d(x[0], x[1], x[2]);
+  }
+  if (h.basis[0].degree < 1 || h.basis[1].degree < 1 || h.basis[2].degree < 1)
+  {
+    error = "control net: every degree must be at least 1 (a solid needs a Jacobian)";
+    return false;
+  }
+  if (!h.coefs.allFinite())
+  {
+    error = "control net: a control point has a NaN or infinite coordinate";
+    return false;
   }
   if (!h.isConsistent() || h.sizes() != std::array<int, 3>{ dims[0], dims[1], dims[2] })
   {
@@ -180,6 +194,88 @@ vtkSmartPointer<vtkUnstructuredGrid> toBezierHexahedra(const std::vector<BSpline
   ug->GetCellData()->SetHigherOrderDegrees(degrees);
   ug->GetCellData()->AddArray(pid);
   return ug;
+}
+
+namespace
+{
+// The three first-derivative polynomials (hodographs) of a tensor Bézier map: in direction d,
+// degree p_d - 1 with coefficients p_d (P_{i+e_d} - P_i). The derivatives are with respect to
+// the cell's local coordinates; the scaled Jacobian is invariant under the positive scaling to
+// the patch's parameters, so no rescaling is needed.
+struct Hodographs
+{
+  std::array<Eigen::MatrixXd, 3> coefs;
+  std::array<std::array<int, 3>, 3> degree;
+};
+
+Hodographs hodographs(const Eigen::MatrixXd& P, const std::array<int, 3>& p)
+{
+  Hodographs h;
+  for (int d = 0; d < 3; ++d)
+  {
+    std::array<int, 3> r = p;
+    r[d] -= 1;
+    std::array<int, 3> step{ 0, 0, 0 };
+    step[d] = 1;
+    h.degree[d] = r;
+    h.coefs[d].resize((r[0] + 1) * (r[1] + 1) * (r[2] + 1), 3);
+    auto flat = [&](int a, int b, int c) { return a + (p[0] + 1) * (b + (p[1] + 1) * c); };
+    for (int c = 0; c <= r[2]; ++c)
+      for (int b = 0; b <= r[1]; ++b)
+        for (int a = 0; a <= r[0]; ++a)
+          h.coefs[d].row(a + (r[0] + 1) * (b + (r[1] + 1) * c)) = p[d] *
+            (P.row(flat(a + step[0], b + step[1], c + step[2])) - P.row(flat(a, b, c)));
+  }
+  return h;
+}
+} // namespace
+
+void addScaledJacobian(vtkUnstructuredGrid* ug)
+{
+  vtkNew<vtkDoubleArray> sj;
+  sj->SetName("ScaledJacobian");
+  sj->SetNumberOfTuples(ug->GetNumberOfPoints());
+  sj->Fill(0.0);
+  vtkDataArray* degrees = ug->GetCellData()->GetHigherOrderDegrees();
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType cell = 0; cell < ug->GetNumberOfCells(); ++cell)
+  {
+    if (ug->GetCellType(cell) != VTK_BEZIER_HEXAHEDRON || !degrees)
+      continue;
+    double q[3];
+    degrees->GetTuple(cell, q);
+    const std::array<int, 3> p{ static_cast<int>(q[0]), static_cast<int>(q[1]),
+      static_cast<int>(q[2]) };
+    if (p[0] < 1 || p[1] < 1 || p[2] < 1)
+      continue;
+    ug->GetCellPoints(cell, ids);
+    // Cell points in lexicographic (a fastest) order from VTK's node order.
+    Eigen::MatrixXd P((p[0] + 1) * (p[1] + 1) * (p[2] + 1), 3);
+    std::vector<vtkIdType> lexIds(P.rows());
+    for (int c = 0; c <= p[2]; ++c)
+      for (int b = 0; b <= p[1]; ++b)
+        for (int a = 0; a <= p[0]; ++a)
+        {
+          const int lex = a + (p[0] + 1) * (b + (p[1] + 1) * c);
+          lexIds[lex] = ids->GetId(vtkHigherOrderHexahedron::PointIndexFromIJK(a, b, c, p.data()));
+          double x[3];
+          ug->GetPoint(lexIds[lex], x);
+          P.row(lex) << x[0], x[1], x[2];
+        }
+    const Hodographs h = hodographs(P, p);
+    for (int c = 0; c <= p[2]; ++c)
+      for (int b = 0; b <= p[1]; ++b)
+        for (int a = 0; a <= p[0]; ++a)
+        {
+          const Eigen::Vector3d s(double(a) / p[0], double(b) / p[1], double(c) / p[2]);
+          Eigen::Matrix3d J;
+          for (int d = 0; d < 3; ++d)
+            J.col(d) = evaluateBernstein3(h.coefs[d], h.degree[d], s).transpose();
+          sj->SetValue(lexIds[a + (p[0] + 1) * (b + (p[1] + 1) * c)], scaledJacobian(J));
+        }
+  }
+  ug->GetPointData()->AddArray(sj);
+  ug->GetPointData()->SetActiveScalars("ScaledJacobian");
 }
 
 } // namespace vtk

@@ -3,7 +3,7 @@
 //    with field data "Degrees" (3 ints), "KnotsU", "KnotsV", "KnotsW" (doubles), "PatchId".
 //  - A set of solids: a vtkMultiBlockDataSet of such grids, blocks named "Patch <n>".
 //  - For display: the exact Bézier-hexahedron vtkUnstructuredGrid (VTK_BEZIER_HEXAHEDRON,
-//    cell data "HigherOrderDegrees" and "PatchId").
+//    cell data "HigherOrderDegrees" and "PatchId", optionally point data "ScaledJacobian").
 #pragma once
 
 #include "MultiPatch.h"
@@ -25,8 +25,8 @@ namespace vtk
 
 vtkSmartPointer<vtkStructuredGrid> toControlNet(const BSplineSolid& h, int patchId);
 
-/// Reads a control net back; false (and a reason in error) when the grid lacks the arrays or
-/// they do not match its dimensions.
+/// Reads a control net back; false (and a reason in error) when the grid lacks the arrays,
+/// they do not match its dimensions, a degree is below 1 or a coordinate is not finite.
 bool fromControlNet(vtkStructuredGrid* grid, BSplineSolid& h, std::string& error);
 
 vtkSmartPointer<vtkMultiBlockDataSet> toMultiBlock(const std::vector<BSplineSolid>& patches);
@@ -35,7 +35,15 @@ vtkSmartPointer<vtkMultiBlockDataSet> toMultiBlock(const std::vector<BSplineSoli
 bool fromDataObject(vtkDataObject* data, std::vector<BSplineSolid>& patches, std::string& error);
 
 /// The solids as exact Bézier hexahedra, one cell per Bézier element, with cell data PatchId.
+/// Every cell has its own points (none shared), so per-node values may jump between cells.
 vtkSmartPointer<vtkUnstructuredGrid> toBezierHexahedra(const std::vector<BSplineSolid>& patches);
+
+/// Adds point data "ScaledJacobian" (and makes it the active scalars) to a Bézier-hexahedron
+/// grid: at every node, the scaled Jacobian of its cell's map at the node's parametric
+/// location (a/p0, b/p1, c/p2). The cell's own polynomial is used, so values are exact also on
+/// C0 element boundaries. Points shared by several cells keep the value of the last cell;
+/// points of other cells (or of cells without HigherOrderDegrees) get 0.
+void addScaledJacobian(vtkUnstructuredGrid* bezierHexahedra);
 
 } // namespace vtk
 } // namespace pillow

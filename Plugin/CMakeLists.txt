@@ -1,7 +1,9 @@
-# One server-manager XML file per filter, reader and writer.
+# One server-manager XML file per filter, reader and writer. XML_DOCUMENTATION OFF: the help
+# generation needs Qt5's development files (qhelpgenerator), which Debian's paraview-dev lacks.
 file(GLOB pillow_sm_xml CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.xml")
 paraview_add_plugin(PillowSplines
   VERSION "0.1"
   MODULES PillowSplines::Filters
   MODULE_FILES "${CMAKE_SOURCE_DIR}/Filters/vtk.module"
-  SERVER_MANAGER_XML ${pillow_sm_xml})
+  SERVER_MANAGER_XML ${pillow_sm_xml}
+  XML_DOCUMENTATION OFF)

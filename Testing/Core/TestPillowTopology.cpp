@@ -59,3 +59,22 @@ TEST(TetLocator, ReproducesAPiecewiseLinearMap)
   const Eigen::RowVectorXd c = loc.interpolate(phys, Eigen::Vector3d(1, 1, 1));
   EXPECT_LT((c.transpose() - (A * Eigen::Vector3d(1, 1, 1) + Eigen::Vector3d(1, 2, 3))).norm(), 1e-12);
 }
+
+TEST(PillowLayout, EveryCubePointHasItsBlockAndComesBack)
+{
+  std::srand(7);
+  for (int s = 0; s < 2000; ++s)
+  {
+    const Eigen::Vector3d x = (Eigen::Vector3d::Random() + Eigen::Vector3d::Ones()) / 2;
+    const int b = blockOfCubePoint(x);
+    const Eigen::Vector3d l = cubeToBlock(b, x);
+    ASSERT_TRUE(l.allFinite());
+    EXPECT_GE(l.minCoeff(), -1e-12);
+    EXPECT_LE(l.maxCoeff(), 1 + 1e-12);
+    EXPECT_LT((blockToCube(b, l) - x).norm(), 1e-13);
+  }
+  // Points on the sub-domain boundaries and the cube's centre.
+  EXPECT_EQ(blockOfCubePoint(Eigen::Vector3d(0.5, 0.5, 0.5)), 0);
+  EXPECT_EQ(blockOfCubePoint(Eigen::Vector3d(0.5, 0.5, 0.2)), 5);
+  EXPECT_EQ(blockOfCubePoint(Eigen::Vector3d(0.9, 0.5, 0.5)), 2);
+}

@@ -1,0 +1,135 @@
+#include "vtkScaledJacobian.h"
+
+#include "PillowDataConversion.h"
+#include "Quality.h"
+
+#include <vtkDataObject.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkScaledJacobian);
+
+namespace
+{
+// Accepted ranges of the properties (also the XML domains).
+constexpr int kMaxSubdivisionRange[2] = { 0, 12 };
+constexpr int kGaussPointsRange[2] = { 1, 10 };
+
+template <typename ArrayT, typename T>
+void addColumn(vtkTable* table, const char* name, T value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  table->AddColumn(a);
+}
+
+// The contract's quality object (report.json `quality`) plus volume and element counts.
+void fillStatistics(vtkTable* table, const pillow::QualityReport& q)
+{
+  addColumn<vtkDoubleArray>(table, "MinScaledJacobian", q.minScaledJacobian);
+  addColumn<vtkDoubleArray>(table, "AvgScaledJacobian", q.avgScaledJacobian);
+  addColumn<vtkDoubleArray>(table, "LowSJVolumeRatio", q.lowSJVolumeRatio);
+  addColumn<vtkDoubleArray>(table, "Volume", q.volume);
+  addColumn<vtkIntArray>(table, "CertifiedPositive", q.certifiedPositive ? 1 : 0);
+  addColumn<vtkIntArray>(table, "Elements", q.elements);
+  addColumn<vtkIntArray>(table, "UncertifiedElements", q.uncertifiedElements);
+  addColumn<vtkIntArray>(table, "NegativeElements", q.negativeElements);
+}
+} // namespace
+
+vtkScaledJacobian::vtkScaledJacobian()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+int vtkScaledJacobian::FillInputPortInformation(int, vtkInformation* info)
+{
+  // Any data object: fromDataObject checks for control nets and names what is missing, which
+  // says more than the pipeline's generic type error.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  return 1;
+}
+
+int vtkScaledJacobian::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  return 1;
+}
+
+int vtkScaledJacobian::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+  vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkTable* table = vtkTable::GetData(outputVector, 1);
+
+  if (this->MaxSubdivision < kMaxSubdivisionRange[0] ||
+    this->MaxSubdivision > kMaxSubdivisionRange[1])
+  {
+    vtkErrorMacro("MaxSubdivision must be in " << kMaxSubdivisionRange[0] << ".."
+                                               << kMaxSubdivisionRange[1] << ", got "
+                                               << this->MaxSubdivision);
+    return 1;
+  }
+  if (this->GaussPoints < kGaussPointsRange[0] || this->GaussPoints > kGaussPointsRange[1])
+  {
+    vtkErrorMacro("GaussPoints must be in " << kGaussPointsRange[0] << ".."
+                                            << kGaussPointsRange[1] << ", got "
+                                            << this->GaussPoints);
+    return 1;
+  }
+
+  std::vector<pillow::BSplineSolid> patches;
+  std::string error;
+  if (!input || !pillow::vtk::fromDataObject(input, patches, error))
+  {
+    vtkErrorMacro("ScaledJacobian: " << (input ? error : std::string("no input")));
+    return 1;
+  }
+  this->UpdateProgress(0.05);
+
+  grid->ShallowCopy(pillow::vtk::toBezierHexahedra(patches));
+  pillow::vtk::addScaledJacobian(grid);
+  this->UpdateProgress(0.2);
+
+  pillow::QualityOptions options;
+  options.maxSubdivision = this->MaxSubdivision;
+  options.gaussPoints = this->GaussPoints;
+  pillow::QualityReport quality;
+  try
+  {
+    quality = pillow::assessQuality(patches, options);
+  }
+  catch (const std::exception& e)
+  {
+    grid->Initialize();
+    vtkErrorMacro("ScaledJacobian: quality assessment failed: " << e.what());
+    return 1;
+  }
+  this->UpdateProgress(0.95);
+
+  fillStatistics(table, quality);
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    grid->GetFieldData()->AddArray(table->GetColumn(c));
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkScaledJacobian::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaxSubdivision: " << this->MaxSubdivision << "\n";
+  os << indent << "GaussPoints: " << this->GaussPoints << "\n";
+}

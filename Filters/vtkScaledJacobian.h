@@ -1,0 +1,47 @@
+// vtkScaledJacobian: the quality of B-spline solids (paper §3.1 Definition 1(3) validity,
+// §6 Tables 1–2 statistics) as a VTK filter.
+//  input  : B-spline solids, a vtkMultiBlockDataSet of control nets or one control net
+//           (see PillowDataConversion.h).
+//  output 0: the solids as exact Bézier hexahedra (cell data HigherOrderDegrees, PatchId;
+//           point data ScaledJacobian at every Bézier node) with the statistics as field data.
+//  output 1: a one-row vtkTable of the statistics (pillow::assessQuality, Core/Quality.h).
+#ifndef vtkScaledJacobian_h
+#define vtkScaledJacobian_h
+
+#include "PillowFiltersModule.h"
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class PILLOWFILTERS_EXPORT vtkScaledJacobian : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkScaledJacobian* New();
+  vtkTypeMacro(vtkScaledJacobian, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// De Casteljau subdivision depth per Bézier element when proving det J > 0 (0..12; an
+  /// out-of-range value is reported by RequestData, not clamped).
+  vtkSetMacro(MaxSubdivision, int);
+  vtkGetMacro(MaxSubdivision, int);
+
+  /// Gauss–Legendre points per direction per element for volume and average SJ (1..10).
+  vtkSetMacro(GaussPoints, int);
+  vtkGetMacro(GaussPoints, int);
+
+protected:
+  vtkScaledJacobian();
+  ~vtkScaledJacobian() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int MaxSubdivision = 6;
+  int GaussPoints = 4;
+
+private:
+  vtkScaledJacobian(const vtkScaledJacobian&) = delete;
+  void operator=(const vtkScaledJacobian&) = delete;
+};
+
+#endif

@@ -1,0 +1,64 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="ScaledJacobian" class="vtkScaledJacobian" label="Scaled Jacobian">
+      <Documentation
+        short_help="Scaled Jacobian and certified validity of B-spline solids."
+        long_help="Converts B-spline solids to exact Bézier hexahedra coloured by the scaled Jacobian and computes the quality statistics.">
+        Input: B-spline solids (a multiblock of control nets, or one control net, with field
+        arrays Degrees, KnotsU/V/W, PatchId). Output 0: the solids as exact Bézier hexahedra
+        (VTK_BEZIER_HEXAHEDRON) with point data ScaledJacobian (det J / (|H_u| |H_v| |H_w|) at
+        every Bézier node), cell data PatchId and the statistics as field data. Output 1: a
+        one-row table of MinScaledJacobian, AvgScaledJacobian (volume-weighted),
+        LowSJVolumeRatio (share of volume with scaled Jacobian in (0, 0.2]), Volume,
+        CertifiedPositive (det J &gt; 0 proven on every Bézier element), Elements,
+        UncertifiedElements and NegativeElements.
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkMultiBlockDataSet" />
+          <DataType value="vtkStructuredGrid" />
+        </DataTypeDomain>
+        <Documentation>
+          B-spline solids: control nets as vtkStructuredGrid with field data Degrees, KnotsU,
+          KnotsV, KnotsW and PatchId, alone or as the blocks of a multiblock dataset.
+        </Documentation>
+      </InputProperty>
+
+      <IntVectorProperty name="MaxSubdivision" command="SetMaxSubdivision"
+        number_of_elements="1" default_values="6">
+        <IntRangeDomain name="range" min="0" max="12" />
+        <Documentation>
+          How many times a Bézier element may be split (de Casteljau) while proving that
+          det J &gt; 0 on it from the Bernstein coefficients of det J. Elements still
+          unproven at this depth are counted as UncertifiedElements.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="GaussPoints" command="SetGaussPoints"
+        number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="10" />
+        <Documentation>
+          Gauss–Legendre points per parameter direction and Bézier element used to integrate
+          the volume, the volume-weighted average scaled Jacobian and the low-quality volume
+          share; they are also sample points of the minimum scaled Jacobian.
+        </Documentation>
+      </IntVectorProperty>
+
+      <OutputPort name="Bezier Hexahedra" index="0" />
+      <OutputPort name="Statistics" index="1" />
+      <Hints>
+        <ShowInMenu category="Trivariate Splines" />
+        <!-- Point data ScaledJacobian is the active scalars, so ParaView colours by it on
+             Apply. Curved display needs the representation's Nonlinear Subdivision Level >= 2
+             (advanced property; no proxy hint sets it). -->
+        <RepresentationType view="RenderView" type="Surface" port="0" />
+        <View type="SpreadSheetView" port="1" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
