@@ -1,0 +1,45 @@
+// The boundary surface of a tet mesh and the face/edge incidence both the validation and the
+// segmentation/parameterization stages need.
+//
+//   TetBoundary b = boundaryOfTetMesh(mesh);
+//   b.surface            TriMesh of the faces used by exactly one tet, oriented OUTWARD for
+//                        positively oriented tets (TetMesh.h), vertices numbered 0..n-1
+//   b.tetVertex(i)       tet-mesh vertex id of surface vertex i
+//   b.surfaceVertex(v)   surface vertex id of tet-mesh vertex v, -1 for interior vertices
+//   b.faceTet(t)         the tet whose face is surface triangle t
+#pragma once
+
+#include "TetMesh.h"
+
+#include <array>
+#include <vector>
+
+namespace pillow
+{
+
+struct TetBoundary
+{
+  TriMesh surface;
+  Eigen::VectorXi tetVertex;
+  Eigen::VectorXi surfaceVertex;
+  Eigen::VectorXi faceTet;
+};
+
+/// Local vertex indices of the face of a tet opposite local vertex k, ordered so that its
+/// normal points out of a positively oriented tet.
+extern const int kTetFaces[4][3];
+
+/// Boundary of a tet mesh: the faces used by exactly one tet (faces shared by three or more
+/// tets are not boundary; validateTetMesh reports them). Indices must be in range.
+TetBoundary boundaryOfTetMesh(const TetMesh& mesh);
+
+/// One record per tet face, sorted so equal faces (same vertex set) are adjacent.
+struct TetFace
+{
+  std::array<int, 3> sorted; // the face's vertex ids, ascending
+  int tet;
+  int local; // the face is opposite local vertex `local` of `tet`
+};
+std::vector<TetFace> sortedTetFaces(const TetMesh& mesh);
+
+} // namespace pillow

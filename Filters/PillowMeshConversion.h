@@ -1,0 +1,35 @@
+// Meshes between VTK and the core (Core/TetMesh.h):
+//   vtkPolyData (polygons)          <-> pillow::TriMesh   (polygons fan-triangulated)
+//   vtkDataSet of VTK_TETRA cells   <-> pillow::TetMesh
+// Point data is not converted; vertex i of the core mesh is point i of the VTK data set.
+#pragma once
+
+#include "TetMesh.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkDataSet;
+class vtkPolyData;
+class vtkUnstructuredGrid;
+
+namespace pillow
+{
+namespace vtk
+{
+
+/// The polygons of `poly` as triangles (n-gons split into n-2 triangles around their first
+/// point; strips, lines and vertices ignored). false and a reason when there are none.
+bool fromPolyData(vtkPolyData* poly, TriMesh& mesh, std::string& error);
+
+/// The tets of a data set; false and a reason (naming the first other cell type) when it has
+/// cells that are not tetrahedra. An empty data set converts to an empty mesh.
+bool fromDataSet(vtkDataSet* data, TetMesh& mesh, std::string& error);
+
+vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(const TetMesh& mesh);
+
+vtkSmartPointer<vtkPolyData> toPolyData(const TriMesh& mesh);
+
+} // namespace vtk
+} // namespace pillow

@@ -1,0 +1,135 @@
+#include "vtkTetGenMesh.h"
+
+#include "MeshValidation.h"
+#include "PillowMeshConversion.h"
+#include "PillowTetGen.h"
+#include "SurfaceRepair.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkTetGenMesh);
+
+vtkTetGenMesh::vtkTetGenMesh() = default;
+
+int vtkTetGenMesh::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  return 1;
+}
+
+int vtkTetGenMesh::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  output->Initialize();
+  std::string error;
+  pillow::ValidationResult check;
+  vtkSmartPointer<vtkUnstructuredGrid> result;
+
+  if (auto* poly = vtkPolyData::SafeDownCast(input))
+  {
+    if (this->MaxRadiusEdgeRatio > 0 && this->MaxRadiusEdgeRatio < 1)
+    {
+      vtkErrorMacro(<< "MaxRadiusEdgeRatio " << this->MaxRadiusEdgeRatio
+                    << " is out of range (0 = off, or 1 to 10)");
+      return 1;
+    }
+    pillow::TriMesh surface, clean;
+    if (!pillow::vtk::fromPolyData(poly, surface, error))
+    {
+      vtkErrorMacro(<< error);
+      return 1;
+    }
+    this->UpdateProgress(0.05);
+    if (this->Repair)
+      check = pillow::repairSurface(surface, clean);
+    else
+    {
+      check = pillow::validateSurface(surface);
+      clean = surface;
+    }
+    if (!check.ok)
+    {
+      vtkErrorMacro(<< check.message);
+      return 1;
+    }
+    this->UpdateProgress(0.2);
+    pillow::TetGenOptions options;
+    options.maxRadiusEdgeRatio = this->MaxRadiusEdgeRatio;
+    options.minDihedralAngle = this->MinDihedralAngle;
+    options.maxVolume = this->MaxVolume;
+    pillow::TetMesh mesh;
+    if (!pillow::tetrahedralizeSurface(clean, options, mesh, error))
+    {
+      vtkErrorMacro(<< error);
+      return 1;
+    }
+    this->UpdateProgress(0.9);
+    const pillow::ValidationResult tets = pillow::validateTetMesh(mesh);
+    if (!tets.ok)
+    {
+      vtkErrorMacro(<< "TetGen's mesh is not valid: " << tets.message);
+      return 1;
+    }
+    check.notes.push_back("TetGen (" + pillow::tetgenSwitches(options, clean) + "): " +
+      std::to_string(mesh.tets.rows()) + " tets, " + std::to_string(mesh.vertices.rows()) +
+      " vertices");
+    result = pillow::vtk::toUnstructuredGrid(mesh);
+  }
+  else
+  {
+    pillow::TetMesh in, mesh;
+    std::vector<int> kept;
+    if (!pillow::vtk::fromDataSet(vtkDataSet::SafeDownCast(input), in, error))
+    {
+      vtkErrorMacro(<< error);
+      return 1;
+    }
+    check = pillow::prepareTetMesh(in, mesh, kept);
+    if (!check.ok)
+    {
+      vtkErrorMacro(<< check.message);
+      return 1;
+    }
+    result = pillow::vtk::toUnstructuredGrid(mesh);
+    vtkPointData* from = vtkDataSet::SafeDownCast(input)->GetPointData();
+    result->GetPointData()->CopyAllocate(from, static_cast<vtkIdType>(kept.size()));
+    for (size_t i = 0; i < kept.size(); ++i)
+      result->GetPointData()->CopyData(from, kept[i], static_cast<vtkIdType>(i));
+  }
+
+  output->ShallowCopy(result);
+  vtkNew<vtkStringArray> notes;
+  notes->SetName("InputNotes");
+  for (const std::string& note : check.notes)
+  {
+    notes->InsertNextValue(note);
+    vtkOutputWindowDisplayText(("TetGenMesh: " + note + "\n").c_str());
+  }
+  output->GetFieldData()->AddArray(notes);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkTetGenMesh::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MaxRadiusEdgeRatio: " << this->MaxRadiusEdgeRatio << "\n";
+  os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
+  os << indent << "MaxVolume: " << this->MaxVolume << "\n";
+  os << indent << "Repair: " << this->Repair << "\n";
+}

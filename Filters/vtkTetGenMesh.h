@@ -1,0 +1,63 @@
+/**
+ * @class vtkTetGenMesh
+ * @brief Tetrahedralizes a closed triangle surface with TetGen after repairing and
+ * validating it; validates and normalizes an input that already is a tet mesh.
+ *
+ * Input: vtkPolyData (polygons) or vtkUnstructuredGrid (tetrahedra). Output: a
+ * vtkUnstructuredGrid of positively oriented tets. A surface is repaired (Repair on: merged
+ * duplicated vertices, dropped degenerate/duplicated triangles, consistent outward
+ * orientation, self-intersections smoothed away locally; Core/SurfaceRepair.h) and must be
+ * closed, manifold, one component and genus 0; TetGen then meshes it keeping the surface
+ * as the boundary (no Steiner points on it). A tet mesh is checked (Core/MeshValidation.h),
+ * flipped when all its tets are negative, and stripped of unused points (point data kept).
+ * What was repaired goes to the output window as text and to the output's field data
+ * "InputNotes"; a bad input gives one error line and an empty output.
+ */
+#pragma once
+
+#include "PillowFiltersModule.h"
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class PILLOWFILTERS_EXPORT vtkTetGenMesh : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkTetGenMesh* New();
+  vtkTypeMacro(vtkTetGenMesh, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// TetGen's bound on circumradius / shortest edge (switch -q); 0 disables refinement.
+  /// Values in (0, 1) are refused when meshing: TetGen need not terminate below 1.
+  vtkSetClampMacro(MaxRadiusEdgeRatio, double, 0.0, 10.0);
+  vtkGetMacro(MaxRadiusEdgeRatio, double);
+
+  /// TetGen's lower bound on dihedral angles in degrees (-q ratio/angle); 0: TetGen's default.
+  /// At most 18: larger bounds can keep TetGen refining forever.
+  vtkSetClampMacro(MinDihedralAngle, double, 0.0, 18.0);
+  vtkGetMacro(MinDihedralAngle, double);
+
+  /// Upper bound on tet volume (-a); 0 picks one from the surface (PillowTetGen.h).
+  vtkSetClampMacro(MaxVolume, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(MaxVolume, double);
+
+  /// Repair the surface before meshing (on) or only validate it (off).
+  vtkSetMacro(Repair, bool);
+  vtkGetMacro(Repair, bool);
+  vtkBooleanMacro(Repair, bool);
+
+protected:
+  vtkTetGenMesh();
+  ~vtkTetGenMesh() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double MaxRadiusEdgeRatio = 1.5;
+  double MinDihedralAngle = 0.0;
+  double MaxVolume = 0.0;
+  bool Repair = true;
+
+private:
+  vtkTetGenMesh(const vtkTetGenMesh&) = delete;
+  void operator=(const vtkTetGenMesh&) = delete;
+};

@@ -1,0 +1,83 @@
+"""The bundled models (../shared/data/models) through TetGenMesh in pvpython: every surface is
+repaired where needed (moai, venus, igea cross themselves; spot.obj comes with split
+vertices) and tetrahedralized with the surface as the mesh boundary; the tet meshes pass
+validation unchanged."""
+import os
+
+import pytest
+from paraview import servermanager as sm
+from paraview.simple import Delete, LoadPlugin, OpenDataFile
+from vtkmodules.vtkFiltersCore import vtkMassProperties, vtkTriangleFilter
+from vtkmodules.vtkFiltersGeometry import vtkDataSetSurfaceFilter
+from vtkmodules.vtkFiltersVerdict import vtkCellSizeFilter
+
+LoadPlugin(os.environ["PILLOW_PLUGIN"], remote=False, ns=globals())  # defines TetGenMesh
+MODELS = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models")
+
+# Model -> (vertices, triangles) of the surface (models' README), crossing pairs repaired.
+SURFACES = {
+    "mannequin.ply": (11703, 23402, 0),
+    "moai.ply": (10002, 20000, 2),
+    "venus.ply": (50002, 100000, 26),
+    "igea.ply": (8268, 16532, 1),
+    "spot.obj": (11533, 23062, 0),
+    "blub.obj": (10786, 21568, 0),
+    "penguin.obj": (3362, 6720, 0),
+}
+TET_MESHES = {"hand.vtu": (7234, 29998), "octopus.vtu": (452, 1140)}
+
+
+def run(name):
+    reader = OpenDataFile(os.path.join(MODELS, name))
+    mesh = TetGenMesh(Input=reader)
+    mesh.UpdatePipeline()
+    out = sm.Fetch(mesh)
+    notes = out.GetFieldData().GetAbstractArray("InputNotes")
+    Delete(mesh)
+    Delete(reader)
+    return out, [notes.GetValue(i) for i in range(notes.GetNumberOfValues())]
+
+
+def volumes(grid):
+    sizes = vtkCellSizeFilter()
+    sizes.SetInputData(grid)
+    sizes.ComputeVolumeOn()
+    sizes.Update()
+    v = sizes.GetOutput().GetCellData().GetArray("Volume")
+    return [v.GetValue(i) for i in range(v.GetNumberOfTuples())]
+
+
+@pytest.mark.parametrize("name", sorted(SURFACES))
+def test_surface_is_tetrahedralized_inside_its_own_boundary(name):
+    vertices, triangles, crossing = SURFACES[name]
+    out, notes = run(name)
+    assert out.GetNumberOfCells() > triangles  # every boundary triangle is a tet face
+    surface = vtkDataSetSurfaceFilter()
+    surface.SetInputData(out)
+    surface.Update()
+    boundary = surface.GetOutput()
+    assert boundary.GetNumberOfPolys() == triangles
+    assert boundary.GetNumberOfPoints() == vertices
+    # The tets fill exactly the volume their boundary encloses, all positively.
+    vol = volumes(out)
+    assert min(vol) > 0
+    tri = vtkTriangleFilter()
+    tri.SetInputData(boundary)
+    mass = vtkMassProperties()
+    mass.SetInputConnection(tri.GetOutputPort())
+    mass.Update()
+    assert sum(vol) == pytest.approx(mass.GetVolume(), rel=1e-9)
+    assert notes[-1].startswith("TetGen (pYzQq1.5a")
+    if crossing:
+        assert notes[0].startswith("repaired %d crossing triangle pairs" % crossing), notes
+    if name == "spot.obj":
+        assert notes[0].startswith("merged ") and notes[0].endswith(" duplicated vertices")
+
+
+@pytest.mark.parametrize("name", sorted(TET_MESHES))
+def test_tet_mesh_passes_unchanged(name):
+    points, tets = TET_MESHES[name]
+    out, notes = run(name)
+    assert (out.GetNumberOfPoints(), out.GetNumberOfCells()) == (points, tets)
+    assert notes == []
+    assert min(volumes(out)) > 0
