@@ -1,0 +1,148 @@
+#include "GFD.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace pillow
+{
+
+namespace
+{
+
+void zeroFixed(ControlPoints& M, const std::vector<char>& fixed)
+{
+  for (size_t i = 0; i < fixed.size(); ++i)
+    if (fixed[i])
+      M.row(i).setZero();
+}
+
+double cosine(double dot, double normD2, double normG)
+{
+  return normD2 > 0 && normG > 0 ? dot / (std::sqrt(normD2) * normG) : -1;
+}
+
+// Algorithm 1, lines 4-7: the largest τ_i keeping requirement 1) (validity with P_i alone
+// moved to P_i + τ_i D_i) and 2) (the angle of D with −∇E), points in order, τ_j = 1 for the
+// points not yet visited. Returns the cosine of the final D.
+double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPoints& g,
+  const std::vector<char>& fixed, ValidityConstraint* validity, const GFDOptions& o)
+{
+  const double gn = g.norm();
+  double dot = -(D.array() * g.array()).sum(), nn = D.squaredNorm();
+  const int n = o.tauSteps;
+  for (Eigen::Index i = 0; i < D.rows(); ++i)
+  {
+    if (fixed[i] || D.row(i).squaredNorm() == 0)
+      continue;
+    const double di = -D.row(i).dot(g.row(i)), ni = D.row(i).squaredNorm();
+    double chosen = 0;
+    for (int t = n; t >= 1; --t)
+    {
+      const double tau = static_cast<double>(t) / n;
+      if (cosine(dot - (1 - tau) * di, nn - (1 - tau * tau) * ni, gn) <= o.deltaD)
+        continue;
+      const Eigen::Vector3d p = (X.row(i) + tau * D.row(i)).transpose();
+      if (validity && !validity->acceptsMove(static_cast<int>(i), p))
+        continue;
+      chosen = tau;
+      break;
+    }
+    if (chosen < 1)
+    {
+      dot -= (1 - chosen) * di;
+      nn -= (1 - chosen * chosen) * ni;
+      D.row(i) *= chosen;
+    }
+  }
+  return cosine(dot, nn, gn);
+}
+
+} // namespace
+
+GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const GFDOptions& o)
+{
+  if (!problem.energy)
+    throw std::invalid_argument("GFD: no energy");
+  if (o.tauSteps < 1 || !(o.armijoBeta > 0 && o.armijoBeta < 1))
+    throw std::invalid_argument("GFD: tauSteps >= 1 and 0 < armijoBeta < 1 needed");
+  std::vector<char> fixed = problem.fixed;
+  fixed.resize(X0.rows(), 0);
+  GFDResult r;
+  r.X = X0;
+  ValidityConstraint* validity = problem.validity;
+  if (validity)
+    r.relaxedConditions = validity->relaxViolated(r.X);
+  ControlPoints g = ControlPoints::Zero(X0.rows(), 3);
+  double E = problem.energy(r.X, &g);
+  r.initialEnergy = E;
+  r.stopReason = "iteration limit";
+  for (int k = 0; k < o.maxIterations; ++k)
+  {
+    zeroFixed(g, fixed);
+    if (g.squaredNorm() == 0 || E == 0)
+    {
+      r.converged = true;
+      r.stopReason = "stationary";
+      break;
+    }
+    // Direction candidates: the preconditioned one first (if asked and available).
+    std::vector<GFDDirection> tries;
+    if (o.direction == GFDDirection::Preconditioned && problem.precondition)
+      tries.push_back(GFDDirection::Preconditioned);
+    tries.push_back(GFDDirection::Gradient);
+    bool accepted = false;
+    ControlPoints Xt;
+    double Et = E;
+    for (GFDDirection dir : tries)
+    {
+      ControlPoints D;
+      if (dir == GFDDirection::Preconditioned)
+        D = -problem.precondition(g);
+      else
+      {
+        const double gmax = g.rowwise().norm().maxCoeff();
+        D = g * (-o.gradientMoveFraction * problem.characteristicLength / gmax);
+      }
+      zeroFixed(D, fixed);
+      if (!D.allFinite())
+        continue;
+      if (feasibleWeights(D, r.X, g, fixed, validity, o) <= o.deltaD)
+        continue;
+      // Algorithm 1, lines 8-9: Armijo step, backtracked also while the combined move of all
+      // points breaks validity.
+      const double slope = (g.array() * D.array()).sum();
+      double alpha = 1;
+      for (int m = 0; m < o.maxArmijoSteps && !accepted; ++m, alpha *= o.armijoBeta)
+      {
+        Xt = r.X + alpha * D;
+        Et = problem.energy(Xt, nullptr);
+        accepted = Et <= E + o.armijoSigma * alpha * slope && (!validity || validity->trySetReference(Xt));
+      }
+      if (accepted)
+        break;
+    }
+    if (!accepted)
+    {
+      r.converged = true; // no feasible descent left: a constrained stationary point
+      r.stopReason = "no feasible descent step";
+      break;
+    }
+    const double rel = std::abs(Et - E) / std::max(std::abs(E), 1e-300);
+    r.X = Xt;
+    g.setZero();
+    E = problem.energy(r.X, &g);
+    r.iterations = k + 1;
+    if (rel < o.epsilon)
+    {
+      r.converged = true;
+      r.stopReason = "relative energy change below epsilon";
+      break;
+    }
+  }
+  r.energy = E;
+  if (validity)
+    r.violatedConditions = validity->countViolations(r.X);
+  return r;
+}
+
+} // namespace pillow

@@ -1,0 +1,467 @@
+#include "PillowFitting.h"
+
+#include "FitEnergies.h"
+#include "InitialSolids.h"
+#include "LeastSquaresFit.h"
+#include "PillowFitData.h"
+#include "Quality.h"
+#include "CertifiedJacobian.h"
+#include "SmoothFair.h"
+#include "SolidFit.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace pillow
+{
+
+// Every stage works on one array of the distinct control points of the 7 solids (rows = global
+// ids of PillowTopology), so a curve or face shared by several solids is one set of rows and
+// the solids stay conforming by construction.
+
+namespace
+{
+
+constexpr double kLeastSquaresFairness = 1e-6;
+constexpr int kCertifyDepth = 4;
+
+std::vector<ControlGrid> solidGrids(const PillowTopology& topo)
+{
+  std::vector<ControlGrid> grids(kPillowBlocks);
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    grids[b].dim = 3;
+    grids[b].sizes = topo.sizes[b];
+    grids[b].degrees = { topo.degree, topo.degree, topo.degree };
+    grids[b].ids = topo.globalId[b];
+  }
+  return grids;
+}
+
+ControlGrid entityGrid(const PillowTopology& topo, const PillowEntity& e)
+{
+  ControlGrid g;
+  g.dim = static_cast<int>(e.free.size());
+  g.sizes = { e.sizes[0], e.sizes[1], 1 };
+  g.degrees = { topo.degree, g.dim > 1 ? topo.degree : 0, 0 };
+  g.ids = e.globalIds;
+  return g;
+}
+
+// Columns of A (local points of a grid) renumbered to rows of the global point array.
+SparseRows toGlobalColumns(const SparseRows& A, const std::vector<int>& ids, int numGlobal)
+{
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(A.nonZeros());
+  for (int r = 0; r < A.outerSize(); ++r)
+    for (SparseRows::InnerIterator it(A, r); it; ++it)
+      t.emplace_back(r, ids[it.col()], it.value());
+  SparseRows G(A.rows(), numGlobal);
+  G.setFromTriplets(t.begin(), t.end());
+  return G;
+}
+
+SparseMatrix toGlobalSquare(const SparseMatrix& K, const std::vector<int>& ids, int numGlobal)
+{
+  std::vector<Eigen::Triplet<double>> t;
+  t.reserve(K.nonZeros());
+  for (int c = 0; c < K.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(K, c); it; ++it)
+      t.emplace_back(ids[it.row()], ids[c], it.value());
+  SparseMatrix G(numGlobal, numGlobal);
+  G.setFromTriplets(t.begin(), t.end());
+  return G;
+}
+
+EdgeList gridEdgesAlong(const ControlGrid& g, int dir) { return gridEdges(g, dir); }
+
+double meanEdgeLength(const ControlPoints& X, const EdgeList& edges)
+{
+  double s = 0;
+  for (const auto& e : edges)
+    s += (X.row(e.second) - X.row(e.first)).norm();
+  return edges.empty() ? 1.0 : s / edges.size();
+}
+
+std::vector<KnotVector> entityBases(const PillowFit& fit, const PillowEntity& e)
+{
+  std::vector<KnotVector> b;
+  for (int d : e.free)
+    b.push_back(fit.solids[e.block].basis[d]);
+  return b;
+}
+
+GFDOptions gfdOptions(const PillowFitOptions& options, double epsilon)
+{
+  GFDOptions o;
+  o.epsilon = epsilon;
+  o.maxIterations = options.maxIterations;
+  return o;
+}
+
+/// One fitting problem on the global array: free rows, energy terms, the validity constraint.
+struct StageProblem
+{
+  std::vector<char> fixed;
+  std::vector<std::function<double(const ControlPoints&, ControlPoints*)>> terms;
+  SparseMatrix hessian; // quadratic part, for the preconditioner
+  double length = 1;
+};
+
+GFDResult solve(StageProblem& sp, ControlPoints& X, ValidityConstraint* validity,
+  const GFDOptions& o)
+{
+  GFDProblem p;
+  p.fixed = sp.fixed;
+  p.validity = validity;
+  p.characteristicLength = sp.length;
+  p.energy = [&sp](const ControlPoints& Y, ControlPoints* grad) {
+    double e = 0;
+    for (const auto& t : sp.terms)
+      e += t(Y, grad);
+    return e;
+  };
+  std::shared_ptr<FreePointSolver> solver;
+  if (sp.hessian.nonZeros() > 0)
+  {
+    solver = std::make_shared<FreePointSolver>(sp.hessian, sp.fixed);
+    if (solver->ok())
+      p.precondition = [solver](const ControlPoints& r) { return solver->solve(r); };
+  }
+  GFDResult r = minimizeGFD(p, X, o);
+  X = r.X;
+  return r;
+}
+
+/// The validity constraint of the mode for moves of the global array.
+std::unique_ptr<ValidityConstraint> solidsConstraint(const PillowFit& fit,
+  const PillowFitOptions& options)
+{
+  SolidValiditySettings s;
+  s.mode = options.validity == PillowValidity::Certified ? ValidityMode::Certified : ValidityMode::Paper;
+  s.certifyDepth = kCertifyDepth;
+  return solidValidity(fit.solids, solidGrids(fit.topology), fit.topology.numGlobal, s);
+}
+
+void addFitTerm(StageProblem& sp, const PillowFit& fit, const std::vector<KnotVector>& bases,
+  const FitData& data, const std::vector<int>& ids, double weight)
+{
+  if (data.points.rows() == 0 || weight <= 0)
+    return;
+  FitTerm local = makeFitTerm(bases, data.params, data.points);
+  auto term = std::make_shared<FitTerm>();
+  term->A = toGlobalColumns(local.A, ids, fit.topology.numGlobal);
+  term->V = local.V;
+  term->scale = local.scale * weight;
+  sp.terms.push_back([term](const ControlPoints& X, ControlPoints* g) { return term->value(X, 1.0, g); });
+  const SparseMatrix AtA = SparseMatrix(term->A.transpose()) * term->A;
+  const SparseMatrix H = 2.0 * term->scale * AtA;
+  sp.hessian = sp.hessian.nonZeros() ? SparseMatrix(sp.hessian + H) : H;
+  // A little fairness keeps the preconditioner definite where data is sparse.
+  FairnessOperator fair(bases, 2);
+  const double L2 = std::pow(boundingBoxDiagonal(data.points), 2);
+  const SparseMatrix K = toGlobalSquare(fair.assemble(), ids, fit.topology.numGlobal);
+  sp.hessian += (2.0 * kLeastSquaresFairness / std::max(L2, 1e-300)) * K;
+}
+
+void addCone(StageProblem& sp, const EdgeList& edges, double weight)
+{
+  if (weight > 0 && !edges.empty())
+    sp.terms.push_back([edges, weight](const ControlPoints& X, ControlPoints* g) {
+      return coneSpreadEnergy(X, edges, weight, g);
+    });
+}
+
+void addPerpendicular(StageProblem& sp, const EdgeList& a, const EdgeList& b, double weight)
+{
+  if (weight > 0 && !a.empty() && !b.empty())
+    sp.terms.push_back([a, b, weight](const ControlPoints& X, ControlPoints* g) {
+      return perpendicularityEnergy(X, a, b, weight, g);
+    });
+}
+
+StageProblem freeRows(const PillowFit& fit, const ControlGrid& grid)
+{
+  StageProblem sp;
+  sp.fixed.assign(fit.topology.numGlobal, 1);
+  for (int k = 0; k < grid.sizes[2]; ++k)
+    for (int j = 0; j < grid.sizes[1]; ++j)
+      for (int i = 0; i < grid.sizes[0]; ++i)
+        if (!grid.onBoundary(i, j, k))
+          sp.fixed[grid.point(i, j, k)] = 0;
+  return sp;
+}
+
+bool anyFree(const StageProblem& sp)
+{
+  return std::find(sp.fixed.begin(), sp.fixed.end(), 0) != sp.fixed.end();
+}
+
+void logLine(PillowFit& fit, const std::string& line) { fit.log += line + "\n"; }
+
+void report(const std::function<void(double)>& progress, double f)
+{
+  if (progress)
+    progress(f);
+}
+
+/// Uncertified elements of the solids (certified mode) / sub-grids failing Prop. 3 (paper).
+int invalidCount(const PillowFit& fit, const PillowFitOptions& options, const ControlPoints& X)
+{
+  auto c = solidsConstraint(fit, options);
+  return c->countViolations(X);
+}
+
+} // namespace
+
+std::array<int, 4> defaultPillowGrid(const PillowPartitionResult& partition, int degree)
+{
+  Eigen::Index vertices = 0;
+  for (const auto& b : partition.blocks)
+    vertices += b.mesh.vertices.rows();
+  // Control points grow with the cube root of the data; the layer takes about half as many.
+  const int core = std::clamp(static_cast<int>(std::lround(std::cbrt(double(vertices)) / 2.5)),
+    std::max(degree + 1, 6), 14);
+  const int layer = std::clamp(core / 2 + 1, degree + 1, 8);
+  return { core, core, core, layer };
+}
+
+PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids)
+{
+  if (solids.size() != static_cast<size_t>(kPillowBlocks))
+    throw std::runtime_error("expected the 7 pillow solids, got " + std::to_string(solids.size()));
+  const auto core = solids[0].sizes();
+  const int degree = solids[0].basis[0].degree;
+  PillowTopology topo = buildPillowTopology({ core[0], core[1], core[2], solids[1].sizes()[2] }, degree);
+  for (int b = 0; b < kPillowBlocks; ++b)
+    if (solids[b].sizes() != topo.sizes[b] || solids[b].degrees() != std::array<int, 3>{ degree, degree, degree })
+      throw std::runtime_error("solid " + std::to_string(b) + " does not fit the pillow layout of grid " +
+        std::to_string(core[0]) + "," + std::to_string(core[1]) + "," + std::to_string(core[2]) + "," +
+        std::to_string(solids[1].sizes()[2]));
+  return topo;
+}
+
+PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  PillowFit fit;
+  std::array<int, 4> grid = options.grid;
+  if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
+    grid = defaultPillowGrid(partition, options.degree);
+  fit.topology = buildPillowTopology(grid, options.degree);
+  fit.solids = initialSolids(fit.topology, partition);
+  std::ostringstream s;
+  s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
+    << ", degree " << options.degree;
+  logLine(fit, s.str());
+
+  // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,
+  // relax the interior control points towards the mean of their grid neighbours (a discrete
+  // harmonic smoothing that removes folds of the sampled net), then, if still needed, the
+  // non-corner points of the boundary surfaces too.
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  int bad = invalidCount(fit, options, X);
+  if (bad == 0)
+  {
+    logLine(fit, "initial solids valid");
+    return fit;
+  }
+  const int before = bad;
+  const auto grids = solidGrids(fit.topology);
+  std::vector<char> outer(fit.topology.numGlobal, 0);
+  for (const PillowEntity& f : fit.topology.faces)
+    if (f.outer)
+      for (int id : f.globalIds)
+        outer[id] = 1;
+  std::vector<char> corner(fit.topology.numGlobal, 0);
+  for (const PillowEntity& c : fit.topology.curves)
+    for (int id : c.globalIds)
+      corner[id] = 1; // curve points stay: they carry the block structure
+  int rounds = 0;
+  for (; rounds < 60 && bad > 0; ++rounds)
+  {
+    const bool moveOuter = rounds >= 30;
+    ControlPoints sum = ControlPoints::Zero(X.rows(), 3);
+    Eigen::VectorXd count = Eigen::VectorXd::Zero(X.rows());
+    for (const ControlGrid& g : grids)
+      for (int d = 0; d < 3; ++d)
+        for (const auto& e : gridEdges(g, d))
+        {
+          sum.row(e.first) += X.row(e.second);
+          sum.row(e.second) += X.row(e.first);
+          count[e.first] += 1;
+          count[e.second] += 1;
+        }
+    for (Eigen::Index i = 0; i < X.rows(); ++i)
+    {
+      if (corner[i] || (outer[i] && !moveOuter) || count[i] == 0)
+        continue;
+      X.row(i) = 0.5 * X.row(i) + 0.5 * sum.row(i) / count[i];
+    }
+    scatterGlobal(fit.topology, X, fit.solids);
+    bad = invalidCount(fit, options, X);
+  }
+  std::ostringstream r;
+  r << "initial solids: " << before << " invalid "
+    << (options.validity == PillowValidity::Certified ? "Bézier elements" : "sub-grids (Prop. 3)")
+    << "; repaired by " << rounds << " rounds of grid smoothing, " << bad << " left";
+  logLine(fit, r.str());
+  if (bad > 0)
+    throw std::runtime_error("no valid initial solids: " + std::to_string(bad) +
+      (options.validity == PillowValidity::Certified ? " Bézier elements without det J > 0"
+                                                     : " sub-grids fail Proposition 3") +
+      " after repair (try a finer --grid" +
+      (options.validity == PillowValidity::Paper ? " or the certified validity)" : ")"));
+  return fit;
+}
+
+void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  auto validity = solidsConstraint(fit, options);
+  const double lc = options.weights.lambdaC;
+  int done = 0, iterations = 0;
+  for (const PillowEntity& c : fit.topology.curves)
+  {
+    const ControlGrid g = entityGrid(fit.topology, c);
+    StageProblem sp = freeRows(fit, g);
+    if (anyFree(sp))
+    {
+      addFitTerm(sp, fit, entityBases(fit, c), curveData(c, partition), c.globalIds, 1.0 - lc);
+      const EdgeList edges = gridEdgesAlong(g, 0);
+      addCone(sp, edges, lc); // E^c_val (eq. 16)
+      sp.length = meanEdgeLength(X, edges);
+      if (!sp.terms.empty())
+        iterations += solve(sp, X, validity.get(), gfdOptions(options, 1e-4)).iterations;
+    }
+    report(options.progress, double(++done) / fit.topology.curves.size());
+  }
+  scatterGlobal(fit.topology, X, fit.solids);
+  logLine(fit, "curves: " + std::to_string(fit.topology.curves.size()) + " fitted, " +
+    std::to_string(iterations) + " GFD iterations");
+}
+
+void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  auto validity = solidsConstraint(fit, options);
+  const double ls = options.weights.lambdaS, ms = options.weights.muS;
+  int done = 0, iterations = 0;
+  for (const PillowEntity& f : fit.topology.faces)
+  {
+    const ControlGrid g = entityGrid(fit.topology, f);
+    StageProblem sp = freeRows(fit, g);
+    if (anyFree(sp))
+    {
+      addFitTerm(sp, fit, entityBases(fit, f), faceData(f, partition), f.globalIds, 1.0 - ls - ms);
+      const EdgeList eu = gridEdgesAlong(g, 0), ev = gridEdgesAlong(g, 1);
+      addCone(sp, eu, ls); // E^s_u, E^s_v, E^s_uv (eq. 20)
+      addCone(sp, ev, ls);
+      addPerpendicular(sp, eu, ev, ms);
+      sp.length = 0.5 * (meanEdgeLength(X, eu) + meanEdgeLength(X, ev));
+      if (!sp.terms.empty())
+        iterations += solve(sp, X, validity.get(), gfdOptions(options, 1e-5)).iterations;
+    }
+    report(options.progress, double(++done) / fit.topology.faces.size());
+  }
+  scatterGlobal(fit.topology, X, fit.solids);
+  logLine(fit, "surfaces: " + std::to_string(fit.topology.faces.size()) + " fitted, " +
+    std::to_string(iterations) + " GFD iterations");
+}
+
+void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  auto validity = solidsConstraint(fit, options);
+  const double lh = options.weights.lambdaH, mh = options.weights.muH;
+  const auto grids = solidGrids(fit.topology);
+  int iterations = 0;
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    StageProblem sp = freeRows(fit, grids[b]);
+    if (anyFree(sp))
+    {
+      const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
+      addFitTerm(sp, fit, bases, solidData(b, partition), fit.topology.globalId[b], 1.0 - lh - mh);
+      const EdgeList e[3] = { gridEdges(grids[b], 0), gridEdges(grids[b], 1), gridEdges(grids[b], 2) };
+      for (const EdgeList& ed : e) // E^h_u, E^h_v, E^h_w (eq. 24)
+        addCone(sp, ed, lh);
+      addPerpendicular(sp, e[0], e[1], mh); // E^h_uv, E^h_vw, E^h_uw
+      addPerpendicular(sp, e[1], e[2], mh);
+      addPerpendicular(sp, e[0], e[2], mh);
+      sp.length = (meanEdgeLength(X, e[0]) + meanEdgeLength(X, e[1]) + meanEdgeLength(X, e[2])) / 3;
+      if (!sp.terms.empty())
+        iterations += solve(sp, X, validity.get(), gfdOptions(options, 1e-6)).iterations;
+    }
+    report(options.progress, double(b + 1) / kPillowBlocks);
+  }
+  scatterGlobal(fit.topology, X, fit.solids);
+  logLine(fit, "solids: 7 fitted, " + std::to_string(iterations) + " GFD iterations");
+}
+
+void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  auto validity = solidsConstraint(fit, options);
+  const double lf = options.weights.lambdaF;
+  const auto grids = solidGrids(fit.topology);
+  StageProblem sp;
+  sp.fixed.assign(fit.topology.numGlobal, 1);
+  for (const ControlGrid& g : grids)
+    for (int k = 1; k + 1 < g.sizes[2]; ++k)
+      for (int j = 1; j + 1 < g.sizes[1]; ++j)
+        for (int i = 1; i + 1 < g.sizes[0]; ++i)
+          sp.fixed[g.point(i, j, k)] = 0;
+  // E_smooth (Prop. 4 pairs across every interface, rows of the concatenated solids mapped to
+  // global rows) and E_fair of every solid (eq. 25).
+  std::vector<int> concatToGlobal;
+  for (int b = 0; b < kPillowBlocks; ++b)
+    concatToGlobal.insert(concatToGlobal.end(), fit.topology.globalId[b].begin(), fit.topology.globalId[b].end());
+  std::vector<EdgePair> pairs = interfaceEdgePairs(computeTopology(fit.solids));
+  for (EdgePair& p : pairs)
+  {
+    p.first = { concatToGlobal[p.first.first], concatToGlobal[p.first.second] };
+    p.second = { concatToGlobal[p.second.first], concatToGlobal[p.second.second] };
+  }
+  if (1.0 - lf > 0 && !pairs.empty())
+    sp.terms.push_back([pairs, lf](const ControlPoints& Y, ControlPoints* g) {
+      return smoothnessEnergy(Y, pairs, 1.0 - lf, g);
+    });
+  const double L2 = std::pow(boundingBoxDiagonal(X), 2);
+  SparseMatrix K(fit.topology.numGlobal, fit.topology.numGlobal);
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
+    K += toGlobalSquare(FairnessOperator(bases, 4).assemble(), fit.topology.globalId[b], fit.topology.numGlobal);
+  }
+  K *= lf / L2;
+  auto Kp = std::make_shared<SparseMatrix>(K);
+  sp.terms.push_back([Kp](const ControlPoints& Y, ControlPoints* g) {
+    const ControlPoints KY = (*Kp) * Y;
+    if (g)
+      *g += 2.0 * KY;
+    return (Y.array() * KY.array()).sum();
+  });
+  sp.hessian = 2.0 * K;
+  for (int b = 0; b < kPillowBlocks && options.smoothFitWeight > 0; ++b)
+  {
+    const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
+    addFitTerm(sp, fit, bases, solidData(b, partition), fit.topology.globalId[b], options.smoothFitWeight);
+  }
+  double len = 0;
+  for (const ControlGrid& g : grids)
+    for (int d = 0; d < 3; ++d)
+      len += meanEdgeLength(X, gridEdges(g, d)) / 21.0;
+  sp.length = len;
+  report(options.progress, 0.1);
+  const GFDResult r = solve(sp, X, validity.get(), gfdOptions(options, 1e-5));
+  scatterGlobal(fit.topology, X, fit.solids);
+  report(options.progress, 1.0);
+  logLine(fit, "smooth/fair: " + std::to_string(r.iterations) + " GFD iterations, energy " +
+    std::to_string(r.initialEnergy) + " -> " + std::to_string(r.energy) + " (" + r.stopReason + ")");
+}
+
+} // namespace pillow

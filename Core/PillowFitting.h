@@ -1,0 +1,73 @@
+// The fitting chain of the 7 pillow solids (paper §5.2-5.3): initial solids, then the 32 block
+// curves (eq. 16), the 24 block faces (eq. 20), the 7 solids (eq. 24) and the smoothness and
+// fairness improvement across them (eq. 25), each solved by the GFD algorithm (Algorithm 1)
+// with the validity conditions as hard constraints. Shared curves and faces are fitted once
+// and written into every solid that has them, so the solids stay conforming.
+#pragma once
+
+#include "PillowPartition.h"
+#include "PillowTopology.h"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pillow
+{
+
+/// The weights of eqs. 16, 20, 24, 25 (the paper's Table 3 names). One default set for every
+/// model: the energies are normalized (data term per point and per squared bbox diagonal).
+struct PillowWeights
+{
+  double lambdaC = 1e-4; // eq. 16: validity (cone aperture) vs fitting of curves
+  double lambdaS = 1e-4; // eq. 20: cone apertures of surfaces
+  double muS = 1e-4;     // eq. 20: orthogonality of the surface cones
+  double lambdaH = 1e-4; // eq. 24: cone apertures of solids
+  double muH = 1e-4;     // eq. 24: orthogonality of the solid cones
+  double lambdaF = 0.1;  // eq. 25: fairness vs smoothness
+};
+
+enum class PillowValidity
+{
+  Paper,     // Propositions 1-3 (sufficient, conservative)
+  Certified  // det J > 0 proven from Bernstein coefficients on every Bézier element
+};
+
+struct PillowFitOptions
+{
+  std::array<int, 4> grid{ 0, 0, 0, 0 }; // M,N,K,L control points; 0 = chosen from the mesh
+  int degree = 3;
+  PillowWeights weights;
+  PillowValidity validity = PillowValidity::Certified;
+  int maxIterations = 300;                 // GFD iterations per problem
+  // Beyond the paper: eq. 25 has no fitting term, so smoothing drifts off the data. This
+  // weight adds the normalized E_fit of the inner vertices to it (0 = the paper's eq. 25).
+  double smoothFitWeight = 100;
+  std::function<void(double)> progress;    // fraction of the stage done
+};
+
+/// A grid that meets the fitting-error target from the mesh size (vertices per block).
+std::array<int, 4> defaultPillowGrid(const PillowPartitionResult& partition, int degree);
+
+/// The state handed from stage to stage.
+struct PillowFit
+{
+  PillowTopology topology;
+  std::vector<BSplineSolid> solids; // 7, PillowLayout.h block order
+  std::string log;                  // what each stage did (one line per event)
+};
+
+/// §5.2: samples the initial solids; repairs those failing the validity condition (say how in
+/// log). Throws std::runtime_error when no valid start can be found.
+PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options);
+
+/// §5.3.1-5.3.4: one stage each, in this order.
+void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
+void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
+void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
+void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
+
+/// The topology of solids produced by an earlier stage (grid and degree read off them).
+PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids);
+
+} // namespace pillow

@@ -1,0 +1,706 @@
+#include "Validity.h"
+
+#include "CertifiedJacobian.h"
+#include "MinimumCone.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace pillow
+{
+
+namespace
+{
+
+// Rounding allowance of the tests whose exact boundary value is 0 (a regular grid's T^u·V).
+constexpr double kDotTol = 1e-12;
+// The circular-cone bound must clear this to count as a proof.
+constexpr double kBoundMargin = 1e-12;
+
+bool hasZero(const Vectors& v)
+{
+  for (const auto& x : v)
+    if (x.squaredNorm() == 0)
+      return true;
+  return false;
+}
+
+struct SetCone
+{
+  Eigen::Vector3d axis;
+  double cosine;
+};
+
+// An enclosing cone of a set: the normalized sum as axis (the paper's T^u of eq. 19/23), the
+// smallest dot product as cosine.
+SetCone sumCone(const Vectors& v)
+{
+  Eigen::Vector3d s = Eigen::Vector3d::Zero();
+  for (const auto& x : v)
+    s += x;
+  SetCone c{ Eigen::Vector3d::UnitX(), -1.0 };
+  if (s.norm() == 0)
+    return c;
+  c.axis = s.normalized();
+  c.cosine = 1;
+  for (const auto& x : v)
+    c.cosine = std::min(c.cosine, c.axis.dot(x));
+  return c;
+}
+
+// Lower bound of a·(b×c) over all unit a, b, c within the three cones: with a = α + δa,
+// |δa| <= ρ_A = sqrt(2 - 2 cos θ_A) and |x·(y×z)| <= |x||y||z|, expanding the trilinear form
+// gives det(α,β,γ) - ρ_A|β×γ| - ρ_B|γ×α| - ρ_C|α×β| - ρ_Aρ_B - ρ_Aρ_C - ρ_Bρ_C - ρ_Aρ_Bρ_C.
+double coneBound(const SetCone* k)
+{
+  double rho[3];
+  for (int s = 0; s < 3; ++s)
+  {
+    if (k[s].cosine <= 0)
+      return -1;
+    rho[s] = std::sqrt(std::max(0.0, 2 - 2 * k[s].cosine));
+  }
+  const Eigen::Vector3d &a = k[0].axis, &b = k[1].axis, &c = k[2].axis;
+  return a.dot(b.cross(c)) - rho[0] * b.cross(c).norm() - rho[1] * c.cross(a).norm() -
+    rho[2] * a.cross(b).norm() - rho[0] * rho[1] - rho[0] * rho[2] - rho[1] * rho[2] -
+    rho[0] * rho[1] * rho[2];
+}
+
+// Every t in `vs` (vectors of set s) against all pairs of `others[0] x others[1]` (sets s+1,
+// s+2 cyclically): t·(b×c) > 0 is the triple product with t in its own slot.
+bool triplesPositive(const Vectors& vs, const Vectors& b, const Vectors& c)
+{
+  std::vector<Eigen::Vector3d> cr;
+  cr.reserve(b.size() * c.size());
+  for (const auto& y : b)
+    for (const auto& z : c)
+      cr.push_back(y.cross(z));
+  for (const auto& t : vs)
+    for (const auto& x : cr)
+      if (t.dot(x) <= 0)
+        return false;
+  return true;
+}
+
+Vectors select(const Vectors& v, const std::vector<int>& idx)
+{
+  Vectors out;
+  out.reserve(idx.size());
+  for (int i : idx)
+    out.push_back(v[i]);
+  return out;
+}
+
+} // namespace
+
+bool prop1Holds(const Vectors& T, double maxAperture)
+{
+  if (T.empty() || hasZero(T))
+    return T.empty();
+  const CircularCone c = minimumEnclosingCone(T);
+  return c.cosHalfAngle > 0 && c.aperture() < maxAperture;
+}
+
+bool prop2Holds(const Vectors& Tu, const Vectors& Tv, Prop2Test test)
+{
+  if (Tu.empty() || Tv.empty() || hasZero(Tu) || hasZero(Tv))
+    return false;
+  const Eigen::Vector3d U = minimumEnclosingCone(Tu).axis, V = minimumEnclosingCone(Tv).axis;
+  if (test == Prop2Test::Paper)
+  {
+    for (const auto& t : Tu)
+      if (!(t.dot(U) > t.dot(V) && t.dot(V) >= -kDotTol))
+        return false;
+    for (const auto& t : Tv)
+      if (!(t.dot(V) > t.dot(U) && t.dot(U) >= -kDotTol))
+        return false;
+    return true;
+  }
+  const Eigen::Vector3d N = U.cross(V);
+  for (const auto& a : Tu)
+  {
+    const Eigen::Vector3d w = a.cross(N); // (a×b)·N = b·(N×a) = -b·(a×N)
+    for (const auto& b : Tv)
+      if (-b.dot(w) <= 0)
+        return false;
+  }
+  return true;
+}
+
+double minTripleProduct(const std::array<Vectors, 3>& T)
+{
+  double m = std::numeric_limits<double>::infinity();
+  for (const auto& b : T[1])
+    for (const auto& c : T[2])
+    {
+      const Eigen::Vector3d x = b.cross(c);
+      for (const auto& a : T[0])
+        m = std::min(m, a.dot(x));
+    }
+  return m;
+}
+
+namespace
+{
+
+bool prop3WithCones(const std::array<Vectors, 3>& T, Prop3Test test, SetCone* cones)
+{
+  for (const auto& s : T)
+    if (s.empty() || hasZero(s))
+      return false;
+  SetCone local[3];
+  SetCone* k = cones ? cones : local;
+  for (int s = 0; s < 3; ++s)
+    k[s] = sumCone(T[s]);
+  if (test == Prop3Test::Exhaustive)
+    return minTripleProduct(T) > 0;
+  if (coneBound(k) > kBoundMargin)
+    return true;
+  // a·(b×c) is linear in each argument, so positivity on the extreme rays of the three cones
+  // implies it on all their positive combinations: the same decision as all triples.
+  std::array<std::vector<int>, 3> rays;
+  for (int s = 0; s < 3; ++s)
+    if (!extremeRays(T[s], rays[s]))
+      return false;
+  return triplesPositive(select(T[0], rays[0]), select(T[1], rays[1]), select(T[2], rays[2]));
+}
+
+} // namespace
+
+bool prop3Holds(const std::array<Vectors, 3>& T, Prop3Test test)
+{
+  return prop3WithCones(T, test, nullptr);
+}
+
+// ----------------------------------------------------------------------------------------
+// ConeValidity
+
+ConeValidity::ConeValidity(int numPoints, const ConeValidityOptions& options)
+  : numPoints_(numPoints)
+  , opt_(options)
+{
+}
+
+int ConeValidity::edgeId(int from, int to)
+{
+  if (from < 0 || to < 0 || from >= numPoints_ || to >= numPoints_ || from == to)
+    throw std::invalid_argument("ConeValidity: edge outside the control-point array");
+  const long long key = static_cast<long long>(from) * numPoints_ + to;
+  auto it = edgeLookup_.find(key);
+  if (it != edgeLookup_.end())
+    return it->second;
+  const int id = static_cast<int>(edgeFrom_.size());
+  edgeFrom_.push_back(from);
+  edgeTo_.push_back(to);
+  edgeLookup_.emplace(key, id);
+  return id;
+}
+
+void ConeValidity::addCondition(int proposition, const std::array<EdgeList, 3>& edges,
+  const std::array<Vectors, 3>& fixed)
+{
+  if (proposition < 1 || proposition > 3)
+    throw std::invalid_argument("ConeValidity: proposition must be 1, 2 or 3");
+  Condition c;
+  c.kind = proposition;
+  for (int s = 0; s < 3; ++s)
+  {
+    c.edge[s] = static_cast<int>(edgeIds_.size());
+    c.fixed[s] = static_cast<int>(fixedVecs_.size());
+    if (s < proposition)
+    {
+      for (const auto& e : edges[s])
+        edgeIds_.push_back(edgeId(e.first, e.second));
+      fixedVecs_.insert(fixedVecs_.end(), fixed[s].begin(), fixed[s].end());
+    }
+  }
+  c.edge[3] = static_cast<int>(edgeIds_.size());
+  c.fixed[3] = static_cast<int>(fixedVecs_.size());
+  conds_.push_back(c);
+  finalized_ = false;
+}
+
+void ConeValidity::addGridConditions(const ControlGrid& g)
+{
+  const int dim = g.dim;
+  for (int d = 0; d < dim; ++d)
+    if (g.degrees[d] < 1 || g.sizes[d] <= g.degrees[d])
+      throw std::invalid_argument("ConeValidity: grid needs more control points than its degree");
+  std::array<int, 3> count{ 1, 1, 1 }, span{ 0, 0, 0 };
+  for (int d = 0; d < dim; ++d)
+  {
+    count[d] = g.sizes[d] - g.degrees[d];
+    span[d] = g.degrees[d];
+  }
+  for (int K = 0; K < count[2]; ++K)
+    for (int J = 0; J < count[1]; ++J)
+      for (int I = 0; I < count[0]; ++I)
+      {
+        // Sub-grid G_IJK (eq. 5): points I..I+d_u etc.; set s: its edges along direction s.
+        std::array<EdgeList, 3> sets;
+        for (int s = 0; s < dim; ++s)
+        {
+          std::array<int, 3> lo{ I, J, K }, hi{ I + span[0], J + span[1], K + span[2] };
+          hi[s] -= 1;
+          for (int k = lo[2]; k <= hi[2]; ++k)
+            for (int j = lo[1]; j <= hi[1]; ++j)
+              for (int i = lo[0]; i <= hi[0]; ++i)
+                sets[s].emplace_back(
+                  g.point(i, j, k), g.point(i + (s == 0), j + (s == 1), k + (s == 2)));
+        }
+        addCondition(dim, sets);
+      }
+}
+
+void ConeValidity::finalize()
+{
+  if (finalized_)
+    return;
+  const int nE = static_cast<int>(edgeFrom_.size()), nC = static_cast<int>(conds_.size());
+  pointEdgeStart_.assign(numPoints_ + 1, 0);
+  for (int e = 0; e < nE; ++e)
+  {
+    ++pointEdgeStart_[edgeFrom_[e] + 1];
+    ++pointEdgeStart_[edgeTo_[e] + 1];
+  }
+  for (int p = 0; p < numPoints_; ++p)
+    pointEdgeStart_[p + 1] += pointEdgeStart_[p];
+  pointEdges_.assign(pointEdgeStart_.back(), 0);
+  std::vector<int> fill(pointEdgeStart_.begin(), pointEdgeStart_.end() - 1);
+  for (int e = 0; e < nE; ++e)
+  {
+    pointEdges_[fill[edgeFrom_[e]]++] = e;
+    pointEdges_[fill[edgeTo_[e]]++] = e;
+  }
+  edgeCondStart_.assign(nE + 1, 0);
+  for (int c = 0; c < nC; ++c)
+    for (int q = conds_[c].edge[0]; q < conds_[c].edge[3]; ++q)
+      ++edgeCondStart_[edgeIds_[q] + 1];
+  for (int e = 0; e < nE; ++e)
+    edgeCondStart_[e + 1] += edgeCondStart_[e];
+  edgeConds_.assign(edgeCondStart_.back(), 0);
+  fill.assign(edgeCondStart_.begin(), edgeCondStart_.end() - 1);
+  for (int c = 0; c < nC; ++c)
+    for (int q = conds_[c].edge[0]; q < conds_[c].edge[3]; ++q)
+    {
+      const int e = edgeIds_[q];
+      // An edge listed twice in one condition still maps to it once.
+      if (fill[e] == edgeCondStart_[e] || edgeConds_[fill[e] - 1] != c)
+        edgeConds_[fill[e]++] = c;
+    }
+  stamp_.assign(nC, 0);
+  changedSlot_.assign(nE, -1);
+  finalized_ = true;
+}
+
+void ConeValidity::unitVectors(const ControlPoints& X, std::vector<Eigen::Vector3d>& T) const
+{
+  if (X.rows() != numPoints_)
+    throw std::invalid_argument("ConeValidity: control-point array of the wrong size");
+  T.resize(edgeFrom_.size());
+  for (size_t e = 0; e < edgeFrom_.size(); ++e)
+  {
+    const Eigen::Vector3d d = (X.row(edgeTo_[e]) - X.row(edgeFrom_[e])).transpose();
+    const double n = d.norm();
+    T[e] = (n > 0 && std::isfinite(n)) ? Eigen::Vector3d(d / n) : Eigen::Vector3d::Zero();
+  }
+}
+
+void ConeValidity::gatherSets(const Condition& c, const std::vector<Eigen::Vector3d>& T,
+  std::array<Vectors, 3>& sets) const
+{
+  for (int s = 0; s < 3; ++s)
+  {
+    sets[s].clear();
+    for (int q = c.edge[s]; q < c.edge[s + 1]; ++q)
+      sets[s].push_back(T[edgeIds_[q]]);
+    sets[s].insert(sets[s].end(), fixedVecs_.begin() + c.fixed[s], fixedVecs_.begin() + c.fixed[s + 1]);
+  }
+}
+
+bool ConeValidity::evaluate(const Condition& c, const std::array<Vectors, 3>& sets, Cone* cones) const
+{
+  switch (c.kind)
+  {
+    case 1:
+      return prop1Holds(sets[0], opt_.maxAperture);
+    case 2:
+      return prop2Holds(sets[0], sets[1], opt_.prop2);
+    default:
+    {
+      SetCone k[3];
+      const bool ok = prop3WithCones(sets, opt_.prop3, k);
+      if (cones)
+        for (int s = 0; s < 3; ++s)
+          cones[s] = { k[s].axis, k[s].cosine };
+      return ok;
+    }
+  }
+}
+
+bool ConeValidity::fullCheck(const ControlPoints& X, std::vector<char>& holds,
+  std::vector<Eigen::Vector3d>& T, std::vector<Cone>& cones) const
+{
+  unitVectors(X, T);
+  holds.assign(conds_.size(), 0);
+  cones.resize(3 * conds_.size());
+  bool all = true;
+  std::array<Vectors, 3> sets;
+  for (size_t c = 0; c < conds_.size(); ++c)
+  {
+    gatherSets(conds_[c], T, sets);
+    holds[c] = evaluate(conds_[c], sets, &cones[3 * c]);
+    all = all && (holds[c] || !conds_[c].enforced);
+  }
+  return all;
+}
+
+bool ConeValidity::trySetReference(const ControlPoints& X)
+{
+  finalize();
+  std::vector<char> holds;
+  std::vector<Eigen::Vector3d> T;
+  std::vector<Cone> cones;
+  if (!fullCheck(X, holds, T, cones))
+    return false;
+  X_ = X;
+  T_.swap(T);
+  cones_.swap(cones);
+  return true;
+}
+
+int ConeValidity::relaxViolated(const ControlPoints& X)
+{
+  finalize();
+  std::vector<char> holds;
+  fullCheck(X, holds, T_, cones_);
+  X_ = X;
+  int relaxed = 0;
+  for (size_t c = 0; c < conds_.size(); ++c)
+    if (!holds[c] && conds_[c].enforced)
+    {
+      conds_[c].enforced = false;
+      ++relaxed;
+    }
+  return relaxed;
+}
+
+std::vector<char> ConeValidity::holdsAt(const ControlPoints& X)
+{
+  finalize();
+  std::vector<char> holds;
+  std::vector<Eigen::Vector3d> T;
+  std::vector<Cone> cones;
+  fullCheck(X, holds, T, cones);
+  return holds;
+}
+
+int ConeValidity::countViolations(const ControlPoints& X)
+{
+  const auto h = holdsAt(X);
+  return static_cast<int>(std::count(h.begin(), h.end(), 0));
+}
+
+bool ConeValidity::evaluateMove(int ci, const std::vector<std::pair<int, Eigen::Vector3d>>& changed)
+{
+  const Condition& c = conds_[ci];
+  std::array<Vectors, 3> sets;
+  std::array<std::vector<int>, 3> moved; // positions of the changed vectors in each set
+  for (int s = 0; s < 3; ++s)
+  {
+    for (int q = c.edge[s]; q < c.edge[s + 1]; ++q)
+    {
+      const int e = edgeIds_[q];
+      if (changedSlot_[e] >= 0)
+      {
+        moved[s].push_back(static_cast<int>(sets[s].size()));
+        sets[s].push_back(changed[changedSlot_[e]].second);
+      }
+      else
+        sets[s].push_back(T_[e]);
+    }
+    sets[s].insert(sets[s].end(), fixedVecs_.begin() + c.fixed[s], fixedVecs_.begin() + c.fixed[s + 1]);
+  }
+  if (c.kind != 3)
+    return evaluate(c, sets, nullptr);
+  for (int s = 0; s < 3; ++s)
+    for (int m : moved[s])
+      if (sets[s][m].squaredNorm() == 0)
+        return false;
+  if (opt_.prop3 == Prop3Test::Fast)
+  {
+    // The reference cones, widened to take in the moved vectors, still enclose every set.
+    SetCone k[3];
+    for (int s = 0; s < 3; ++s)
+    {
+      k[s] = { cones_[3 * ci + s].axis, cones_[3 * ci + s].cosine };
+      for (int m : moved[s])
+        k[s].cosine = std::min(k[s].cosine, k[s].axis.dot(sets[s][m]));
+    }
+    if (coneBound(k) > kBoundMargin)
+      return true;
+    // Only triples with a moved vector t can fail; bound them with t exact:
+    // t·(β×γ) − ρ_B|γ×t| − ρ_C|t×β| − ρ_Bρ_C (the expansion above with ρ_A = 0).
+    double rho[3];
+    for (int s = 0; s < 3; ++s)
+      rho[s] = k[s].cosine > 0 ? std::sqrt(std::max(0.0, 2 - 2 * k[s].cosine)) : 4.0;
+    bool all = true;
+    for (int s = 0; s < 3 && all; ++s)
+    {
+      const int s1 = (s + 1) % 3, s2 = (s + 2) % 3;
+      const Eigen::Vector3d &b = k[s1].axis, &c = k[s2].axis;
+      for (int m : moved[s])
+      {
+        const Eigen::Vector3d& t = sets[s][m];
+        if (t.dot(b.cross(c)) - rho[s1] * c.cross(t).norm() - rho[s2] * t.cross(b).norm() -
+            rho[s1] * rho[s2] <= kBoundMargin)
+        {
+          all = false;
+          break;
+        }
+      }
+    }
+    if (all)
+      return true;
+  }
+  // The reference satisfies the condition, so only triples with a moved vector can fail; each
+  // moved vector is tested against the other two sets (their extreme rays in the Fast form).
+  std::array<Vectors, 3> others = sets;
+  if (opt_.prop3 == Prop3Test::Fast)
+    for (int s = 0; s < 3; ++s)
+    {
+      std::vector<int> rays;
+      if (!extremeRays(sets[s], rays))
+        return false;
+      others[s] = select(sets[s], rays);
+    }
+  for (int s = 0; s < 3; ++s)
+    if (!moved[s].empty() &&
+      !triplesPositive(select(sets[s], moved[s]), others[(s + 1) % 3], others[(s + 2) % 3]))
+      return false;
+  return true;
+}
+
+bool ConeValidity::acceptsMove(int i, const Eigen::Vector3d& p)
+{
+  finalize();
+  if (X_.rows() != numPoints_)
+    throw std::logic_error("ConeValidity: acceptsMove before a reference was set");
+  std::vector<std::pair<int, Eigen::Vector3d>> changed;
+  for (int q = pointEdgeStart_[i]; q < pointEdgeStart_[i + 1]; ++q)
+  {
+    const int e = pointEdges_[q];
+    const Eigen::Vector3d a = edgeFrom_[e] == i ? p : Eigen::Vector3d(X_.row(edgeFrom_[e]));
+    const Eigen::Vector3d b = edgeTo_[e] == i ? p : Eigen::Vector3d(X_.row(edgeTo_[e]));
+    const Eigen::Vector3d d = b - a;
+    const double n = d.norm();
+    changedSlot_[e] = static_cast<int>(changed.size());
+    changed.emplace_back(e, (n > 0 && std::isfinite(n)) ? Eigen::Vector3d(d / n) : Eigen::Vector3d::Zero());
+  }
+  ++stampValue_;
+  bool ok = true;
+  for (size_t q = 0; q < changed.size() && ok; ++q)
+  {
+    const int e = changed[q].first;
+    for (int r = edgeCondStart_[e]; r < edgeCondStart_[e + 1] && ok; ++r)
+    {
+      const int c = edgeConds_[r];
+      if (stamp_[c] == stampValue_)
+        continue;
+      stamp_[c] = stampValue_;
+      ok = !conds_[c].enforced || evaluateMove(c, changed);
+    }
+  }
+  for (const auto& ch : changed)
+    changedSlot_[ch.first] = -1;
+  return ok;
+}
+
+// ----------------------------------------------------------------------------------------
+// CertifiedValidity
+
+CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
+  const std::vector<ControlGrid>& grids, int numPoints, int maxDepth)
+  : solids_(solids)
+  , grids_(grids)
+  , pointRefs_(numPoints)
+  , maxDepth_(maxDepth)
+{
+  if (solids.size() != grids.size())
+    throw std::invalid_argument("CertifiedValidity: one grid per solid needed");
+  int total = 0;
+  for (size_t s = 0; s < solids_.size(); ++s)
+  {
+    ops_.push_back(bezierExtractionOperators(solids_[s]));
+    elementStart_.push_back(total);
+    total += ops_[s][0].numElements() * ops_[s][1].numElements() * ops_[s][2].numElements();
+    const auto n = solids_[s].sizes();
+    if (grids_[s].numPoints() != n[0] * n[1] * n[2])
+      throw std::invalid_argument("CertifiedValidity: grid and solid sizes differ");
+    for (int l = 0; l < grids_[s].numPoints(); ++l)
+    {
+      const int i = l % n[0], j = (l / n[0]) % n[1], k = l / (n[0] * n[1]);
+      const int row = grids_[s].point(i, j, k);
+      if (row < 0 || row >= numPoints)
+        throw std::invalid_argument("CertifiedValidity: grid outside the control-point array");
+      pointRefs_[row].emplace_back(static_cast<int>(s), l);
+    }
+  }
+  elementStart_.push_back(total);
+  enforced_.assign(total, 1);
+}
+
+int CertifiedValidity::numConditions() const { return elementStart_.back(); }
+
+void CertifiedValidity::load(const ControlPoints& X)
+{
+  if (X.rows() != static_cast<Eigen::Index>(pointRefs_.size()))
+    throw std::invalid_argument("CertifiedValidity: control-point array of the wrong size");
+  for (size_t r = 0; r < pointRefs_.size(); ++r)
+    for (const auto& [s, l] : pointRefs_[r])
+      solids_[s].coefs.row(l) = X.row(r);
+}
+
+bool CertifiedValidity::elementPositive(int s, const std::array<int, 3>& e) const
+{
+  const BezierElement el = extractElement(solids_[s], ops_[s], e);
+  return certifyElement(el, maxDepth_).sign == JacobianSign::Positive;
+}
+
+std::vector<char> CertifiedValidity::holdsAt(const ControlPoints& X)
+{
+  std::vector<ControlPoints> saved;
+  for (const auto& h : solids_)
+    saved.push_back(h.coefs);
+  load(X);
+  std::vector<char> holds(numConditions(), 0);
+  for (size_t s = 0; s < solids_.size(); ++s)
+  {
+    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements(),
+              n2 = ops_[s][2].numElements();
+    for (int c = 0; c < n2; ++c)
+      for (int b = 0; b < n1; ++b)
+        for (int a = 0; a < n0; ++a)
+          holds[elementStart_[s] + a + n0 * (b + n1 * c)] =
+            elementPositive(static_cast<int>(s), { a, b, c });
+  }
+  for (size_t s = 0; s < solids_.size(); ++s)
+    solids_[s].coefs = saved[s];
+  return holds;
+}
+
+bool CertifiedValidity::trySetReference(const ControlPoints& X)
+{
+  const auto holds = holdsAt(X);
+  for (size_t c = 0; c < holds.size(); ++c)
+    if (enforced_[c] && !holds[c])
+      return false;
+  load(X);
+  return true;
+}
+
+int CertifiedValidity::relaxViolated(const ControlPoints& X)
+{
+  const auto holds = holdsAt(X);
+  int relaxed = 0;
+  for (size_t c = 0; c < holds.size(); ++c)
+    if (enforced_[c] && !holds[c])
+    {
+      enforced_[c] = 0;
+      ++relaxed;
+    }
+  load(X);
+  return relaxed;
+}
+
+int CertifiedValidity::countViolations(const ControlPoints& X)
+{
+  const auto h = holdsAt(X);
+  return static_cast<int>(std::count(h.begin(), h.end(), 0));
+}
+
+bool CertifiedValidity::acceptsMove(int i, const Eigen::Vector3d& p)
+{
+  bool ok = true;
+  for (const auto& [s, l] : pointRefs_[i])
+  {
+    BSplineSolid& h = solids_[s];
+    const Eigen::RowVector3d old = h.coefs.row(l);
+    h.coefs.row(l) = p.transpose();
+    const auto n = h.sizes();
+    const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
+    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
+    for (int c = range[2][0]; c <= range[2][1] && ok; ++c)
+      for (int b = range[1][0]; b <= range[1][1] && ok; ++b)
+        for (int a = range[0][0]; a <= range[0][1] && ok; ++a)
+          ok = !enforced_[elementStart_[s] + a + n0 * (b + n1 * c)] || elementPositive(s, { a, b, c });
+    h.coefs.row(l) = old;
+    if (!ok)
+      break;
+  }
+  return ok;
+}
+
+// ----------------------------------------------------------------------------------------
+// Whole objects
+
+ControlGrid gridOf(const BSplineCurve& c)
+{
+  ControlGrid g;
+  g.dim = 1;
+  g.sizes = { c.basis.numBasis(), 1, 1 };
+  g.degrees = { c.basis.degree, 0, 0 };
+  return g;
+}
+
+ControlGrid gridOf(const BSplineSurface& s)
+{
+  ControlGrid g;
+  g.dim = 2;
+  g.sizes = { s.basis[0].numBasis(), s.basis[1].numBasis(), 1 };
+  g.degrees = { s.basis[0].degree, s.basis[1].degree, 0 };
+  return g;
+}
+
+ControlGrid gridOf(const BSplineSolid& h)
+{
+  ControlGrid g;
+  g.dim = 3;
+  g.sizes = h.sizes();
+  g.degrees = h.degrees();
+  return g;
+}
+
+namespace
+{
+int gridViolations(const ControlGrid& g, const ControlPoints& X, const ConeValidityOptions& o)
+{
+  ConeValidity v(static_cast<int>(X.rows()), o);
+  v.addGridConditions(g);
+  return v.countViolations(X);
+}
+} // namespace
+
+bool curveSatisfiesProp1(const BSplineCurve& c, double maxAperture)
+{
+  ConeValidityOptions o;
+  o.maxAperture = maxAperture;
+  return gridViolations(gridOf(c), c.coefs, o) == 0;
+}
+
+bool surfaceSatisfiesProp2(const BSplineSurface& s, Prop2Test test)
+{
+  ConeValidityOptions o;
+  o.prop2 = test;
+  return gridViolations(gridOf(s), s.coefs, o) == 0;
+}
+
+int prop3Violations(const BSplineSolid& h, Prop3Test test)
+{
+  ConeValidityOptions o;
+  o.prop3 = test;
+  return gridViolations(gridOf(h), h.coefs, o);
+}
+
+} // namespace pillow

@@ -1,0 +1,186 @@
+// The validity conditions of paper §3.1 on unit difference vectors of control grids —
+// Proposition 1 (curves), 2 (surfaces), 3 (solids) — on single sets and on whole grids, and
+// as constraint sets for the GFD algorithm (GFD.h) that re-test only what a move touches.
+// A certified alternative for solids (det J > 0 proven from Bernstein coefficients on every
+// Bézier element, CertifiedJacobian.h) implements the same interface.
+#pragma once
+
+#include "BSpline.h"
+#include "BezierOperators.h"
+#include "ControlGrid.h"
+
+#include <array>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace pillow
+{
+
+using Vectors = std::vector<Eigen::Vector3d>;
+constexpr double kHalfPi = 1.5707963267948966;
+
+/// How Proposition 3 is evaluated. Both give the paper's decision (all triples positive).
+enum class Prop3Test
+{
+  Exhaustive, // the paper's form: every triple (T^u, T^v, T^w) of the sub-grid
+  Fast        // a rigorous circular-cone lower bound first, else triples of extreme rays only
+};
+
+/// How Proposition 2 is evaluated on a sub-control-polygon (U, V the minimum cones' axes).
+enum class Prop2Test
+{
+  Paper,     // T^u·U > T^u·V >= 0 and T^v·V > T^v·U >= 0, as stated
+  NormalSide // the proof's conclusion: (T^u × T^v)·(U × V) > 0 for every pair. Implied by the
+             // paper's inequalities, also sufficient for a non-zero normal, and it accepts
+             // trapezoidal nets (fanning u- or v-lines), which the stated form rejects
+};
+
+/// Prop. 1 on one span: aperture (full opening angle) of the minimum circular cone of the d
+/// difference vectors < maxAperture (π/2 in the paper; π is the exact non-vanishing limit).
+bool prop1Holds(const Vectors& T, double maxAperture = kHalfPi);
+
+/// Prop. 2 on one sub-control-polygon, from its u- and v- unit difference vectors.
+bool prop2Holds(const Vectors& Tu, const Vectors& Tv, Prop2Test test = Prop2Test::NormalSide);
+
+/// Prop. 3 on one sub-grid: T^u·(T^v × T^w) > 0 for all triples of its unit difference vectors.
+bool prop3Holds(const std::array<Vectors, 3>& T, Prop3Test test = Prop3Test::Fast);
+
+/// min over all triples of T^u·(T^v × T^w) (the exhaustive form; equals the minimum over the
+/// extreme rays whenever it is positive).
+double minTripleProduct(const std::array<Vectors, 3>& T);
+
+/// Settings of the cone conditions.
+struct ConeValidityOptions
+{
+  double maxAperture = kHalfPi;           // Prop. 1
+  Prop2Test prop2 = Prop2Test::NormalSide;
+  Prop3Test prop3 = Prop3Test::Fast;
+};
+
+/// Constraints of a GFD problem on the rows of a control-point array (one row per point).
+class ValidityConstraint
+{
+public:
+  virtual ~ValidityConstraint() = default;
+  /// Makes X the reference of acceptsMove if every enforced condition holds at X (full check)
+  /// and returns true; otherwise keeps the previous reference and returns false.
+  virtual bool trySetReference(const ControlPoints& X) = 0;
+  /// Stops enforcing the conditions violated at X (a start that is not feasible), makes X the
+  /// reference and returns how many were relaxed.
+  virtual int relaxViolated(const ControlPoints& X) = 0;
+  /// True when the reference with point i moved to p satisfies every enforced condition; only
+  /// the conditions involving point i are re-tested.
+  virtual bool acceptsMove(int i, const Eigen::Vector3d& p) = 0;
+  /// Number of conditions (enforced or not) violated at X.
+  virtual int countViolations(const ControlPoints& X) = 0;
+  virtual int numConditions() const = 0;
+};
+
+using EdgeList = std::vector<std::pair<int, int>>; // (from, to): unit vector of X[to] - X[from]
+
+/// Propositions 1-3 as conditions on sets of unit difference vectors. A condition of kind
+/// 1, 2 or 3 has that many sets; each set holds edges of the point array and fixed unit
+/// vectors (already fitted neighbours: the compatibility conditions of eqs. 16 and 20).
+class ConeValidity final : public ValidityConstraint
+{
+public:
+  ConeValidity(int numPoints, const ConeValidityOptions& options = {});
+
+  void addCondition(int proposition, const std::array<EdgeList, 3>& edges,
+    const std::array<Vectors, 3>& fixed = {});
+  /// Prop. `dim` on every span / sub-control-polygon / sub-grid of the grid.
+  void addGridConditions(const ControlGrid& grid);
+
+  bool trySetReference(const ControlPoints& X) override;
+  int relaxViolated(const ControlPoints& X) override;
+  bool acceptsMove(int i, const Eigen::Vector3d& p) override;
+  int countViolations(const ControlPoints& X) override;
+  int numConditions() const override { return static_cast<int>(conds_.size()); }
+  /// Per condition whether it holds at X.
+  std::vector<char> holdsAt(const ControlPoints& X);
+
+private:
+  struct Condition
+  {
+    int kind = 3;
+    bool enforced = true;
+    std::array<int, 4> edge{};  // edge ids of set s: edgeIds_[edge[s] .. edge[s+1])
+    std::array<int, 4> fixed{}; // fixed vectors of set s: fixedVecs_[fixed[s] .. fixed[s+1])
+  };
+  struct Cone // an enclosing circular cone of one set, for the Prop. 3 shortcut
+  {
+    Eigen::Vector3d axis;
+    double cosine;
+  };
+
+  int edgeId(int from, int to);
+  void finalize();
+  void unitVectors(const ControlPoints& X, std::vector<Eigen::Vector3d>& T) const;
+  void gatherSets(const Condition& c, const std::vector<Eigen::Vector3d>& T,
+    std::array<Vectors, 3>& sets) const;
+  bool evaluate(const Condition& c, const std::array<Vectors, 3>& sets, Cone* cones) const;
+  bool evaluateMove(int ci, const std::vector<std::pair<int, Eigen::Vector3d>>& changed);
+  bool fullCheck(const ControlPoints& X, std::vector<char>& holds, std::vector<Eigen::Vector3d>& T,
+    std::vector<Cone>& cones) const;
+
+  int numPoints_;
+  ConeValidityOptions opt_;
+  std::vector<int> edgeFrom_, edgeTo_;
+  std::unordered_map<long long, int> edgeLookup_;
+  std::vector<Condition> conds_;
+  std::vector<int> edgeIds_;
+  Vectors fixedVecs_;
+  bool finalized_ = false;
+  std::vector<int> pointEdgeStart_, pointEdges_, edgeCondStart_, edgeConds_;
+  // Reference state.
+  ControlPoints X_;
+  std::vector<Eigen::Vector3d> T_;
+  std::vector<Cone> cones_; // 3 per condition
+  // Scratch for acceptsMove.
+  std::vector<int> stamp_, changedSlot_;
+  int stampValue_ = 0;
+};
+
+/// Certified validity of solids: det J > 0 proven (certifyElement) on every Bézier element;
+/// a move re-tests only the elements whose shape depends on the moved point.
+class CertifiedValidity final : public ValidityConstraint
+{
+public:
+  /// solids give the knot vectors; solid s has local point r at row grids[s].point(...) of
+  /// the point array. maxDepth: subdivision depth of the certificate (Undecided = rejected).
+  CertifiedValidity(const std::vector<BSplineSolid>& solids, const std::vector<ControlGrid>& grids,
+    int numPoints, int maxDepth = 4);
+
+  bool trySetReference(const ControlPoints& X) override;
+  int relaxViolated(const ControlPoints& X) override;
+  bool acceptsMove(int i, const Eigen::Vector3d& p) override;
+  int countViolations(const ControlPoints& X) override;
+  int numConditions() const override;
+
+private:
+  bool elementPositive(int s, const std::array<int, 3>& e) const;
+  std::vector<char> holdsAt(const ControlPoints& X);
+  void load(const ControlPoints& X);
+
+  std::vector<BSplineSolid> solids_; // coefs = the reference configuration
+  std::vector<ControlGrid> grids_;
+  std::vector<SolidExtraction> ops_;
+  std::vector<int> elementStart_;    // per solid, first element id
+  std::vector<char> enforced_;
+  std::vector<std::vector<std::pair<int, int>>> pointRefs_; // per point: (solid, local index)
+  int maxDepth_;
+};
+
+/// Whole objects (their grids' conditions in one go).
+bool curveSatisfiesProp1(const BSplineCurve& c, double maxAperture = kHalfPi);
+bool surfaceSatisfiesProp2(const BSplineSurface& s, Prop2Test test = Prop2Test::NormalSide);
+/// Number of sub-grids of h violating Prop. 3 (0: h satisfies Proposition 3).
+int prop3Violations(const BSplineSolid& h, Prop3Test test = Prop3Test::Fast);
+
+/// The grid of a curve, surface or solid (offset 0).
+ControlGrid gridOf(const BSplineCurve& c);
+ControlGrid gridOf(const BSplineSurface& s);
+ControlGrid gridOf(const BSplineSolid& h);
+
+} // namespace pillow

@@ -1,0 +1,28 @@
+// The pillow partition in a VTK pipeline: a vtkMultiBlockDataSet of the 7 sub-volume tet meshes
+// (blocks "Core", "-X", "+X", "-Y", "+Y", "-Z", "+Z") with point data BlockCoords and CubeCoords.
+#pragma once
+
+#include "PillowPartition.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+
+class vtkDataObject;
+class vtkMultiBlockDataSet;
+
+namespace pillow
+{
+namespace vtk
+{
+
+/// Block names in block order (PillowLayout.h).
+const char* pillowBlockName(int block);
+
+vtkSmartPointer<vtkMultiBlockDataSet> partitionToVTK(const PillowPartitionResult& partition);
+
+/// Reads the 7 blocks back (tets only); false with a reason when the data is not a partition.
+bool partitionFromVTK(vtkDataObject* data, PillowPartitionResult& partition, std::string& error);
+
+} // namespace vtk
+} // namespace pillow

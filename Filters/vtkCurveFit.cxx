@@ -1,0 +1,30 @@
+#include "vtkCurveFit.h"
+
+#include "PillowFitting.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkCurveFit);
+
+void vtkCurveFit::ConfigureOptions(pillow::PillowFitOptions& options)
+{
+  options.weights.lambdaC = this->LambdaC;
+  options.degree = this->Degree;
+  for (int d = 0; d < 4; ++d)
+    options.grid[d] = this->Grid[d];
+}
+
+void vtkCurveFit::RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
+  const pillow::PillowFitOptions& options)
+{
+  pillow::pillowFitCurves(fit, partition, options);
+}
+
+void vtkCurveFit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LambdaC: " << this->LambdaC << "\n";
+  os << indent << "Grid: " << this->Grid[0] << "," << this->Grid[1] << "," << this->Grid[2] << ","
+     << this->Grid[3] << "\n";
+  os << indent << "Degree: " << this->Degree << "\n";
+}

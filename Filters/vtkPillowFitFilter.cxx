@@ -1,0 +1,186 @@
+#include "vtkPillowFitFilter.h"
+
+#include "PillowDataConversion.h"
+#include "PillowPartitionData.h"
+
+#include "FitMetrics.h"
+#include "PillowFitting.h"
+
+#include <vtkCompositeDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkStringArray.h>
+
+#include <chrono>
+#include <exception>
+#include <sstream>
+
+namespace
+{
+std::string fieldString(vtkDataObject* d, const char* name)
+{
+  auto* a = d ? vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray(name)) : nullptr;
+  return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+
+void setString(vtkDataObject* d, const char* name, const std::string& value)
+{
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  d->GetFieldData()->AddArray(a);
+}
+
+void setDouble(vtkDataObject* d, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  d->GetFieldData()->AddArray(a);
+}
+
+// Appends "key": value to a JSON object held as text ("{}" when empty).
+std::string jsonAppend(const std::string& object, const std::string& key, const std::string& value)
+{
+  std::string body = object.size() > 2 ? object.substr(1, object.size() - 2) + ", " : "";
+  return "{" + body + "\"" + key + "\": " + value + "}";
+}
+
+std::string number(double v)
+{
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+} // namespace
+
+vtkPillowFitFilter::vtkPillowFitFilter()
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(1);
+}
+
+int vtkPillowFitFilter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkMultiBlockDataSet");
+  return 1;
+}
+
+int vtkPillowFitFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkMultiBlockDataSet* input = vtkMultiBlockDataSet::GetData(inputVector[0]);
+  vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
+  const std::string stage = this->GetStageName();
+  try
+  {
+    // 1. What the previous stage handed on: the partition, and the solids after the first stage.
+    pillow::PillowPartitionResult partition;
+    std::string error;
+    vtkDataObject* partitionData = this->StartsFromPartition() ? input : input->GetBlock(1);
+    vtkDataObject* solidsData = this->StartsFromPartition() ? nullptr : input->GetBlock(0);
+    if (!this->StartsFromPartition() && (!partitionData || !solidsData))
+      throw std::runtime_error("input is not the output of a fitting stage (no Solids/Partition blocks)");
+    if (!pillow::vtk::partitionFromVTK(partitionData, partition, error))
+      throw std::runtime_error(error);
+
+    pillow::PillowFitOptions options;
+    options.validity = this->Validity ? pillow::PillowValidity::Certified : pillow::PillowValidity::Paper;
+    options.maxIterations = this->MaxIterations;
+    options.progress = [this](double f) { this->UpdateProgress(f); };
+    this->ConfigureOptions(options);
+
+    std::string seconds = fieldString(solidsData, "StageSeconds");
+    std::string weights = fieldString(solidsData, "Weights");
+    pillow::PillowFit fit;
+    auto clock = std::chrono::steady_clock::now();
+    auto lap = [&](const std::string& name) {
+      const auto now = std::chrono::steady_clock::now();
+      seconds = jsonAppend(seconds.empty() ? "{}" : seconds, name,
+        number(std::chrono::duration<double>(now - clock).count()));
+      clock = now;
+    };
+    if (this->StartsFromPartition())
+    {
+      fit = pillow::pillowInitialSolids(partition, options);
+      lap("initial");
+    }
+    else
+    {
+      if (!pillow::vtk::fromDataObject(solidsData, fit.solids, error))
+        throw std::runtime_error(error);
+      fit.topology = pillow::topologyOfSolids(fit.solids);
+      fit.log = fieldString(solidsData, "Log");
+      options.grid = fit.topology.grid;
+      options.degree = fit.topology.degree;
+    }
+
+    // 2. The stage itself.
+    this->RunStage(fit, partition, options);
+    lap(stage);
+
+    // 3. Measures of the result and the output blocks.
+    Eigen::Index nPoints = 0;
+    for (const auto& b : partition.blocks)
+      nPoints += b.mesh.vertices.rows();
+    Eigen::MatrixX3d vertices(nPoints, 3), cube(nPoints, 3);
+    nPoints = 0;
+    for (const auto& b : partition.blocks)
+    {
+      vertices.middleRows(nPoints, b.mesh.vertices.rows()) = b.mesh.vertices;
+      cube.middleRows(nPoints, b.cubeCoords.rows()) = b.cubeCoords;
+      nPoints += b.mesh.vertices.rows();
+    }
+    const pillow::FitError fe = pillow::pillowFittingError(fit.solids, vertices, cube);
+    const pillow::KinkStats kinks = pillow::g1Kinks(pillow::computeTopology(fit.solids));
+
+    auto solids = pillow::vtk::toMultiBlock(fit.solids);
+    setString(solids, "Stage", stage);
+    setString(solids, "StageSeconds", seconds);
+    setString(solids, "Log", fit.log);
+    std::ostringstream w;
+    w.precision(17);
+    const auto& o = options.weights;
+    w << "{\"lambda_c\": " << o.lambdaC << ", \"lambda_s\": " << o.lambdaS << ", \"mu_s\": " << o.muS
+      << ", \"lambda_h\": " << o.lambdaH << ", \"mu_h\": " << o.muH << ", \"lambda_f\": " << o.lambdaF
+      << "}";
+    setString(solids, "Weights", w.str());
+    vtkNew<vtkIntArray> grid;
+    grid->SetName("Grid");
+    grid->SetNumberOfComponents(4);
+    grid->InsertNextTypedTuple(fit.topology.grid.data());
+    solids->GetFieldData()->AddArray(grid);
+    setDouble(solids, "Degree", fit.topology.degree);
+    setDouble(solids, "FittingErrorRMS", fe.rmsRel);
+    setDouble(solids, "FittingErrorMax", fe.maxRel);
+    setDouble(solids, "G1KinkMean", kinks.meanDeg);
+    setDouble(solids, "G1KinkMax", kinks.maxDeg);
+
+    output->SetNumberOfBlocks(2);
+    output->SetBlock(0, solids);
+    output->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Solids");
+    auto passed = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+    passed->ShallowCopy(partitionData);
+    output->SetBlock(1, passed);
+    output->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "Partition");
+  }
+  catch (const std::exception& e)
+  {
+    vtkErrorMacro(<< stage << " stage: " << e.what());
+    output->Initialize();
+  }
+  return 1;
+}
+
+void vtkPillowFitFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Validity: " << (this->Validity ? "certified" : "paper") << "\n";
+  os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+}

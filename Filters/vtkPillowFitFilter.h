@@ -1,0 +1,63 @@
+/**
+ * @class vtkPillowFitFilter
+ * @brief Common plumbing of the fitting stages (CurveFit, SurfaceFit, TBSFit, SmoothFair).
+ *
+ * Input: the PillowPartition output (first stage) or the output of the previous stage.
+ * Output: a multiblock {"Solids": the 7 control nets, "Partition": the 7 sub-volumes passed
+ * on}, with field data on "Solids": Stage, Grid, Degree, Weights and StageSeconds (JSON),
+ * FittingErrorRMS / FittingErrorMax (relative to the bbox diagonal), G1KinkMean / G1KinkMax
+ * (degrees). Errors: vtkErrorMacro and an empty output.
+ */
+#pragma once
+
+#include "PillowFiltersModule.h"
+
+#include <vtkMultiBlockDataSetAlgorithm.h>
+
+#include <string>
+
+namespace pillow
+{
+struct PillowFit;
+struct PillowFitOptions;
+struct PillowPartitionResult;
+}
+
+class PILLOWFILTERS_EXPORT vtkPillowFitFilter : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  vtkTypeMacro(vtkPillowFitFilter, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Validity constraint: 0 = the paper's Propositions 1-3, 1 = certified det J > 0 (default).
+  vtkSetClampMacro(Validity, int, 0, 1);
+  vtkGetMacro(Validity, int);
+
+  /// GFD iterations per fitting problem.
+  vtkSetClampMacro(MaxIterations, int, 1, 100000);
+  vtkGetMacro(MaxIterations, int);
+
+protected:
+  vtkPillowFitFilter();
+  ~vtkPillowFitFilter() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Stage name for the log, StageSeconds and errors ("curves", ...).
+  virtual const char* GetStageName() = 0;
+  /// The stage's weights and options on top of the common ones.
+  virtual void ConfigureOptions(pillow::PillowFitOptions& options) = 0;
+  /// True for the first stage, which takes the partition and builds the initial solids.
+  virtual bool StartsFromPartition() { return false; }
+  /// Runs the stage; throws std::exception with a one-line message on failure.
+  virtual void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
+    const pillow::PillowFitOptions& options) = 0;
+
+  int Validity = 1;
+  int MaxIterations = 300;
+
+private:
+  vtkPillowFitFilter(const vtkPillowFitFilter&) = delete;
+  void operator=(const vtkPillowFitFilter&) = delete;
+};

@@ -1,0 +1,24 @@
+#include "vtkSmoothFair.h"
+
+#include "PillowFitting.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkSmoothFair);
+
+void vtkSmoothFair::ConfigureOptions(pillow::PillowFitOptions& options)
+{
+  options.weights.lambdaF = this->LambdaF;
+}
+
+void vtkSmoothFair::RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
+  const pillow::PillowFitOptions& options)
+{
+  pillow::pillowSmoothFair(fit, partition, options);
+}
+
+void vtkSmoothFair::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LambdaF: " << this->LambdaF << "\n";
+}

@@ -1,0 +1,26 @@
+#include "vtkSurfaceFit.h"
+
+#include "PillowFitting.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkSurfaceFit);
+
+void vtkSurfaceFit::ConfigureOptions(pillow::PillowFitOptions& options)
+{
+  options.weights.lambdaS = this->LambdaS;
+  options.weights.muS = this->MuS;
+}
+
+void vtkSurfaceFit::RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
+  const pillow::PillowFitOptions& options)
+{
+  pillow::pillowFitSurfaces(fit, partition, options);
+}
+
+void vtkSurfaceFit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LambdaS: " << this->LambdaS << "\n";
+  os << indent << "MuS: " << this->MuS << "\n";
+}

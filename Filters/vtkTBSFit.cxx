@@ -1,0 +1,26 @@
+#include "vtkTBSFit.h"
+
+#include "PillowFitting.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkTBSFit);
+
+void vtkTBSFit::ConfigureOptions(pillow::PillowFitOptions& options)
+{
+  options.weights.lambdaH = this->LambdaH;
+  options.weights.muH = this->MuH;
+}
+
+void vtkTBSFit::RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
+  const pillow::PillowFitOptions& options)
+{
+  pillow::pillowFitSolids(fit, partition, options);
+}
+
+void vtkTBSFit::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LambdaH: " << this->LambdaH << "\n";
+  os << indent << "MuH: " << this->MuH << "\n";
+}

@@ -1,0 +1,38 @@
+/**
+ * @class vtkTBSFit
+ * @brief Fits the 7 trivariate B-spline solids (paper eq. 24): (1-λh-μh) E_fit + λh (E_u+E_v+E_w)
+ * + μh (E_uv+E_vw+E_uw) subject to the validity constraint and fixed boundary.
+ */
+#pragma once
+
+#include "vtkPillowFitFilter.h"
+
+class PILLOWFILTERS_EXPORT vtkTBSFit : public vtkPillowFitFilter
+{
+public:
+  static vtkTBSFit* New();
+  vtkTypeMacro(vtkTBSFit, vtkPillowFitFilter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetClampMacro(LambdaH, double, 0.0, 1.0);
+  vtkGetMacro(LambdaH, double);
+  vtkSetClampMacro(MuH, double, 0.0, 1.0);
+  vtkGetMacro(MuH, double);
+
+protected:
+  vtkTBSFit() = default;
+  ~vtkTBSFit() override = default;
+
+  const char* GetStageName() override { return "solids"; }
+  void ConfigureOptions(pillow::PillowFitOptions& options) override;
+
+  void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
+    const pillow::PillowFitOptions& options) override;
+
+  double LambdaH = 1e-4;
+  double MuH = 1e-4;
+
+private:
+  vtkTBSFit(const vtkTBSFit&) = delete;
+  void operator=(const vtkTBSFit&) = delete;
+};

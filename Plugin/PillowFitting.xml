@@ -1,0 +1,127 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="CurveFit" class="vtkCurveFit" label="Curve Fit">
+      <Documentation short_help="Builds the initial solids of the 7 pillow blocks by sampling the parameterization (paper §5.">Builds the initial solids of the 7 pillow blocks by sampling the parameterization (paper §5.2) and fits the 32 block edges with B-spline curves by the GFD algorithm (eq. 16: fitting + cone-aperture validity term, Proposition 1 and compatibility constraints, end points fixed).</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
+        <Documentation>The PillowPartition output: 7 sub-volume tet meshes with point data BlockCoords and CubeCoords.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Grid" command="SetGrid" number_of_elements="4" default_values="0 0 0 0">
+        <Documentation>Control points M, N, K of the core solid and L across each pillow layer (the paper's m × n × k × l). All zeros: chosen from the mesh size so the fitting error stays below 1% of the bounding-box diagonal.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Degree" command="SetDegree" number_of_elements="1" default_values="3">
+        <IntRangeDomain name="range" min="1" max="5"/>
+        <Documentation>Polynomial degree of the B-spline solids in each direction (uniform clamped knot vectors).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LambdaC" command="SetLambdaC" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>λc of eq. (16): weight of the validity energy E_val (cone aperture of the control polygon's difference vectors) against the fitting energy E_fit (weight 1 − λc). Energies are normalized, so one value serves every model.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper (Propositions 1-3)"/>
+          <Entry value="1" text="Certified (Bernstein coefficients of det J)"/>
+        </EnumerationDomain>
+        <Documentation>Validity constraint kept by every GFD move: the paper's sufficient conditions (Propositions 1-3 on every sub-grid) or the exact certificate (det J &gt; 0 proven from the Bernstein coefficients of det J on every Bézier element the move touches).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="300">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Trivariate Splines"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="SurfaceFit" class="vtkSurfaceFit" label="Surface Fit">
+      <Documentation short_help="Fits the 24 block faces with B-spline surfaces by the GFD algorithm (eq.">Fits the 24 block faces with B-spline surfaces by the GFD algorithm (eq. 20: fitting + cone-aperture + orthogonality terms; Proposition 2 and corner compatibility constraints, boundary curves fixed).</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
+        <Documentation>The CurveFit output.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LambdaS" command="SetLambdaS" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>λs of eq. (20): weight of the cone-aperture energies E_u + E_v.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MuS" command="SetMuS" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>μs of eq. (20): weight of the orthogonality energy E_uv of the two cone axes; E_fit gets 1 − λs − μs.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper (Propositions 1-3)"/>
+          <Entry value="1" text="Certified (Bernstein coefficients of det J)"/>
+        </EnumerationDomain>
+        <Documentation>Validity constraint kept by every GFD move: the paper's sufficient conditions (Propositions 1-3 on every sub-grid) or the exact certificate (det J &gt; 0 proven from the Bernstein coefficients of det J on every Bézier element the move touches).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="300">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Trivariate Splines"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="TBSFit" class="vtkTBSFit" label="TBS Fit">
+      <Documentation short_help="Fits the 7 trivariate B-spline solids to the inner vertices of their sub-volumes by the GFD algorithm (eq.">Fits the 7 trivariate B-spline solids to the inner vertices of their sub-volumes by the GFD algorithm (eq. 24: fitting + cone-aperture + orthogonality terms; validity constraint, boundary surfaces fixed).</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
+        <Documentation>The SurfaceFit output.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LambdaH" command="SetLambdaH" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>λh of eq. (24): weight of the cone-aperture energies E_u + E_v + E_w.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MuH" command="SetMuH" number_of_elements="1" default_values="0.0001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>μh of eq. (24): weight of the orthogonality energies E_uv + E_vw + E_uw; E_fit gets 1 − λh − μh.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper (Propositions 1-3)"/>
+          <Entry value="1" text="Certified (Bernstein coefficients of det J)"/>
+        </EnumerationDomain>
+        <Documentation>Validity constraint kept by every GFD move: the paper's sufficient conditions (Propositions 1-3 on every sub-grid) or the exact certificate (det J &gt; 0 proven from the Bernstein coefficients of det J on every Bézier element the move touches).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="300">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Trivariate Splines"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="SmoothFair" class="vtkSmoothFair" label="Smooth Fair">
+      <Documentation short_help="Improves the smoothness between adjacent solids (unit cross-interface difference vectors made parallel, Proposition 4) and the fairness of each solid (thin-plate energy of second derivatives) by the GFD algorithm (eq.">Improves the smoothness between adjacent solids (unit cross-interface difference vectors made parallel, Proposition 4) and the fairness of each solid (thin-plate energy of second derivatives) by the GFD algorithm (eq. 25), keeping validity and the boundaries.</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
+        <Documentation>The TBSFit output.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LambdaF" command="SetLambdaF" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>λf of eq. (25): weight of the fairness energy E_fair against the smoothness energy E_smooth (weight 1 − λf).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper (Propositions 1-3)"/>
+          <Entry value="1" text="Certified (Bernstein coefficients of det J)"/>
+        </EnumerationDomain>
+        <Documentation>Validity constraint kept by every GFD move: the paper's sufficient conditions (Propositions 1-3 on every sub-grid) or the exact certificate (det J &gt; 0 proven from the Bernstein coefficients of det J on every Bézier element the move touches).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="300">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Trivariate Splines"/>
+        <RepresentationType view="RenderView" type="Surface With Edges"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

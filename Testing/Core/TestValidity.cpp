@@ -1,0 +1,208 @@
+// Propositions 1-3 and the minimum cone on known answers; the fast Prop. 3 test against the
+// exhaustive one; local re-checks of single moves against full checks.
+#include "MinimumCone.h"
+#include "SolidFit.h"
+#include "Validity.h"
+
+#include <gtest/gtest.h>
+#include <cmath>
+#include <random>
+
+using namespace pillow;
+
+namespace
+{
+const double kPi = 3.14159265358979323846;
+
+BSplineSolid jitteredSolid(int n, double jitter, unsigned seed)
+{
+  const auto kv = KnotVector::uniformClamped(3, n);
+  Eigen::Matrix3d A;
+  A << 1.0, 0.2, 0.1, -0.1, 0.9, 0.2, 0.05, -0.1, 1.1;
+  BSplineSolid h = affineSolid({ kv, kv, kv }, A, Eigen::Vector3d(0.3, -0.2, 0.1));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> U(-1, 1);
+  const double step = 1.0 / (n - 1);
+  for (Eigen::Index r = 0; r < h.coefs.rows(); ++r)
+    h.coefs.row(r) += jitter * step * Eigen::RowVector3d(U(rng), U(rng), U(rng));
+  return h;
+}
+} // namespace
+
+TEST(MinimumCone, KnownCones)
+{
+  const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(),
+                        z = Eigen::Vector3d::UnitZ();
+  const CircularCone c2 = minimumEnclosingCone({ x, y });
+  EXPECT_NEAR(c2.halfAngle(), kPi / 4, 1e-14);
+  EXPECT_NEAR((c2.axis - Eigen::Vector3d(1, 1, 0).normalized()).norm(), 0, 1e-14);
+  const CircularCone c3 = minimumEnclosingCone({ x, y, z, Eigen::Vector3d(1, 1, 1).normalized() });
+  EXPECT_NEAR(c3.cosHalfAngle, 1 / std::sqrt(3.0), 1e-14);
+  EXPECT_NEAR(c3.aperture(), 2 * std::acos(1 / std::sqrt(3.0)), 1e-12);
+  // Not in an open hemisphere: ±x.
+  EXPECT_LE(minimumEnclosingCone({ x, -x, y }).cosHalfAngle, 0);
+  std::vector<int> rays;
+  EXPECT_FALSE(extremeRays({ x, y, z, -x - y - z }, rays));
+  ASSERT_TRUE(extremeRays({ x, y, z, Eigen::Vector3d(1, 1, 1).normalized(),
+                            Eigen::Vector3d(1, 1, 0).normalized() },
+    rays));
+  EXPECT_EQ(rays.size(), 3u); // the interior and edge vectors are not extreme
+}
+
+TEST(MinimumCone, MinimalAgainstBruteForce)
+{
+  std::mt19937 rng(7);
+  std::normal_distribution<double> N(0, 1);
+  for (int trial = 0; trial < 300; ++trial)
+  {
+    Vectors v;
+    const int n = 2 + trial % 12;
+    const Eigen::Vector3d centre = Eigen::Vector3d(N(rng), N(rng), N(rng)).normalized();
+    for (int i = 0; i < n; ++i)
+      v.push_back((centre + 0.4 * Eigen::Vector3d(N(rng), N(rng), N(rng))).normalized());
+    const CircularCone c = minimumEnclosingCone(v);
+    // Brute force: the best cone through 2 or 3 of the vectors that holds all of them.
+    double best = -2;
+    auto consider = [&](const Eigen::Vector3d& axis) {
+      double m = 2;
+      for (const auto& x : v)
+        m = std::min(m, axis.dot(x));
+      best = std::max(best, m);
+    };
+    for (int a = 0; a < n; ++a)
+      for (int b = a + 1; b < n; ++b)
+      {
+        consider((v[a] + v[b]).normalized());
+        for (int d = b + 1; d < n; ++d)
+        {
+          Eigen::Vector3d w = (v[b] - v[a]).cross(v[d] - v[a]).normalized();
+          consider(w.dot(v[a]) > 0 ? w : Eigen::Vector3d(-w));
+        }
+      }
+    if (best > 0.05) // the minimum cone is defined for vectors in an open hemisphere
+      EXPECT_NEAR(c.cosHalfAngle, best, 1e-10) << "trial " << trial;
+  }
+}
+
+TEST(Validity, Prop1StraightAndFoldedCurves)
+{
+  BSplineCurve c;
+  c.basis = KnotVector::uniformClamped(3, 8);
+  c.coefs.resize(8, 3);
+  for (int i = 0; i < 8; ++i)
+    c.coefs.row(i) << i, 0.1 * std::sin(i), 0;
+  EXPECT_TRUE(curveSatisfiesProp1(c));
+  c.coefs.row(4) = c.coefs.row(2); // folds back: T_3 opposes T_2
+  EXPECT_FALSE(curveSatisfiesProp1(c));
+  // Aperture = full opening angle: difference vectors 60° apart pass the paper's π/2, 100°
+  // apart only the exact limit π.
+  BSplineCurve k;
+  k.basis = KnotVector::uniformClamped(2, 3);
+  k.coefs.resize(3, 3);
+  const double a60 = kPi / 3, a100 = 100 * kPi / 180;
+  k.coefs << 0, 0, 0, 1, 0, 0, 1 + std::cos(a60), std::sin(a60), 0;
+  EXPECT_TRUE(curveSatisfiesProp1(k, kPi / 2));
+  k.coefs.row(2) << 1 + std::cos(a100), std::sin(a100), 0;
+  EXPECT_FALSE(curveSatisfiesProp1(k, kPi / 2));
+  EXPECT_TRUE(curveSatisfiesProp1(k, kPi));
+}
+
+TEST(Validity, Prop2RegularTrapezoidAndFoldedNets)
+{
+  BSplineSurface s;
+  s.basis = { KnotVector::uniformClamped(3, 6), KnotVector::uniformClamped(3, 5) };
+  s.coefs.resize(30, 3);
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 6; ++i)
+      s.coefs.row(s.index(i, j)) << i, j, 0.05 * i * j;
+  EXPECT_TRUE(surfaceSatisfiesProp2(s, Prop2Test::Paper));
+  EXPECT_TRUE(surfaceSatisfiesProp2(s, Prop2Test::NormalSide));
+  BSplineSurface t = s; // trapezoid: v-lines fan out
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 6; ++i)
+      t.coefs.row(t.index(i, j)) << (i - 2.5) * (1 + 0.2 * j), j, 0;
+  EXPECT_FALSE(surfaceSatisfiesProp2(t, Prop2Test::Paper));
+  EXPECT_TRUE(surfaceSatisfiesProp2(t, Prop2Test::NormalSide));
+  BSplineSurface f = s;
+  f.coefs.col(2).setZero();
+  f.coefs.row(f.index(2, 2)) << 4.5, 2, 0; // past its u-neighbours in the plane: folded
+  EXPECT_FALSE(surfaceSatisfiesProp2(f, Prop2Test::Paper));
+  EXPECT_FALSE(surfaceSatisfiesProp2(f, Prop2Test::NormalSide));
+}
+
+TEST(Validity, Prop3AffineFoldedAndMirroredSolids)
+{
+  const BSplineSolid h = jitteredSolid(7, 0.0, 1);
+  EXPECT_EQ(prop3Violations(h, Prop3Test::Fast), 0);
+  EXPECT_EQ(prop3Violations(h, Prop3Test::Exhaustive), 0);
+  BSplineSolid folded = h;
+  folded.coefs.row(h.index(3, 3, 3)) = h.coefs.row(h.index(5, 3, 3)); // beyond its u-neighbour
+  const int fast = prop3Violations(folded, Prop3Test::Fast);
+  EXPECT_GT(fast, 0);
+  EXPECT_EQ(fast, prop3Violations(folded, Prop3Test::Exhaustive));
+  BSplineSolid mirrored = h;
+  mirrored.coefs.col(0) *= -1; // det J < 0 everywhere
+  EXPECT_EQ(prop3Violations(mirrored), 4 * 4 * 4);
+}
+
+TEST(Validity, Prop3FastAgreesWithExhaustiveOnRandomSubgrids)
+{
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(0, 1);
+  int valid = 0, invalid = 0;
+  for (int trial = 0; trial < 2000; ++trial)
+  {
+    const BSplineSolid h = jitteredSolid(4, 0.9 * U(rng), 100 + trial);
+    ConeValidity exhaustive(64, { kHalfPi, Prop2Test::NormalSide, Prop3Test::Exhaustive });
+    ConeValidity fast(64, { kHalfPi, Prop2Test::NormalSide, Prop3Test::Fast });
+    exhaustive.addGridConditions(gridOf(h));
+    fast.addGridConditions(gridOf(h));
+    const bool e = exhaustive.countViolations(h.coefs) == 0;
+    EXPECT_EQ(e, fast.countViolations(h.coefs) == 0) << "trial " << trial;
+    (e ? valid : invalid)++;
+  }
+  EXPECT_GT(valid, 200);
+  EXPECT_GT(invalid, 200);
+}
+
+TEST(Validity, LocalMoveTestMatchesFullCheck)
+{
+  for (Prop3Test test : { Prop3Test::Fast, Prop3Test::Exhaustive })
+  {
+    const BSplineSolid h = jitteredSolid(6, 0.1, 3);
+    ConeValidity v(h.numCoefs(), { kHalfPi, Prop2Test::NormalSide, test });
+    v.addGridConditions(gridOf(h));
+    ASSERT_TRUE(v.trySetReference(h.coefs));
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> P(0, h.numCoefs() - 1);
+    std::normal_distribution<double> N(0, 0.12);
+    int accepted = 0, rejected = 0;
+    for (int trial = 0; trial < 250; ++trial)
+    {
+      const int i = P(rng);
+      const Eigen::Vector3d p = h.coefs.row(i).transpose() + Eigen::Vector3d(N(rng), N(rng), N(rng));
+      ControlPoints X = h.coefs;
+      X.row(i) = p.transpose();
+      const bool full = v.countViolations(X) == 0;
+      EXPECT_EQ(v.acceptsMove(i, p), full) << "trial " << trial;
+      (full ? accepted : rejected)++;
+    }
+    EXPECT_GT(accepted, 50);
+    EXPECT_GT(rejected, 50);
+  }
+}
+
+TEST(Validity, CertifiedAcceptsAffineRejectsFolded)
+{
+  const BSplineSolid h = jitteredSolid(5, 0.0, 1);
+  CertifiedValidity v({ h }, { gridOf(h) }, h.numCoefs(), 4);
+  EXPECT_EQ(v.countViolations(h.coefs), 0);
+  ASSERT_TRUE(v.trySetReference(h.coefs));
+  const int c = h.index(2, 2, 2);
+  const Eigen::Vector3d far = h.coefs.row(c).transpose() + Eigen::Vector3d(3, 0, 0);
+  EXPECT_FALSE(v.acceptsMove(c, far));
+  EXPECT_TRUE(v.acceptsMove(c, h.coefs.row(c).transpose() + Eigen::Vector3d(0.01, 0, 0)));
+  ControlPoints X = h.coefs;
+  X.row(c) = far.transpose();
+  EXPECT_GT(v.countViolations(X), 0);
+}
