@@ -223,6 +223,16 @@ std::array<int, 4> defaultPillowGrid(const PillowPartitionResult& partition, int
   Eigen::Index vertices = 0;
   for (const auto& b : partition.blocks)
     vertices += b.mesh.vertices.rows();
+  return defaultPillowGrid(vertices, degree);
+}
+
+std::array<int, 3> singleSolidSizes(const std::array<int, 4>& grid)
+{
+  return { grid[0] + 2 * (grid[3] - 1), grid[1] + 2 * (grid[3] - 1), grid[2] + 2 * (grid[3] - 1) };
+}
+
+std::array<int, 4> defaultPillowGrid(Eigen::Index vertices, int degree)
+{
   // Control points grow with the cube root of the data; the layer takes about half as many.
   const int core = std::clamp(static_cast<int>(std::lround(std::cbrt(double(vertices)) / 2.5)),
     std::max(degree + 1, 6), 14);

@@ -49,6 +49,14 @@ struct PillowFitOptions
 /// A grid that meets the fitting-error target from the mesh size (vertices per block).
 std::array<int, 4> defaultPillowGrid(const PillowPartitionResult& partition, int degree);
 
+/// The same from a vertex count.
+std::array<int, 4> defaultPillowGrid(Eigen::Index vertices, int degree);
+
+/// Control points per direction of the `single` method's one solid for a pillow grid: as many
+/// as the pillow solids have across the cube (core plus two layers), so both are compared at
+/// the same resolution.
+std::array<int, 3> singleSolidSizes(const std::array<int, 4>& grid);
+
 /// The state handed from stage to stage.
 struct PillowFit
 {

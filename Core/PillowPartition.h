@@ -20,12 +20,19 @@ struct PillowSubVolume
   Eigen::MatrixX3d blockCoords; // per vertex: local coordinates in [0,1]^3 (PillowLayout.h),
                                 // exactly 0 or 1 on the block's faces
   Eigen::MatrixX3d cubeCoords;  // per vertex: the cube parameterization
+  int foldedTets = 0;           // tets inverted in blockCoords (the non-affine frustum map can
+                                // fold tets that are flat in the cube and lie on a block face)
 };
 
 struct PillowPartitionResult
 {
   std::array<PillowSubVolume, kPillowBlocks> blocks;
 };
+
+/// The pillow partition is the minimization diagram of seven affine functions of the cube
+/// point x: L_0 = 1/3 (the core) and L_b = distance of x to the cube face of frustum b
+/// (x_d or 1 - x_d); x lies in the block of the smallest.
+double pillowEnvelopeFunction(int block, const Eigen::Vector3d& x);
 
 /// Cuts mesh (with per-vertex cube parameters cubeCoords, a bijective map onto [0,1]^3) into
 /// the 7 pillow blocks. Throws std::runtime_error with a one-line message on failure.

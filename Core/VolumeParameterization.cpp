@@ -1,0 +1,301 @@
+#include "VolumeParameterization.h"
+
+#include "MeanValueMap.h"
+#include "TetEdgeSplit.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/IterativeLinearSolvers>
+
+#include <algorithm>
+#include <bitset>
+#include <stdexcept>
+#include <string>
+
+namespace pillow
+{
+
+using Tets = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
+
+double signedTetVolume(const Eigen::MatrixX3d& x, const Tets& tets, Eigen::Index t)
+{
+  const Eigen::RowVector3d a = x.row(tets(t, 0));
+  return (x.row(tets(t, 1)) - a).dot((x.row(tets(t, 2)) - a).cross(x.row(tets(t, 3)) - a)) / 6.0;
+}
+
+namespace
+{
+Eigen::RowVector3d cubeCorner(int c) { return Eigen::RowVector3d(c & 1, (c >> 1) & 1, (c >> 2) & 1); }
+
+int popcount(unsigned m) { return static_cast<int>(std::bitset<8>(m).count()); }
+
+// Local index of the vertex of boundary triangle f's tet that is not on f.
+int oppositeLocal(const TetMesh& mesh, const TetBoundary& boundary, Eigen::Index f)
+{
+  const int t = boundary.faceTet(f);
+  const auto tri = boundary.surface.triangles.row(f);
+  for (int k = 0; k < 4; ++k)
+  {
+    const int s = boundary.surfaceVertex(mesh.tets(t, k));
+    if (s != tri[0] && s != tri[1] && s != tri[2])
+      return k;
+  }
+  return -1;
+}
+
+// Patch labels of the tet faces (-1: inner face) from the segmentation of the boundary.
+TetFaceLabels boundaryFaceLabels(const TetMesh& mesh, const TetBoundary& boundary, const std::vector<int>& patch)
+{
+  TetFaceLabels labels = TetFaceLabels::Constant(mesh.tets.rows(), 4, -1);
+  for (Eigen::Index f = 0; f < boundary.surface.triangles.rows(); ++f)
+    labels(boundary.faceTet(f), oppositeLocal(mesh, boundary, f)) = patch[f];
+  return labels;
+}
+
+// Splits, until there are none, the edges whose ends lie in one cube face (inner edges) or on
+// one cube edge (boundary edges inside a patch); mask[v] = set of patches at vertex v.
+int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask)
+{
+  std::vector<std::array<int, 2>> work;
+  for (int t = 0; t < splitter.tetCount(); ++t)
+    for (int i = 0; i < 4; ++i)
+      for (int j = i + 1; j < 4; ++j)
+      {
+        const int a = splitter.tet(t)[i], b = splitter.tet(t)[j];
+        work.push_back({ std::min(a, b), std::max(a, b) });
+      }
+  std::sort(work.begin(), work.end());
+  work.erase(std::unique(work.begin(), work.end()), work.end());
+  std::reverse(work.begin(), work.end()); // processed from the back: ascending order
+
+  int splits = 0;
+  std::vector<int> faces;
+  while (!work.empty())
+  {
+    const auto [a, b] = work.back();
+    work.pop_back();
+    if (!splitter.edgeFaceLabels(a, b, faces))
+      continue;
+    const unsigned common = mask[a] & mask[b];
+    const bool inner = faces.empty();
+    const bool insidePatch = faces.size() == 2 && faces[0] == faces[1];
+    if (!(inner && common) && !(insidePatch && popcount(common) >= 2))
+      continue;
+    const int m = splitter.split(a, b);
+    mask.push_back(inner ? 0u : 1u << faces[0]);
+    ++splits;
+    for (int t : splitter.vertexTets(m))
+      for (int v : splitter.tet(t))
+        if (v != m)
+          work.push_back({ std::min(v, m), std::max(v, m) });
+  }
+  return splits;
+}
+
+// Corners, edge chains (chord length) and patches (mean-value map) onto the cube's boundary.
+void mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels, const std::array<int, 8>& corner,
+  const std::array<std::vector<int>, 12>& chain, const std::vector<unsigned>& mask, Eigen::MatrixX3d& u)
+{
+  const int nv = static_cast<int>(mesh.vertices.rows());
+  std::vector<char> placed(nv, 0);
+  for (int c = 0; c < 8; ++c)
+  {
+    u.row(corner[c]) = cubeCorner(c);
+    placed[corner[c]] = 1;
+  }
+  const auto edges = cubeEdgeCorners();
+  for (int e = 0; e < 12; ++e)
+  {
+    const auto& ch = chain[e];
+    if (ch.size() < 2 || ch.front() != corner[edges[e][0]] || ch.back() != corner[edges[e][1]])
+      throw std::runtime_error("volume parameterization: edge chain " + std::to_string(e) +
+        " does not join the corners of its cube edge");
+    std::vector<double> s(ch.size(), 0.0);
+    for (size_t i = 1; i < ch.size(); ++i)
+      s[i] = s[i - 1] + (mesh.vertices.row(ch[i]) - mesh.vertices.row(ch[i - 1])).norm();
+    const Eigen::RowVector3d a = cubeCorner(edges[e][0]);
+    const int axis = edges[e][0] ^ edges[e][1]; // 1, 2 or 4
+    const int d = axis == 1 ? 0 : (axis == 2 ? 1 : 2);
+    for (size_t i = 1; i + 1 < ch.size(); ++i)
+    {
+      u.row(ch[i]) = a;
+      u(ch[i], d) = s[i] / s.back(); // the other two coordinates stay exactly 0 or 1
+      placed[ch[i]] = 1;
+    }
+  }
+  for (int v = 0; v < nv; ++v)
+    if (popcount(mask[v]) >= 2 && !placed[v])
+      throw std::runtime_error("volume parameterization: boundary vertex " + std::to_string(v) +
+        " touches two patches but lies on no edge chain");
+
+  std::vector<char> fixed(placed);
+  for (int p = 0; p < 6; ++p)
+  {
+    std::vector<std::array<int, 3>> tris;
+    for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+      for (int k = 0; k < 4; ++k)
+        if (labels(t, k) == p)
+          tris.push_back({ mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
+            mesh.tets(t, kTetFaces[k][2]) });
+    meanValueMap(mesh.vertices, tris, fixed, u);
+    for (const auto& tri : tris)
+      for (int v : tri)
+        u(v, p / 2) = p % 2; // exactly on the face
+  }
+}
+
+// Discrete harmonic map of the inner vertices with the boundary fixed: the P1 finite-element
+// Laplacian (cotangent weights), SPD on the inner vertices for any mesh of positive tets.
+void harmonicInterior(const TetMesh& mesh, const std::vector<char>& boundary, Eigen::MatrixX3d& u)
+{
+  const int nv = static_cast<int>(mesh.vertices.rows());
+  std::vector<int> unknown(nv, -1);
+  int n = 0;
+  for (int v = 0; v < nv; ++v)
+    if (!boundary[v])
+      unknown[v] = n++;
+  if (n == 0)
+    return;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+  {
+    Eigen::Matrix3d e;
+    for (int k = 0; k < 3; ++k)
+      e.col(k) = (mesh.vertices.row(mesh.tets(t, k + 1)) - mesh.vertices.row(mesh.tets(t, 0))).transpose();
+    const double vol = e.determinant() / 6.0;
+    Eigen::Matrix<double, 4, 3> grad; // gradients of the barycentric coordinates
+    grad.bottomRows<3>() = e.inverse();
+    grad.row(0) = -grad.bottomRows<3>().colwise().sum();
+    const Eigen::Matrix4d k = vol * grad * grad.transpose();
+    for (int i = 0; i < 4; ++i)
+    {
+      const int vi = mesh.tets(t, i);
+      if (unknown[vi] < 0)
+        continue;
+      for (int j = 0; j < 4; ++j)
+      {
+        const int vj = mesh.tets(t, j);
+        if (unknown[vj] >= 0)
+          entries.emplace_back(unknown[vi], unknown[vj], k(i, j));
+        else
+          rhs.row(unknown[vi]) -= k(i, j) * u.row(vj);
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(entries.begin(), entries.end());
+  // Conjugate gradients with an incomplete Cholesky preconditioner: a direct 3D factorization
+  // fills in far more (seconds at 10^5 tets); the tolerance keeps linear precision (1e-9).
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+    Eigen::IncompleteCholesky<double>> cg;
+  cg.setTolerance(1e-13);
+  cg.setMaxIterations(std::max(1000, n));
+  cg.compute(a);
+  if (cg.info() != Eigen::Success)
+    throw std::runtime_error("volume parameterization: harmonic system is not positive definite");
+  Eigen::MatrixX3d sol(n, 3);
+  for (int c = 0; c < 3; ++c)
+  {
+    sol.col(c) = cg.solve(rhs.col(c));
+    if (cg.info() != Eigen::Success)
+      throw std::runtime_error("volume parameterization: the harmonic solve did not converge");
+  }
+  for (int v = 0; v < nv; ++v)
+    if (unknown[v] >= 0)
+      u.row(v) = sol.row(unknown[v]);
+}
+} // namespace
+
+VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
+{
+  const auto nf = boundary.surface.triangles.rows();
+  if (static_cast<Eigen::Index>(segmentation.patchOfTriangle.size()) != nf)
+    throw std::runtime_error("volume parameterization: the segmentation has " +
+      std::to_string(segmentation.patchOfTriangle.size()) + " triangle labels for " +
+      std::to_string(nf) + " boundary triangles");
+  for (int p : segmentation.patchOfTriangle)
+    if (p < 0 || p > 5)
+      throw std::runtime_error("volume parameterization: patch id " + std::to_string(p) + " outside 0..5");
+
+  // Everything below works on tet-mesh vertex ids.
+  std::array<int, 8> corner;
+  for (int c = 0; c < 8; ++c)
+    corner[c] = boundary.tetVertex(segmentation.cornerVertex[c]);
+  std::array<std::vector<int>, 12> chain;
+  for (int e = 0; e < 12; ++e)
+    for (int v : segmentation.edgeChain[e])
+      chain[e].push_back(boundary.tetVertex(v));
+
+  TetFaceLabels labels = boundaryFaceLabels(mesh, boundary, segmentation.patchOfTriangle);
+  std::vector<unsigned> mask(static_cast<size_t>(mesh.vertices.rows()), 0u);
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (int k = 0; k < 4; ++k)
+      if (labels(t, k) >= 0)
+        for (int c = 0; c < 3; ++c)
+          mask[mesh.tets(t, kTetFaces[k][c])] |= 1u << labels(t, k);
+
+  VolumeParameterization out;
+  TetEdgeSplitter splitter(mesh, labels);
+  if (options.splitConstrainedEdges)
+    out.splitEdges = splitConstrainedEdges(splitter, mask);
+  out.mesh = splitter.mesh();
+  labels = splitter.faceLabels();
+
+  out.cubeCoords = Eigen::MatrixX3d::Zero(out.mesh.vertices.rows(), 3);
+  mapBoundary(out.mesh, labels, corner, chain, mask, out.cubeCoords);
+
+  if (options.splitConstrainedEdges)
+  {
+    // Tets whose four vertices are all fixed on the boundary and that the boundary map makes
+    // flat or inverted: split their inner edges, the midpoints are free.
+    const double flat = 1e-9 / static_cast<double>(std::max<Eigen::Index>(1, out.mesh.tets.rows()));
+    std::vector<std::array<int, 2>> edges;
+    for (Eigen::Index t = 0; t < out.mesh.tets.rows(); ++t)
+    {
+      bool allBoundary = true;
+      for (int k = 0; k < 4; ++k)
+        allBoundary = allBoundary && mask[out.mesh.tets(t, k)] != 0;
+      if (allBoundary && signedTetVolume(out.cubeCoords, out.mesh.tets, t) <= flat)
+        for (int i = 0; i < 4; ++i)
+          for (int j = i + 1; j < 4; ++j)
+            edges.push_back({ std::min(out.mesh.tets(t, i), out.mesh.tets(t, j)),
+              std::max(out.mesh.tets(t, i), out.mesh.tets(t, j)) });
+    }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    std::vector<int> faces;
+    for (const auto& [a, b] : edges)
+      if (splitter.edgeFaceLabels(a, b, faces) && faces.empty())
+      {
+        const int m = splitter.split(a, b);
+        mask.push_back(0u);
+        out.cubeCoords.conservativeResize(m + 1, 3);
+        out.cubeCoords.row(m) = 0.5 * (out.cubeCoords.row(a) + out.cubeCoords.row(b));
+        ++out.splitEdges;
+      }
+    out.mesh = splitter.mesh();
+  }
+
+  const int nv = static_cast<int>(out.mesh.vertices.rows());
+  std::vector<char> onBoundary(nv, 0);
+  for (int v = 0; v < nv; ++v)
+    onBoundary[v] = mask[v] != 0;
+  harmonicInterior(out.mesh, onBoundary, out.cubeCoords);
+  for (Eigen::Index t = 0; t < out.mesh.tets.rows(); ++t)
+    out.invertedHarmonic += signedTetVolume(out.cubeCoords, out.mesh.tets, t) <= 0;
+
+  std::vector<char> movable(nv);
+  for (int v = 0; v < nv; ++v)
+    movable[v] = !onBoundary[v];
+  out.untangle = untangleTets(out.mesh.tets, out.cubeCoords, movable, options.untangle);
+
+  out.boundary = boundaryOfTetMesh(out.mesh);
+  labels = splitter.faceLabels();
+  out.patchOfTriangle.resize(static_cast<size_t>(out.boundary.surface.triangles.rows()));
+  for (Eigen::Index f = 0; f < out.boundary.surface.triangles.rows(); ++f)
+    out.patchOfTriangle[f] = labels(out.boundary.faceTet(f), oppositeLocal(out.mesh, out.boundary, f));
+  return out;
+}
+
+} // namespace pillow

@@ -1,0 +1,54 @@
+// Volume parameterization of a tet mesh onto the unit cube (paper §5.1, after Ref. [20]): the
+// 12 edge chains of the boundary segmentation onto the cube edges by chord length, each patch
+// p onto its cube face (axis p/2, side p%2) by the mean-value convex-combination map
+// (MeanValueMap.h), the interior by the discrete harmonic map (P1 finite-element Laplacian,
+// i.e. cotangent weights; linear precision), then untangling (Untangle.h) of the tets the
+// harmonic map inverts.
+//
+//   VolumeParameterization p = parameterizeVolume(mesh, boundaryOfTetMesh(mesh), segmentation);
+//   p.mesh, p.cubeCoords (one row per vertex of p.mesh), p.untangle.invertedAfter == 0 on success
+#pragma once
+
+#include "BoundarySurface.h"
+#include "CubeSegmentation.h"
+#include "TetMesh.h"
+#include "Untangle.h"
+
+#include <vector>
+
+namespace pillow
+{
+
+struct VolumeParameterizationOptions
+{
+  /// Beyond the paper: split at their midpoints the edges no valid map can have — inner edges
+  /// with both ends on one patch's face (they would lie in the cube face), boundary edges inside
+  /// a patch with both ends on one edge chain (a flat triangle), and the inner edges of tets
+  /// with four boundary vertices that the boundary map alone makes flat or inverted. false:
+  /// the mesh as given (the paper's setting; such meshes keep flat or inverted tets).
+  bool splitConstrainedEdges = true;
+  UntangleOptions untangle;
+};
+
+struct VolumeParameterization
+{
+  TetMesh mesh;                     // the input mesh: its vertices first, then the midpoints
+                                    // of the split edges
+  Eigen::MatrixX3d cubeCoords;      // per vertex of mesh: the point of [0,1]^3
+  TetBoundary boundary;             // boundary of mesh (BoundarySurface.h)
+  std::vector<int> patchOfTriangle; // per triangle of boundary.surface: patch 0..5
+  int splitEdges = 0;               // edges split by splitConstrainedEdges
+  int invertedHarmonic = 0;         // tets with parameter volume <= 0 after the harmonic map
+  UntangleReport untangle;          // untangle.invertedAfter == 0: a bijection onto the cube
+};
+
+/// mesh: positively oriented tets; boundary = boundaryOfTetMesh(mesh); segmentation of
+/// boundary.surface (CubeSegmentation.h). Throws std::runtime_error with a one-line message if
+/// the segmentation does not fit the mesh.
+VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options = {});
+
+/// Signed volume of tet t with vertex positions x (rows).
+double signedTetVolume(const Eigen::MatrixX3d& x, const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets, Eigen::Index t);
+
+} // namespace pillow

@@ -1,0 +1,238 @@
+#include "vtkPillowPartition.h"
+
+#include "BoundarySurface.h"
+#include "CubeSegmentation.h"
+#include "MeshValidation.h"
+#include "PillowMeshConversion.h"
+#include "PillowPartition.h"
+#include "PillowPartitionData.h"
+#include "VolumeParameterization.h"
+
+#include <vtkCellData.h>
+#include <vtkDataSet.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkInformation.h>
+#include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkLogger.h>
+#include <vtkMultiBlockDataSet.h>
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <chrono>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkPillowPartition);
+
+namespace
+{
+vtkSmartPointer<vtkDoubleArray> pointArray(const Eigen::MatrixX3d& x, const char* name)
+{
+  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->SetNumberOfTuples(x.rows());
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    for (int c = 0; c < 3; ++c)
+      a->SetTypedComponent(i, c, x(i, c));
+  return a;
+}
+
+template <typename ArrayT, typename T>
+void addField(vtkDataObject* data, const char* name, T value)
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  data->GetFieldData()->AddArray(a);
+}
+
+// PatchId of the boundary triangles of `boundary` from a labelled surface whose points are the
+// boundary's points (matched by exact coordinates, as a surface written by output 2 is).
+std::vector<int> labelsFromSurface(vtkPolyData* poly, const pillow::TetBoundary& boundary)
+{
+  pillow::TriMesh surface;
+  std::string error;
+  if (!pillow::vtk::fromPolyData(poly, surface, error))
+    throw std::runtime_error("patch surface: " + error);
+  vtkDataArray* ids = poly->GetCellData()->GetArray("PatchId");
+  if (!ids || ids->GetNumberOfComponents() != 1)
+    throw std::runtime_error("patch surface: no cell array PatchId (one component)");
+  if (surface.triangles.rows() != poly->GetNumberOfCells())
+    throw std::runtime_error("patch surface: every cell must be a triangle");
+
+  std::map<std::array<double, 3>, int> vertexAt;
+  for (Eigen::Index v = 0; v < boundary.surface.vertices.rows(); ++v)
+    vertexAt[{ boundary.surface.vertices(v, 0), boundary.surface.vertices(v, 1), boundary.surface.vertices(v, 2) }] =
+      static_cast<int>(v);
+  std::map<std::array<int, 3>, int> triangleOf;
+  for (Eigen::Index t = 0; t < boundary.surface.triangles.rows(); ++t)
+  {
+    std::array<int, 3> k = { boundary.surface.triangles(t, 0), boundary.surface.triangles(t, 1),
+      boundary.surface.triangles(t, 2) };
+    std::sort(k.begin(), k.end());
+    triangleOf[k] = static_cast<int>(t);
+  }
+  std::vector<int> labels(static_cast<size_t>(boundary.surface.triangles.rows()), -1);
+  int matched = 0;
+  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
+  {
+    std::array<int, 3> k;
+    bool found = true;
+    for (int c = 0; c < 3 && found; ++c)
+    {
+      const auto p = surface.vertices.row(surface.triangles(t, c));
+      const auto it = vertexAt.find({ p[0], p[1], p[2] });
+      found = it != vertexAt.end();
+      k[c] = found ? it->second : -1;
+    }
+    std::sort(k.begin(), k.end());
+    const auto it = found ? triangleOf.find(k) : triangleOf.end();
+    if (it == triangleOf.end())
+      continue;
+    labels[it->second] = static_cast<int>(ids->GetComponent(t, 0));
+    ++matched;
+  }
+  if (matched != static_cast<int>(labels.size()) || matched != surface.triangles.rows())
+    throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(matched) +
+      " of " + std::to_string(labels.size()) + " boundary triangles found)");
+  return labels;
+}
+} // namespace
+
+vtkPillowPartition::vtkPillowPartition()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(3);
+}
+
+int vtkPillowPartition::FillInputPortInformation(int port, vtkInformation* info)
+{
+  if (port == 0)
+  {
+    // Any data set: fromDataSet names the first cell that is not a tet.
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataSet");
+    return 1;
+  }
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkPillowPartition::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  const char* types[3] = { "vtkMultiBlockDataSet", "vtkUnstructuredGrid", "vtkPolyData" };
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), types[port]);
+  return 1;
+}
+
+int vtkPillowPartition::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
+  vtkPolyData* patches = vtkPolyData::GetData(inputVector[1], 0);
+  vtkMultiBlockDataSet* blocks = vtkMultiBlockDataSet::GetData(outputVector, 0);
+  vtkUnstructuredGrid* parameterized = vtkUnstructuredGrid::GetData(outputVector, 1);
+  vtkPolyData* boundaryOut = vtkPolyData::GetData(outputVector, 2);
+
+  using Clock = std::chrono::steady_clock;
+  auto start = Clock::now();
+  std::vector<std::pair<const char*, double>> stages;
+  auto stage = [&](const char* name, double progress) {
+    const auto now = Clock::now();
+    const double seconds = std::chrono::duration<double>(now - start).count();
+    start = now;
+    stages.emplace_back(name, seconds);
+    vtkLogF(INFO, "PillowPartition: %s %.3f s", name, seconds);
+    this->UpdateProgress(progress);
+  };
+
+  try
+  {
+    pillow::TetMesh raw, mesh;
+    std::string error;
+    if (!input || !pillow::vtk::fromDataSet(input, raw, error))
+      throw std::runtime_error(input ? error : std::string("no input"));
+    std::vector<int> vertexMap;
+    const pillow::ValidationResult valid = pillow::prepareTetMesh(raw, mesh, vertexMap);
+    if (!valid.ok)
+      throw std::runtime_error(valid.message);
+    const pillow::TetBoundary boundary = pillow::boundaryOfTetMesh(mesh);
+    stage("validation", 0.05);
+
+    pillow::CubeSegmentation segmentation;
+    if (patches)
+      segmentation = pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary));
+    else
+    {
+      pillow::SegmentationOptions options;
+      options.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
+      segmentation = pillow::segmentBoundary(boundary.surface, options);
+    }
+    stage("segmentation", 0.2);
+
+    pillow::VolumeParameterizationOptions options;
+    options.splitConstrainedEdges = this->SplitConstrainedEdges;
+    options.untangle.maxSweeps = this->MaxUntangleSweeps;
+    const pillow::VolumeParameterization param =
+      pillow::parameterizeVolume(mesh, boundary, segmentation, options);
+    if (param.untangle.invertedAfter > 0)
+      throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
+        " tets stay inverted after untangling (" + std::to_string(param.untangle.frozenInverted) +
+        " of them have all vertices on the boundary)");
+    stage("parameterization", 0.6);
+
+    const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords);
+    stage("partition", 0.9);
+
+    blocks->ShallowCopy(pillow::vtk::partitionToVTK(partition));
+    int folded = 0;
+    for (const auto& b : partition.blocks)
+      folded += b.foldedTets;
+    addField<vtkIntArray>(blocks, "SplitEdges", param.splitEdges);
+    addField<vtkIntArray>(blocks, "InvertedHarmonic", param.invertedHarmonic);
+    addField<vtkIntArray>(blocks, "InvertedAfterUntangle", param.untangle.invertedAfter);
+    addField<vtkIntArray>(blocks, "UntangleSweeps", param.untangle.sweeps);
+    addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
+    vtkNew<vtkIntArray> patchIds;
+    patchIds->SetName("PatchId");
+    for (int p : segmentation.patchOfTriangle)
+      patchIds->InsertNextValue(p);
+
+    parameterized->ShallowCopy(pillow::vtk::toUnstructuredGrid(param.mesh));
+    parameterized->GetPointData()->AddArray(pointArray(param.cubeCoords, "CubeCoords"));
+
+    boundaryOut->ShallowCopy(pillow::vtk::toPolyData(boundary.surface));
+    boundaryOut->GetCellData()->AddArray(patchIds);
+    Eigen::MatrixX3d surfaceCube(boundary.tetVertex.size(), 3);
+    for (Eigen::Index v = 0; v < boundary.tetVertex.size(); ++v)
+      surfaceCube.row(v) = param.cubeCoords.row(boundary.tetVertex(v));
+    boundaryOut->GetPointData()->AddArray(pointArray(surfaceCube, "CubeCoords"));
+    stage("output", 1.0);
+    for (const auto& [name, seconds] : stages)
+      addField<vtkDoubleArray>(blocks, (std::string("Seconds_") + name).c_str(), seconds);
+  }
+  catch (const std::exception& e)
+  {
+    blocks->Initialize();
+    parameterized->Initialize();
+    boundaryOut->Initialize();
+    vtkErrorMacro("PillowPartition: " << e.what());
+  }
+  return 1;
+}
+
+void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "SegmentationMethod: " << this->SegmentationMethod << "\n";
+  os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
+  os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";
+}

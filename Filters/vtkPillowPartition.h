@@ -1,0 +1,61 @@
+/**
+ * @class vtkPillowPartition
+ * @brief The pillow partition of a tet mesh (paper §5.1): cube parameterization of the mesh
+ * and its cut into the 7 sub-volumes of the pillowed cube.
+ *
+ * Input 0: a vtkUnstructuredGrid of tetrahedra (one genus-0 solid). Input 1 (optional): a
+ * vtkPolyData with cell data PatchId (0..5: -X +X -Y +Y -Z +Z) on the mesh's boundary
+ * triangles (matched by point coordinates); without it the boundary is segmented
+ * automatically (Core/CubeSegmentation.h).
+ * Output 0: vtkMultiBlockDataSet of 7 vtkUnstructuredGrid blocks "Core", "-X", "+X", "-Y",
+ * "+Y", "-Z", "+Z" with point data BlockCoords and CubeCoords (writable as .vtm).
+ * Output 1: the parameterized tet mesh (the input plus the midpoints of split edges, see
+ * SplitConstrainedEdges) with point data CubeCoords.
+ * Output 2: the input's boundary surface with cell data PatchId, to inspect or edit the
+ * segmentation and feed it back into input 1.
+ * Counts (split edges, inverted tets, folded block tets) and per-stage seconds are field
+ * data of output 0 and go to the log. Bad input: one error line, empty outputs.
+ */
+#pragma once
+
+#include "PillowFiltersModule.h"
+
+#include <vtkMultiBlockDataSetAlgorithm.h>
+
+class PILLOWFILTERS_EXPORT vtkPillowPartition : public vtkMultiBlockDataSetAlgorithm
+{
+public:
+  static vtkPillowPartition* New();
+  vtkTypeMacro(vtkPillowPartition, vtkMultiBlockDataSetAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Automatic segmentation: 0 automatic, 1 normal labels only, 2 cut graph only
+  /// (pillow::SegmentationMethod). Ignored when input 1 gives the labels.
+  vtkSetClampMacro(SegmentationMethod, int, 0, 2);
+  vtkGetMacro(SegmentationMethod, int);
+
+  /// Split the edges no valid cube map can have (VolumeParameterizationOptions).
+  vtkSetMacro(SplitConstrainedEdges, bool);
+  vtkGetMacro(SplitConstrainedEdges, bool);
+  vtkBooleanMacro(SplitConstrainedEdges, bool);
+
+  /// Gauss–Seidel sweeps the untangler may spend on the tets the harmonic map inverts.
+  vtkSetClampMacro(MaxUntangleSweeps, int, 0, 10000);
+  vtkGetMacro(MaxUntangleSweeps, int);
+
+protected:
+  vtkPillowPartition();
+  ~vtkPillowPartition() override = default;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int SegmentationMethod = 0;
+  bool SplitConstrainedEdges = true;
+  int MaxUntangleSweeps = 200;
+
+private:
+  vtkPillowPartition(const vtkPillowPartition&) = delete;
+  void operator=(const vtkPillowPartition&) = delete;
+};

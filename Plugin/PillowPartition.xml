@@ -1,0 +1,91 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="PillowPartition" class="vtkPillowPartition" label="Pillow Partition">
+      <Documentation
+        short_help="Cube parameterization of a tet mesh and its pillow partition into 7 sub-volumes."
+        long_help="Maps a genus-0 tet mesh onto the unit cube and cuts it into the core and six frusta of the pillowed cube (paper §5.1).">
+        The boundary is segmented into six patches (automatically, or by the PatchId cell
+        array of the optional Patches input), mapped onto the cube faces (chord length on the
+        12 patch-boundary curves, mean-value maps on the patches), the interior by a discrete
+        harmonic map, untangled where the harmonic map folds. The mesh is then cut along the
+        core faces and the 12 diagonal faces of the pillowed cube. Output 0: the 7 blocks
+        (Core, -X, +X, -Y, +Y, -Z, +Z) with point data BlockCoords and CubeCoords. Output 1:
+        the parameterized tet mesh with point data CubeCoords. Output 2: the boundary surface
+        with cell data PatchId (edit it and connect it to Patches to change the segmentation).
+      </Documentation>
+
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkUnstructuredGrid" />
+        </DataTypeDomain>
+        <Documentation>
+          A tet mesh of one genus-0 solid (only VTK_TETRA cells), e.g. the output of TetGenMesh.
+        </Documentation>
+      </InputProperty>
+
+      <InputProperty name="Patches" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="1" />
+        <Documentation>
+          Optional: the mesh's boundary triangles (same point coordinates) with a cell array
+          PatchId in 0..5 (-X, +X, -Y, +Y, -Z, +Z) giving six disk-like patches meeting like the
+          faces of a cube. Without it the boundary is segmented automatically.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
+      </InputProperty>
+
+      <IntVectorProperty name="SegmentationMethod" command="SetSegmentationMethod"
+        number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic" />
+          <Entry value="1" text="Normal labels" />
+          <Entry value="2" text="Cut graph" />
+        </EnumerationDomain>
+        <Documentation>
+          How the boundary is split into six patches when no Patches input is given. Automatic:
+          polycube-like labelling of the normals, and the cut-graph construction when that
+          cannot be cleaned into six cube-like disks. Normal labels / Cut graph: only that one.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SplitConstrainedEdges" command="SetSplitConstrainedEdges"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Split at their midpoints the edges no valid cube map can have: inner edges with both
+          ends on one boundary patch, patch edges with both ends on one patch-boundary curve,
+          and inner edges of tets that the boundary map alone makes flat. Off: the mesh as
+          given (such meshes keep flat or inverted tets and fail).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="MaxUntangleSweeps" command="SetMaxUntangleSweeps"
+        number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="0" max="10000" />
+        <Documentation>
+          How many sweeps over the vertices of inverted tets the untangler may make to remove the
+          folds of the harmonic map (regularized mean-ratio energy of Escobar et al.).
+        </Documentation>
+      </IntVectorProperty>
+
+      <OutputPort name="Blocks" index="0" />
+      <OutputPort name="Parameterized Mesh" index="1" />
+      <OutputPort name="Patches" index="2" />
+      <Hints>
+        <ShowInMenu category="Trivariate Splines" />
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

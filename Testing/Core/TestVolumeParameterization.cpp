@@ -1,0 +1,176 @@
+// Volume parameterization onto the unit cube (VolumeParameterization.h): linear precision on
+// the cube itself, exact boundary conditions, and a bijection (no inverted tet, volume 1) on a
+// warped cube and on an ellipsoid.
+#include "TestBoxMeshes.h"
+#include "MeanValueMap.h"
+#include "TetEdgeSplit.h"
+#include "VolumeParameterization.h"
+
+#include <gtest/gtest.h>
+
+using namespace pillow;
+
+namespace
+{
+struct Parameterized
+{
+  TetMesh input;
+  VolumeParameterization param;
+};
+
+Parameterized parameterizeBox(const TetMesh& mesh, int n)
+{
+  const Eigen::MatrixX3d reference = test::unitCubeTetMesh(n).vertices;
+  const TetBoundary boundary = boundaryOfTetMesh(mesh);
+  return { mesh, parameterizeVolume(mesh, boundary, test::referenceCubeSegmentation(boundary, reference)) };
+}
+
+double parameterVolume(const VolumeParameterization& p)
+{
+  double v = 0;
+  for (Eigen::Index t = 0; t < p.mesh.tets.rows(); ++t)
+    v += signedTetVolume(p.cubeCoords, p.mesh.tets, t);
+  return v;
+}
+
+// Boundary vertices of every patch lie exactly on its cube face.
+void expectExactBoundary(const VolumeParameterization& p)
+{
+  ASSERT_EQ(p.patchOfTriangle.size(), static_cast<size_t>(p.boundary.surface.triangles.rows()));
+  for (Eigen::Index f = 0; f < p.boundary.surface.triangles.rows(); ++f)
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = p.boundary.tetVertex(p.boundary.surface.triangles(f, c));
+      const int patch = p.patchOfTriangle[f];
+      EXPECT_EQ(p.cubeCoords(v, patch / 2), patch % 2);
+    }
+}
+} // namespace
+
+TEST(VolumeParameterization, LinearPrecisionOnTheUnitCube)
+{
+  for (int n : { 3, 4 })
+  {
+    const Parameterized r = parameterizeBox(test::unitCubeTetMesh(n), n);
+    EXPECT_EQ(r.param.splitEdges, 0);
+    ASSERT_EQ(r.param.mesh.vertices.rows(), r.input.vertices.rows());
+    EXPECT_EQ(r.param.invertedHarmonic, 0);
+    EXPECT_EQ(r.param.untangle.invertedAfter, 0);
+    EXPECT_LT((r.param.cubeCoords - r.input.vertices).cwiseAbs().maxCoeff(), 1e-9) << "n = " << n;
+    expectExactBoundary(r.param);
+  }
+}
+
+TEST(VolumeParameterization, WarpedCubeIsABijection)
+{
+  const Parameterized r = parameterizeBox(test::warpedCubeTetMesh(6), 6);
+  EXPECT_EQ(r.param.untangle.invertedAfter, 0);
+  EXPECT_NEAR(parameterVolume(r.param), 1.0, 1e-12);
+  EXPECT_GE(r.param.cubeCoords.minCoeff(), 0.0);
+  EXPECT_LE(r.param.cubeCoords.maxCoeff(), 1.0);
+  expectExactBoundary(r.param);
+  // Chord length along the x edge through corner 0 (grid vertices 0..n, in order).
+  const int n = 6;
+  double total = 0;
+  std::vector<double> arc(1, 0.0);
+  for (int i = 1; i <= n; ++i)
+    arc.push_back(total += (r.input.vertices.row(i) - r.input.vertices.row(i - 1)).norm());
+  for (int i = 0; i <= n; ++i)
+  {
+    EXPECT_NEAR(r.param.cubeCoords(i, 0), arc[i] / total, 1e-15);
+    EXPECT_EQ(r.param.cubeCoords(i, 1), 0.0);
+    EXPECT_EQ(r.param.cubeCoords(i, 2), 0.0);
+  }
+}
+
+TEST(VolumeParameterization, EllipsoidIsABijection)
+{
+  const Parameterized r = parameterizeBox(test::ellipsoidTetMesh(8), 8);
+  for (Eigen::Index t = 0; t < r.input.tets.rows(); ++t)
+    ASSERT_GT(signedTetVolume(r.input.vertices, r.input.tets, t), 0.0);
+  EXPECT_EQ(r.param.untangle.invertedAfter, 0);
+  EXPECT_NEAR(parameterVolume(r.param), 1.0, 1e-12);
+  expectExactBoundary(r.param);
+}
+
+TEST(VolumeParameterization, UntanglesAFoldedInterior)
+{
+  // Move an interior vertex of the exact cube far across its neighbours: tets fold, the
+  // untangler must restore a bijection (every tet positive, the volume stays 1).
+  const int n = 4;
+  const TetMesh mesh = test::unitCubeTetMesh(n);
+  Eigen::MatrixX3d x = mesh.vertices;
+  const int v = 1 + (n + 1) * (1 + (n + 1) * 1); // grid point (1,1,1)/n
+  x.row(v) = Eigen::RowVector3d(0.6, 0.55, 0.5);
+  std::vector<char> movable(static_cast<size_t>(x.rows()), 0);
+  for (Eigen::Index i = 0; i < x.rows(); ++i)
+    movable[i] = (mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all();
+  const UntangleReport rep = untangleTets(mesh.tets, x, movable);
+  EXPECT_GT(rep.invertedBefore, 0);
+  EXPECT_EQ(rep.invertedAfter, 0);
+  double vol = 0;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+  {
+    EXPECT_GT(signedTetVolume(x, mesh.tets, t), 0.0);
+    vol += signedTetVolume(x, mesh.tets, t);
+  }
+  EXPECT_NEAR(vol, 1.0, 1e-12);
+}
+
+TEST(VolumeParameterization, MeanValueMapReproducesAPlane)
+{
+  // A planar patch with its border fixed at its own positions maps onto itself.
+  const TetMesh cube = test::unitCubeTetMesh(5);
+  const TetBoundary b = boundaryOfTetMesh(cube);
+  std::vector<std::array<int, 3>> tris;
+  for (Eigen::Index f = 0; f < b.surface.triangles.rows(); ++f)
+  {
+    std::array<int, 3> t;
+    bool onZ0 = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      t[c] = b.tetVertex(b.surface.triangles(f, c));
+      onZ0 = onZ0 && cube.vertices(t[c], 2) == 0;
+    }
+    if (onZ0)
+      tris.push_back(t);
+  }
+  ASSERT_EQ(tris.size(), 50u);
+  std::vector<char> fixed(static_cast<size_t>(cube.vertices.rows()), 1);
+  Eigen::MatrixX3d u = cube.vertices;
+  for (const auto& t : tris)
+    for (int v : t)
+      if (cube.vertices(v, 0) > 0 && cube.vertices(v, 0) < 1 && cube.vertices(v, 1) > 0 && cube.vertices(v, 1) < 1)
+      {
+        fixed[v] = 0;
+        u.row(v).setZero();
+      }
+  meanValueMap(cube.vertices, tris, fixed, u);
+  EXPECT_LT((u - cube.vertices).cwiseAbs().maxCoeff(), 1e-12);
+}
+
+TEST(VolumeParameterization, EdgeSplitKeepsTheMeshConforming)
+{
+  const TetMesh cube = test::unitCubeTetMesh(2);
+  TetEdgeSplitter s(cube, TetFaceLabels::Constant(cube.tets.rows(), 4, -1));
+  // The inner diagonal of cell (0,0,0): corner 0 to the cube centre (6 tets around it).
+  const int centre = 1 + 3 * (1 + 3 * 1);
+  std::vector<int> labels;
+  ASSERT_TRUE(s.edgeFaceLabels(0, centre, labels));
+  EXPECT_TRUE(labels.empty()); // an inner edge
+  const int m = s.split(0, centre);
+  const TetMesh out = s.mesh();
+  EXPECT_EQ(m, 27);
+  EXPECT_EQ(out.tets.rows(), cube.tets.rows() + 6);
+  EXPECT_EQ(out.vertices.row(m), Eigen::RowVector3d(0.25, 0.25, 0.25));
+  double vol = 0;
+  for (Eigen::Index t = 0; t < out.tets.rows(); ++t)
+  {
+    EXPECT_GT(signedTetVolume(out.vertices, out.tets, t), 0.0);
+    vol += signedTetVolume(out.vertices, out.tets, t);
+  }
+  EXPECT_NEAR(vol, 1.0, 1e-14);
+  // Still closed: the same boundary area, no new boundary faces.
+  EXPECT_EQ(boundaryOfTetMesh(out).surface.triangles.rows(), boundaryOfTetMesh(cube).surface.triangles.rows());
+  EXPECT_FALSE(s.edgeFaceLabels(0, centre, labels)); // the edge is gone
+}
