@@ -269,9 +269,10 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   logLine(fit, s.str());
 
   // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,
-  // relax the interior control points towards the mean of their grid neighbours (a discrete
-  // harmonic smoothing that removes folds of the sampled net), then, if still needed, the
-  // non-corner points of the boundary surfaces too.
+  // relax the control points of the failing elements towards the mean of their grid neighbours
+  // (a local discrete harmonic smoothing that removes folds of the sampled net); outer-surface
+  // points join only when interior moves alone do not help. A round is kept only if it lowers
+  // the number of failing elements.
   ControlPoints X = gatherGlobal(fit.topology, fit.solids);
   int bad = invalidCount(fit, options, X);
   if (bad == 0)
@@ -281,44 +282,117 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   }
   const int before = bad;
   const auto grids = solidGrids(fit.topology);
-  std::vector<char> outer(fit.topology.numGlobal, 0);
+  std::vector<char> outer(fit.topology.numGlobal, 0), onCurve(fit.topology.numGlobal, 0);
   for (const PillowEntity& f : fit.topology.faces)
     if (f.outer)
       for (int id : f.globalIds)
         outer[id] = 1;
-  std::vector<char> corner(fit.topology.numGlobal, 0);
+  std::vector<char> blockCorner(fit.topology.numGlobal, 0);
   for (const PillowEntity& c : fit.topology.curves)
-    for (int id : c.globalIds)
-      corner[id] = 1; // curve points stay: they carry the block structure
-  int rounds = 0;
-  for (; rounds < 60 && bad > 0; ++rounds)
   {
-    const bool moveOuter = rounds >= 30;
-    ControlPoints sum = ControlPoints::Zero(X.rows(), 3);
-    Eigen::VectorXd count = Eigen::VectorXd::Zero(X.rows());
-    for (const ControlGrid& g : grids)
-      for (int d = 0; d < 3; ++d)
-        for (const auto& e : gridEdges(g, d))
-        {
-          sum.row(e.first) += X.row(e.second);
-          sum.row(e.second) += X.row(e.first);
-          count[e.first] += 1;
-          count[e.second] += 1;
-        }
-    for (Eigen::Index i = 0; i < X.rows(); ++i)
+    for (int id : c.globalIds)
+      onCurve[id] = 1; // curve points join the outer ones in the second phase
+    if (c.outer) // the 8 cube corners are the solid's corner vertices: they never move
+      blockCorner[c.globalIds.front()] = blockCorner[c.globalIds.back()] = 1;
+  }
+  std::vector<std::vector<int>> neighbours(fit.topology.numGlobal);
+  for (const ControlGrid& g : grids)
+    for (int d = 0; d < 3; ++d)
+      for (const auto& e : gridEdges(g, d))
+      {
+        neighbours[e.first].push_back(e.second);
+        neighbours[e.second].push_back(e.first);
+      }
+  const int p = fit.topology.degree;
+  int rounds = 0, stalled = 0, ring = 0;
+  double relax = 0.5;
+  bool moveOuter = false;
+  for (; rounds < 200 && bad > 0; ++rounds)
+  {
+    // Control points of the failing elements (element e of a direction uses points e..e+p).
+    std::set<int> active;
+    for (int b = 0; b < kPillowBlocks; ++b)
     {
-      if (corner[i] || (outer[i] && !moveOuter) || count[i] == 0)
-        continue;
-      X.row(i) = 0.5 * X.row(i) + 0.5 * sum.row(i) / count[i];
+      const auto n = fit.topology.sizes[b];
+      const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
+      const int e0 = n[0] - p, e1 = n[1] - p;
+      for (size_t e = 0; e < cert.size(); ++e)
+      {
+        if (cert[e].sign == JacobianSign::Positive)
+          continue;
+        const int ei = static_cast<int>(e) % e0, ej = (static_cast<int>(e) / e0) % e1,
+                  ek = static_cast<int>(e) / (e0 * e1);
+        for (int c = ek; c <= ek + p; ++c)
+          for (int bb = ej; bb <= ej + p; ++bb)
+            for (int a = ei; a <= ei + p; ++a)
+              active.insert(fit.topology.globalId[b][a + n[0] * (bb + n[1] * c)]);
+      }
     }
-    scatterGlobal(fit.topology, X, fit.solids);
-    bad = invalidCount(fit, options, X);
+    for (int r = 0; r < ring; ++r)
+    {
+      std::set<int> grown = active;
+      for (int i : active)
+        grown.insert(neighbours[i].begin(), neighbours[i].end());
+      active.swap(grown);
+    }
+    ControlPoints Y = X;
+    for (int i : active)
+    {
+      if (blockCorner[i] || ((onCurve[i] || outer[i]) && !moveOuter) || neighbours[i].empty())
+        continue;
+      Eigen::RowVector3d mean = Eigen::RowVector3d::Zero();
+      for (int j : neighbours[i])
+        mean += X.row(j);
+      Y.row(i) = (1.0 - relax) * X.row(i) + relax * mean / neighbours[i].size();
+    }
+    std::vector<BSplineSolid> trial = fit.solids;
+    scatterGlobal(fit.topology, Y, trial);
+    PillowFit probe{ fit.topology, trial, {} };
+    const int now = invalidCount(probe, options, Y);
+    if (now < bad)
+    {
+      X = Y;
+      fit.solids = trial;
+      bad = now;
+      stalled = 0;
+    }
+    else
+    {
+      // Stalled: a gentler step, then a wider neighbourhood, then the boundary points too.
+      ++stalled;
+      relax = stalled % 2 ? 0.2 : 0.5;
+      if (stalled % 2 == 0)
+        ring = std::min(ring + 1, 3);
+      if (stalled >= 8)
+      {
+        if (moveOuter)
+          break;
+        moveOuter = true;
+        stalled = ring = 0;
+      }
+    }
   }
   std::ostringstream r;
   r << "initial solids: " << before << " invalid "
     << (options.validity == PillowValidity::Certified ? "Bézier elements" : "sub-grids (Prop. 3)")
     << "; repaired by " << rounds << " rounds of grid smoothing, " << bad << " left";
   logLine(fit, r.str());
+  if (bad > 0)
+  {
+    std::ostringstream where;
+    for (int b = 0; b < kPillowBlocks; ++b)
+    {
+      int n = 0, u = 0;
+      const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
+      for (size_t e = 0; e < cert.size(); ++e)
+      {
+        const ElementCertificate& c = cert[e];
+        n += c.sign != JacobianSign::Positive, u += c.sign == JacobianSign::Undecided;
+      }
+      where << (b ? ", " : "") << "block " << b << ": " << n << " (" << u << " undecided)";
+    }
+    logLine(fit, "initial solids: elements without det J > 0 per block: " + where.str());
+  }
   if (bad > 0)
     throw std::runtime_error("no valid initial solids: " + std::to_string(bad) +
       (options.validity == PillowValidity::Certified ? " Bézier elements without det J > 0"
