@@ -29,6 +29,14 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
 {
   const double gn = g.norm();
   double dot = -(D.array() * g.array()).sum(), nn = D.squaredNorm();
+  // Beyond the paper, for speed: when moving every point by its full D_i (all τ_i = 1) is
+  // feasible as a whole, those are the largest weights; the point-by-point search below runs
+  // only when it is not. (The reference is restored to X either way.)
+  if (validity && cosine(dot, nn, gn) > o.deltaD && validity->trySetReference(X + D))
+  {
+    validity->trySetReference(X);
+    return cosine(dot, nn, gn);
+  }
   const int n = o.tauSteps;
   for (Eigen::Index i = 0; i < D.rows(); ++i)
   {

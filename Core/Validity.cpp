@@ -592,11 +592,53 @@ std::vector<char> CertifiedValidity::holdsAt(const ControlPoints& X)
 
 bool CertifiedValidity::trySetReference(const ControlPoints& X)
 {
-  const auto holds = holdsAt(X);
-  for (size_t c = 0; c < holds.size(); ++c)
-    if (enforced_[c] && !holds[c])
-      return false;
+  if (!loaded_)
+  {
+    const auto holds = holdsAt(X);
+    for (size_t c = 0; c < holds.size(); ++c)
+      if (enforced_[c] && !holds[c])
+        return false;
+    load(X);
+    loaded_ = true;
+    return true;
+  }
+  // Only the elements whose control points moved since the reference can change sign.
+  std::vector<char> mark(numConditions(), 0);
+  std::vector<std::pair<int, std::array<int, 3>>> touched;
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+  {
+    const auto& refs = pointRefs_[i];
+    if (refs.empty() || solids_[refs[0].first].coefs.row(refs[0].second) == X.row(i))
+      continue;
+    for (const auto& [s, l] : refs)
+    {
+      const auto n = solids_[s].sizes();
+      const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
+      const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
+      for (int c = range[2][0]; c <= range[2][1]; ++c)
+        for (int b = range[1][0]; b <= range[1][1]; ++b)
+          for (int a = range[0][0]; a <= range[0][1]; ++a)
+          {
+            const int id = elementStart_[s] + a + n0 * (b + n1 * c);
+            if (!mark[id] && enforced_[id])
+            {
+              mark[id] = 1;
+              touched.push_back({ s, { a, b, c } });
+            }
+          }
+    }
+  }
+  std::vector<ControlPoints> saved;
+  for (const auto& h : solids_)
+    saved.push_back(h.coefs);
   load(X);
+  for (const auto& [s, e] : touched)
+    if (!elementPositive(s, e))
+    {
+      for (size_t k = 0; k < solids_.size(); ++k)
+        solids_[k].coefs = saved[k];
+      return false;
+    }
   return true;
 }
 
@@ -611,6 +653,7 @@ int CertifiedValidity::relaxViolated(const ControlPoints& X)
       ++relaxed;
     }
   load(X);
+  loaded_ = true;
   return relaxed;
 }
 

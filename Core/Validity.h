@@ -170,6 +170,7 @@ private:
   std::vector<char> enforced_;
   std::vector<std::vector<std::pair<int, int>>> pointRefs_; // per point: (solid, local index)
   int maxDepth_;
+  bool loaded_ = false; // the solids hold the reference configuration (incremental checks)
 };
 
 /// Whole objects (their grids' conditions in one go).

@@ -27,3 +27,13 @@ foreach(test_file IN LISTS pillow_render_tests)
   set_tests_properties(render.${name} PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS render
     TIMEOUT 600)
 endforeach()
+
+# The ParaView GUI itself loads the plugin (Plugin Manager path) and runs a filter.
+find_program(PARAVIEW_GUI paraview)
+if(PARAVIEW_GUI)
+  add_test(NAME gui.plugin_loads
+    COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PARAVIEW_GUI}"
+      "--script=${CMAKE_CURRENT_SOURCE_DIR}/gui_plugin.py" --exit)
+  set_tests_properties(gui.plugin_loads PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS render
+    PASS_REGULAR_EXPRESSION "GUI-OK 189" TIMEOUT 300)
+endif()
