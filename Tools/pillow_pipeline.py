@@ -252,7 +252,7 @@ def run_chain(opts):
 
     fit_data = sm.Fetch(last)
     solids_block = fit_data.GetBlock(0) if fit_data.IsA("vtkMultiBlockDataSet") else fit_data
-    stats = sm.Fetch(sj, 1)
+    stats = sm.Fetch(sj, idx=1)
     quality = _table_row(stats)
     report.update({
         "grid": _field(solids_block, "Grid", opts.grid),
@@ -275,7 +275,7 @@ def run_chain(opts):
     if report["grid"] is not None:
         report["grid"] = [int(g) for g in report["grid"]]
 
-    _write_vtu(sm.Fetch(sj, 0), os.path.join(opts.out, "solids.vtu"))
+    _write_vtu(sm.Fetch(sj, idx=0), os.path.join(opts.out, "solids.vtu"))
     try:
         import pillow_render
         pillow_render.render_jacobian(sj, os.path.join(opts.out, "jacobian.png"))
