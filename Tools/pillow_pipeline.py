@@ -112,8 +112,10 @@ class _Messages:
     def __init__(self):
         import tempfile
         from vtkmodules.vtkCommonCore import vtkLogger
+        import atexit
         fd, self.path = tempfile.mkstemp(prefix="pillow-vtk-", suffix=".log")
         os.close(fd)
+        atexit.register(lambda p=self.path: os.path.exists(p) and os.remove(p))
         vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
         vtkLogger.LogToFile(self.path, vtkLogger.TRUNCATE, vtkLogger.VERBOSITY_WARNING)
         self.offset = 0
@@ -132,12 +134,19 @@ class _Messages:
         return chosen
 
 
+_loaded_plugins = set()
+
+
 def load_plugin(ns):
+    """Loads the plugin once per process (a second LoadPlugin logs a spurious error)."""
     from paraview.simple import LoadPlugin
     plugin = os.environ.get("PILLOW_PLUGIN")
+    if plugin in _loaded_plugins:
+        return
     if not plugin or not os.path.isfile(plugin):
         raise PillowError("plugin not found (PILLOW_PLUGIN=%s); build with ./pillow test first" % plugin)
     LoadPlugin(plugin, remote=False, ns=ns)
+    _loaded_plugins.add(plugin)
 
 
 def _update(proxy, messages, what, port=0):
@@ -170,8 +179,8 @@ def run_chain(opts):
     from paraview import servermanager as sm
 
     ns = vars(pv)
-    messages = _Messages()
     load_plugin(ns)
+    messages = _Messages()
     os.makedirs(opts.out, exist_ok=True)
     for stale in ("solids.xml", "solids.vtu", "report.json", "jacobian.png"):
         path = os.path.join(opts.out, stale)

@@ -23,7 +23,7 @@ foreach(test_file IN LISTS pillow_render_tests)
   get_filename_component(name "${test_file}" NAME_WE)
   add_test(NAME render.${name}
     COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
-      $<TARGET_FILE:ParaView::pvbatch> --force-offscreen-rendering "${test_file}")
+      $<TARGET_FILE:ParaView::pvbatch> "${test_file}")
   set_tests_properties(render.${name} PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS render
     TIMEOUT 600)
 endforeach()
