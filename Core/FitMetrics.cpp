@@ -63,6 +63,23 @@ FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
   });
 }
 
+FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
+  const PillowPartitionResult& partition)
+{
+  Eigen::Index n = 0;
+  for (const auto& b : partition.blocks)
+    n += b.mesh.vertices.rows();
+  Eigen::MatrixX3d vertices(n, 3), cube(n, 3);
+  n = 0;
+  for (const auto& b : partition.blocks)
+  {
+    vertices.middleRows(n, b.mesh.vertices.rows()) = b.mesh.vertices;
+    cube.middleRows(n, b.cubeCoords.rows()) = b.cubeCoords;
+    n += b.mesh.vertices.rows();
+  }
+  return pillowFittingError(solids, vertices, cube);
+}
+
 FitError singleFittingError(const BSplineSolid& solid, const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3d& cubeCoords)
 {

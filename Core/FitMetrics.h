@@ -3,6 +3,7 @@
 #pragma once
 
 #include "MultiPatch.h"
+#include "PillowPartition.h"
 
 #include <vector>
 
@@ -19,6 +20,10 @@ struct FitError
 /// (each point evaluated in the block holding its cube point, PillowLayout.h).
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& cubeCoords);
+
+/// The same over every vertex of the partition's sub-volumes.
+FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
+  const PillowPartitionResult& partition);
 
 /// Fitting error of one solid over the whole cube (the `single` method).
 FitError singleFittingError(const BSplineSolid& solid, const Eigen::MatrixX3d& vertices,

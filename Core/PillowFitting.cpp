@@ -402,58 +402,59 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   return fit;
 }
 
-void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+namespace
+{
+/// §5.3.1-5.3.2: the entities (curves or faces) one by one, each a GFD problem on its inner
+/// control points; `terms` adds the stage's energy and sets the characteristic length.
+void fitEntities(PillowFit& fit, const PillowFitOptions& options,
+  const std::vector<PillowEntity>& entities, double epsilon, const char* name,
+  const std::function<void(StageProblem&, const ControlGrid&, const PillowEntity&, const ControlPoints&)>& terms)
 {
   ControlPoints X = gatherGlobal(fit.topology, fit.solids);
   auto validity = solidsConstraint(fit, options);
-  const double lc = options.weights.lambdaC;
   int done = 0, iterations = 0;
-  for (const PillowEntity& c : fit.topology.curves)
+  for (const PillowEntity& e : entities)
   {
-    const ControlGrid g = entityGrid(fit.topology, c);
+    const ControlGrid g = entityGrid(fit.topology, e);
     StageProblem sp = freeRows(fit, g);
     if (anyFree(sp))
     {
+      terms(sp, g, e, X);
+      if (!sp.terms.empty())
+        iterations += solve(sp, X, validity.get(), gfdOptions(options, epsilon)).iterations;
+    }
+    report(options.progress, double(++done) / entities.size());
+  }
+  scatterGlobal(fit.topology, X, fit.solids);
+  logLine(fit, std::string(name) + ": " + std::to_string(entities.size()) + " fitted, " +
+    std::to_string(iterations) + " GFD iterations");
+}
+} // namespace
+
+void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  const double lc = options.weights.lambdaC;
+  fitEntities(fit, options, fit.topology.curves, 1e-4, "curves",
+    [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& c, const ControlPoints& X) {
       addFitTerm(sp, fit, entityBases(fit, c), curveData(c, partition), c.globalIds, 1.0 - lc);
       const EdgeList edges = gridEdgesAlong(g, 0);
       addCone(sp, edges, lc); // E^c_val (eq. 16)
       sp.length = meanEdgeLength(X, edges);
-      if (!sp.terms.empty())
-        iterations += solve(sp, X, validity.get(), gfdOptions(options, 1e-4)).iterations;
-    }
-    report(options.progress, double(++done) / fit.topology.curves.size());
-  }
-  scatterGlobal(fit.topology, X, fit.solids);
-  logLine(fit, "curves: " + std::to_string(fit.topology.curves.size()) + " fitted, " +
-    std::to_string(iterations) + " GFD iterations");
+    });
 }
 
 void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
 {
-  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
-  auto validity = solidsConstraint(fit, options);
   const double ls = options.weights.lambdaS, ms = options.weights.muS;
-  int done = 0, iterations = 0;
-  for (const PillowEntity& f : fit.topology.faces)
-  {
-    const ControlGrid g = entityGrid(fit.topology, f);
-    StageProblem sp = freeRows(fit, g);
-    if (anyFree(sp))
-    {
+  fitEntities(fit, options, fit.topology.faces, 1e-5, "surfaces",
+    [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& f, const ControlPoints& X) {
       addFitTerm(sp, fit, entityBases(fit, f), faceData(f, partition), f.globalIds, 1.0 - ls - ms);
       const EdgeList eu = gridEdgesAlong(g, 0), ev = gridEdgesAlong(g, 1);
       addCone(sp, eu, ls); // E^s_u, E^s_v, E^s_uv (eq. 20)
       addCone(sp, ev, ls);
       addPerpendicular(sp, eu, ev, ms);
       sp.length = 0.5 * (meanEdgeLength(X, eu) + meanEdgeLength(X, ev));
-      if (!sp.terms.empty())
-        iterations += solve(sp, X, validity.get(), gfdOptions(options, 1e-5)).iterations;
-    }
-    report(options.progress, double(++done) / fit.topology.faces.size());
-  }
-  scatterGlobal(fit.topology, X, fit.solids);
-  logLine(fit, "surfaces: " + std::to_string(fit.topology.faces.size()) + " fitted, " +
-    std::to_string(iterations) + " GFD iterations");
+    });
 }
 
 void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)

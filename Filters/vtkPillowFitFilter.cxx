@@ -126,18 +126,7 @@ int vtkPillowFitFilter::RequestData(
     lap(stage);
 
     // 3. Measures of the result and the output blocks.
-    Eigen::Index nPoints = 0;
-    for (const auto& b : partition.blocks)
-      nPoints += b.mesh.vertices.rows();
-    Eigen::MatrixX3d vertices(nPoints, 3), cube(nPoints, 3);
-    nPoints = 0;
-    for (const auto& b : partition.blocks)
-    {
-      vertices.middleRows(nPoints, b.mesh.vertices.rows()) = b.mesh.vertices;
-      cube.middleRows(nPoints, b.cubeCoords.rows()) = b.cubeCoords;
-      nPoints += b.mesh.vertices.rows();
-    }
-    const pillow::FitError fe = pillow::pillowFittingError(fit.solids, vertices, cube);
+    const pillow::FitError fe = pillow::pillowFittingError(fit.solids, partition);
     const pillow::KinkStats kinks = pillow::g1Kinks(pillow::computeTopology(fit.solids));
 
     auto solids = pillow::vtk::toMultiBlock(fit.solids);

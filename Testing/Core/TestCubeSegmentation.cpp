@@ -5,6 +5,7 @@
 #include "CubeSegmentation.h"
 #include "PrincipalFrame.h"
 #include "TestMeshes.h"
+#include "TestSurfaces.h"
 #include "TestVtuReader.h"
 
 #include <gtest/gtest.h>
@@ -32,50 +33,7 @@ TriMesh boxSurface(int n, const Eigen::Vector3d& size)
   return s;
 }
 
-// Loop-free icosphere: the icosahedron, each triangle split in four `levels` times.
-TriMesh icosphere(int levels)
-{
-  const double g = (1 + std::sqrt(5.0)) / 2;
-  std::vector<Eigen::Vector3d> v = { { -1, g, 0 }, { 1, g, 0 }, { -1, -g, 0 }, { 1, -g, 0 }, { 0, -1, g },
-    { 0, 1, g }, { 0, -1, -g }, { 0, 1, -g }, { g, 0, -1 }, { g, 0, 1 }, { -g, 0, -1 }, { -g, 0, 1 } };
-  std::vector<std::array<int, 3>> f = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 }, { 0, 10, 11 },
-    { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 }, { 3, 4, 2 },
-    { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 }, { 8, 6, 7 },
-    { 9, 8, 1 } };
-  for (auto& p : v)
-    p.normalize();
-  for (int l = 0; l < levels; ++l)
-  {
-    std::map<std::pair<int, int>, int> mid;
-    const auto midpoint = [&](int a, int b) {
-      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
-      auto it = mid.find(key);
-      if (it != mid.end())
-        return it->second;
-      v.push_back((v[a] + v[b]).normalized());
-      return mid[key] = static_cast<int>(v.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> next;
-    for (const auto& t : f)
-    {
-      const int a = midpoint(t[0], t[1]), b = midpoint(t[1], t[2]), c = midpoint(t[2], t[0]);
-      next.push_back({ t[0], a, c });
-      next.push_back({ t[1], b, a });
-      next.push_back({ t[2], c, b });
-      next.push_back({ a, b, c });
-    }
-    f = next;
-  }
-  TriMesh s;
-  s.vertices.resize(static_cast<Eigen::Index>(v.size()), 3);
-  for (size_t i = 0; i < v.size(); ++i)
-    s.vertices.row(static_cast<Eigen::Index>(i)) = v[i].transpose();
-  s.triangles.resize(static_cast<Eigen::Index>(f.size()), 3);
-  for (size_t i = 0; i < f.size(); ++i)
-    for (int c = 0; c < 3; ++c)
-      s.triangles(static_cast<Eigen::Index>(i), c) = f[i][c];
-  return s;
-}
+using testsurfaces::icosphere;
 
 double enclosedVolume(const TriMesh& s)
 {

@@ -12,18 +12,7 @@ namespace
 // Each block meshed in its own parameters, placed by the exact block map.
 PillowPartitionResult syntheticPartition(int n)
 {
-  PillowPartitionResult p;
-  for (int b = 0; b < kPillowBlocks; ++b)
-  {
-    const TetMesh m = test::unitCubeTetMesh(n);
-    p.blocks[b].blockCoords = m.vertices;
-    p.blocks[b].mesh.tets = m.tets;
-    p.blocks[b].mesh.vertices.resize(m.vertices.rows(), 3);
-    for (int v = 0; v < m.vertices.rows(); ++v)
-      p.blocks[b].mesh.vertices.row(v) = blockToCube(b, m.vertices.row(v).transpose()).transpose();
-    p.blocks[b].cubeCoords = p.blocks[b].mesh.vertices;
-  }
-  return p;
+  return test::syntheticPillowPartition(n, [](const Eigen::Vector3d& c) { return c; });
 }
 } // namespace
 

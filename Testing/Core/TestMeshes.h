@@ -1,10 +1,13 @@
 // Procedural tet meshes for tests: the unit cube as an n×n×n grid of cubes, 6 tets each
-// (Kuhn/Freudenthal split along the main diagonal, all positively oriented, conforming).
+// (Kuhn/Freudenthal split along the main diagonal, all positively oriented, conforming), and
+// synthetic pillow partitions made of such meshes.
 #pragma once
 
+#include "PillowPartition.h"
 #include "TetMesh.h"
 
 #include <array>
+#include <functional>
 #include <vector>
 
 namespace pillow
@@ -51,6 +54,29 @@ inline double signedVolume(const Eigen::MatrixX3d& x, const TetMesh& m, int t)
   const Eigen::Vector3d a = x.row(m.tets(t, 0)), b = x.row(m.tets(t, 1)), c = x.row(m.tets(t, 2)),
                         d = x.row(m.tets(t, 3));
   return (b - a).dot((c - a).cross(d - a)) / 6.0;
+}
+
+/// A synthetic pillow partition: every block meshed as unitCubeTetMesh(n) in its own
+/// parameters, with cube coordinates from the exact block map and positions place(cube).
+inline PillowPartitionResult syntheticPillowPartition(int n,
+  const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place)
+{
+  PillowPartitionResult p;
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    const TetMesh m = unitCubeTetMesh(n);
+    p.blocks[b].blockCoords = m.vertices;
+    p.blocks[b].mesh.tets = m.tets;
+    p.blocks[b].cubeCoords.resize(m.vertices.rows(), 3);
+    p.blocks[b].mesh.vertices.resize(m.vertices.rows(), 3);
+    for (int v = 0; v < m.vertices.rows(); ++v)
+    {
+      const Eigen::Vector3d c = blockToCube(b, m.vertices.row(v).transpose());
+      p.blocks[b].cubeCoords.row(v) = c.transpose();
+      p.blocks[b].mesh.vertices.row(v) = place(c).transpose();
+    }
+  }
+  return p;
 }
 
 } // namespace test

@@ -20,38 +20,12 @@ Eigen::Vector3d warp(const Eigen::Vector3d& x)
 
 PillowPartitionResult warpedPartition(int n)
 {
-  PillowPartitionResult p;
-  for (int b = 0; b < kPillowBlocks; ++b)
-  {
-    const TetMesh m = test::unitCubeTetMesh(n);
-    p.blocks[b].blockCoords = m.vertices;
-    p.blocks[b].mesh.tets = m.tets;
-    p.blocks[b].cubeCoords.resize(m.vertices.rows(), 3);
-    p.blocks[b].mesh.vertices.resize(m.vertices.rows(), 3);
-    for (int v = 0; v < m.vertices.rows(); ++v)
-    {
-      const Eigen::Vector3d c = blockToCube(b, m.vertices.row(v).transpose());
-      p.blocks[b].cubeCoords.row(v) = c.transpose();
-      p.blocks[b].mesh.vertices.row(v) = warp(c).transpose();
-    }
-  }
-  return p;
+  return test::syntheticPillowPartition(n, warp);
 }
 
 double rms(const PillowFit& fit, const PillowPartitionResult& p)
 {
-  Eigen::Index n = 0;
-  for (const auto& b : p.blocks)
-    n += b.mesh.vertices.rows();
-  Eigen::MatrixX3d V(n, 3), C(n, 3);
-  n = 0;
-  for (const auto& b : p.blocks)
-  {
-    V.middleRows(n, b.mesh.vertices.rows()) = b.mesh.vertices;
-    C.middleRows(n, b.cubeCoords.rows()) = b.cubeCoords;
-    n += b.mesh.vertices.rows();
-  }
-  return pillowFittingError(fit.solids, V, C).rmsRel;
+  return pillowFittingError(fit.solids, p).rmsRel;
 }
 } // namespace
 
