@@ -271,7 +271,7 @@ int unfoldBlock(int b, PillowSubVolume& sv, const std::vector<unsigned>& faces)
     return 0;
   std::vector<char> movable(faces.size());
   for (size_t v = 0; v < faces.size(); ++v)
-    movable[v] = faces[v] == 0;
+    movable[v] = faces[v] == 0 ? kFreeVertex : kFixedVertex;
   UntangleOptions untangle;
   untangle.targetVolumeRatio = 1e-6; // repair only: what is valid stays where it is
   untangle.maxSweeps = 20;

@@ -73,6 +73,54 @@ int TetEdgeSplitter::split(int a, int b)
   return m;
 }
 
+int TetEdgeSplitter::splitFace(int a, int b, int c)
+{
+  std::vector<int> around;
+  for (int t : edgeTets(a, b))
+    if (std::find(tets_[t].begin(), tets_[t].end(), c) != tets_[t].end())
+      around.push_back(t);
+  if (around.empty())
+    return -1;
+  const int m = static_cast<int>(vertices_.size());
+  vertices_.push_back((vertices_[a] + vertices_[b] + vertices_[c]) / 3.0);
+  vertexTets_.emplace_back();
+  for (int t : around)
+  {
+    const std::array<int, 4> old = tets_[t], oldLabels = labels_[t];
+    // Replacing one face vertex by the centroid m keeps the orientation (m is on that vertex's
+    // side of the opposite face); the piece keeps the label opposite the replaced vertex and
+    // of the face opposite the fourth vertex (part of abc), its other faces are new and inner.
+    for (int face : { a, b, c })
+    {
+      const int slot = static_cast<int>(std::find(old.begin(), old.end(), face) - old.begin());
+      std::array<int, 4> piece = old, pieceLabels;
+      piece[slot] = m;
+      for (int k = 0; k < 4; ++k)
+        pieceLabels[k] = k == slot || (old[k] != a && old[k] != b && old[k] != c) ? oldLabels[k] : -1;
+      const int id = face == a ? t : static_cast<int>(tets_.size());
+      if (face == a)
+      {
+        tets_[t] = piece;
+        labels_[t] = pieceLabels;
+      }
+      else
+      {
+        tets_.push_back(piece);
+        labels_.push_back(pieceLabels);
+      }
+      for (int k = 0; k < 4; ++k)
+        if (face != a && k != slot)
+          vertexTets_[piece[k]].push_back(id);
+    }
+    auto& at = vertexTets_[a]; // a is in the pieces made for b and c, no longer in t
+    at.erase(std::find(at.begin(), at.end(), t));
+    vertexTets_[m].push_back(t);
+    vertexTets_[m].push_back(static_cast<int>(tets_.size()) - 2);
+    vertexTets_[m].push_back(static_cast<int>(tets_.size()) - 1);
+  }
+  return m;
+}
+
 TetMesh TetEdgeSplitter::mesh() const
 {
   TetMesh out;

@@ -1,7 +1,8 @@
-// Midpoint splitting of single edges of a tet mesh whose faces carry labels (e.g. the boundary
-// patch of each boundary face), keeping the mesh conforming: every tet around the edge is
-// halved, the halves inherit the labels of the faces they are part of, the new inner faces
-// are unlabelled (-1). Vertex ids of the input are kept; new vertices are appended.
+// Midpoint splitting of single edges, and centroid splitting of single faces, of a tet mesh
+// whose faces carry labels (e.g. the boundary patch of each boundary face), keeping the mesh
+// conforming: every tet around the edge (face) is cut in two (three), the pieces inherit the
+// labels of the faces they are part of, the new inner faces are unlabelled (-1). Vertex ids of
+// the input are kept; new vertices are appended.
 //
 //   TetEdgeSplitter s(mesh, labels);  int m = s.split(a, b);  s.mesh(), s.faceLabels()
 #pragma once
@@ -26,6 +27,10 @@ public:
 
   /// Splits edge ab at its midpoint; returns the new vertex id.
   int split(int a, int b);
+
+  /// Splits face abc at its centroid (every tet containing it into three); returns the new
+  /// vertex id, or -1 if no tet has that face.
+  int splitFace(int a, int b, int c);
 
   /// The tets containing vertex v.
   const std::vector<int>& vertexTets(int v) const { return vertexTets_[v]; }

@@ -28,22 +28,43 @@ Eigen::Matrix3d cofactor(const Eigen::Matrix3d& s)
   return c;
 }
 
+// Orientation of a guard triangle in its plane: the normal's component along the axis.
+double guardOrientation(const Eigen::MatrixX3d& x, const GuardTriangle& g)
+{
+  const Eigen::RowVector3d a = x.row(g.vertices[0]);
+  return (x.row(g.vertices[1]) - a).cross(x.row(g.vertices[2]) - a)[g.axis];
+}
+
 struct Problem
 {
   const Tets& tets;
   const std::vector<Eigen::Matrix3d>& inverseReference; // M_t: S = P_t M_t
   Eigen::MatrixX3d& x;
+  const std::vector<GuardTriangle>& guards;
+  std::vector<double> guardSign;           // orientation on entry (0: not guarded)
   std::vector<std::vector<int>> vertexTets;
+  std::vector<std::vector<int>> vertexGuards;
   double delta = 0;
 
   double sigma(int t) const { return (edgeMatrix(x, tets, t) * inverseReference[t]).determinant(); }
 
-  // Energy of the tets around v and its gradient with respect to x(v).
+  bool guardsHold(int v) const
+  {
+    for (int g : vertexGuards[v])
+      if (guardOrientation(x, guards[g]) * guardSign[g] <= 0)
+        return false;
+    return true;
+  }
+
+  // Energy of the tets around v and its gradient with respect to x(v); infinite where a
+  // guard triangle of v has flipped.
   double energy(int v, Eigen::Vector3d* grad) const
   {
     double e = 0;
     if (grad)
       grad->setZero();
+    if (!guardsHold(v))
+      return HUGE_VAL;
     for (int t : vertexTets[v])
     {
       const Eigen::Matrix3d& m = inverseReference[t];
@@ -69,8 +90,10 @@ struct Problem
     return e;
   }
 
-  // A few damped Newton steps on x(v) (Hessian by central differences of the gradient).
-  void relax(int v, double scale)
+  // A few damped Newton steps on the free coordinates of x(v) (Hessian by central
+  // differences of the gradient; the fixed coordinates' rows and columns are the identity
+  // with a zero gradient, so the step leaves them).
+  void relax(int v, double scale, char axes)
   {
     for (int it = 0; it < 4; ++it)
     {
@@ -79,10 +102,15 @@ struct Problem
       if (!std::isfinite(e0))
         return;
       const double hfd = 1e-5 * scale;
-      Eigen::Matrix3d hess;
+      Eigen::Matrix3d hess = Eigen::Matrix3d::Identity();
       const Eigen::RowVector3d x0 = x.row(v);
       for (int k = 0; k < 3; ++k)
       {
+        if (!(axes >> k & 1))
+        {
+          g[k] = 0;
+          continue;
+        }
         Eigen::Vector3d gp, gm;
         x(v, k) = x0[k] + hfd;
         energy(v, &gp);
@@ -91,12 +119,22 @@ struct Problem
         x(v, k) = x0[k];
         hess.col(k) = (gp - gm) / (2.0 * hfd);
       }
+      for (int k = 0; k < 3; ++k)
+        if (!(axes >> k & 1))
+        {
+          hess.row(k).setZero();
+          hess.col(k).setZero();
+          hess(k, k) = 1;
+        }
       hess = 0.5 * (hess + hess.transpose()).eval();
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(hess);
       Eigen::Vector3d lambda = eig.eigenvalues();
       const double floor = std::max(1e-12, 1e-6 * lambda.cwiseAbs().maxCoeff());
       lambda = lambda.cwiseAbs().cwiseMax(floor);
       Eigen::Vector3d step = -(eig.eigenvectors() * (eig.eigenvectors().transpose() * g).cwiseQuotient(lambda));
+      for (int k = 0; k < 3; ++k)
+        if (!(axes >> k & 1))
+          step[k] = 0; // exactly: a face vertex stays in its face
       if (!step.allFinite())
         return;
       // Newton steps longer than the local size are not trusted.
@@ -122,7 +160,7 @@ struct Problem
 } // namespace
 
 UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
-  const std::vector<char>& movable, const UntangleOptions& options)
+  const std::vector<char>& freeAxes, const UntangleOptions& options, const std::vector<GuardTriangle>& guards)
 {
   const int nt = static_cast<int>(tets.rows());
   const int nv = static_cast<int>(x.rows());
@@ -155,14 +193,24 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
     inverseReference[t] = (std::cbrt(std::max(size, 1e-300)) * regular).inverse();
   }
 
-  Problem pb{ tets, inverseReference, x, std::vector<std::vector<int>>(nv), 0.0 };
+  Problem pb{ tets, inverseReference, x, guards, std::vector<double>(guards.size()),
+    std::vector<std::vector<int>>(nv), std::vector<std::vector<int>>(nv), 0.0 };
   for (int t = 0; t < nt; ++t)
     for (int k = 0; k < 4; ++k)
       pb.vertexTets[tets(t, k)].push_back(t);
+  for (size_t g = 0; g < guards.size(); ++g)
+  {
+    const double o = guardOrientation(x, guards[g]);
+    pb.guardSign[g] = o > 0 ? 1.0 : (o < 0 ? -1.0 : 0.0);
+    if (o != 0)
+      for (int v : guards[g].vertices)
+        pb.vertexGuards[v].push_back(static_cast<int>(g));
+  }
+  const Eigen::MatrixX3d entry = x;
 
   auto isFree = [&](int t) {
     for (int k = 0; k < 4; ++k)
-      if (movable[tets(t, k)])
+      if (freeAxes[tets(t, k)])
         return true;
     return false;
   };
@@ -218,14 +266,14 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
     }
     for (int v = 0; v < nv; ++v)
     {
-      if (!active[v] || !movable[v])
+      if (!active[v] || !freeAxes[v])
         continue;
       double size = 0;
       for (int t : pb.vertexTets[v])
         for (int k = 0; k < 4; ++k)
           size = std::max(size, (x.row(tets(t, k)) - x.row(v)).norm());
       if (size > 0)
-        pb.relax(v, size);
+        pb.relax(v, size, freeAxes[v]);
     }
     report.sweeps = sweep + 1;
     poor = poorTets(&minSigma);
@@ -241,6 +289,8 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
   }
 
   report.invertedAfter = countInverted();
+  for (int v = 0; v < nv; ++v)
+    report.slidVertices += freeAxes[v] != kFixedVertex && freeAxes[v] != kFreeVertex && x.row(v) != entry.row(v);
   report.poorAfter = static_cast<int>(poor.size());
   for (int t = 0; t < nt; ++t)
     report.frozenInverted += edgeMatrix(x, tets, t).determinant() <= 0 && !isFree(t);

@@ -4,15 +4,29 @@
 // |S|² / (3 h(σ)^{2/3}), S the map from the regular tet of the local size, σ = det S,
 // h(σ) = (σ + sqrt(σ² + 4δ²)) / 2 finite for inverted tets, a barrier once δ is small.
 //
-//   UntangleReport r = untangleTets(tets, x, movable);   // x is updated in place
+//   UntangleReport r = untangleTets(tets, x, freeAxes);   // x is updated in place
 #pragma once
 
 #include <Eigen/Dense>
 
+#include <array>
 #include <vector>
 
 namespace pillow
 {
+
+/// Per-vertex freedom in untangling: one bit per coordinate axis the vertex may move along.
+/// A vertex of a cube face slides in its face (two bits), of a cube edge along it (one bit).
+constexpr char kFixedVertex = 0;
+constexpr char kFreeVertex = 7;
+
+/// A boundary triangle lying in a plane normal to `axis`: untangling keeps its orientation in
+/// that plane, so sliding vertices cannot fold the boundary over itself.
+struct GuardTriangle
+{
+  std::array<int, 3> vertices;
+  int axis = 0;
+};
 
 struct UntangleOptions
 {
@@ -30,12 +44,15 @@ struct UntangleReport
   int invertedAfter = 0;    // ... on exit (0 on success)
   int poorAfter = 0;        // tets with a movable vertex and σ below the target on exit
   int frozenInverted = 0;   // inverted tets without a movable vertex (cannot be repaired here)
+  int slidVertices = 0;     // vertices with some but not all axes free that moved
   int sweeps = 0;           // Gauss–Seidel sweeps over the active vertices
   double minVolumeRatio = 0; // min σ on exit over the tets with a movable vertex
 };
 
-/// tets: 4 vertex ids each; x: positions (rows), changed only at vertices with movable[v] != 0.
+/// tets: 4 vertex ids each; x: positions (rows), coordinate k of vertex v changes only if bit k
+/// of freeAxes[v] is set; guards: triangles whose orientation in their plane must not flip.
 UntangleReport untangleTets(const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets,
-  Eigen::MatrixX3d& x, const std::vector<char>& movable, const UntangleOptions& options = {});
+  Eigen::MatrixX3d& x, const std::vector<char>& freeAxes, const UntangleOptions& options = {},
+  const std::vector<GuardTriangle>& guards = {});
 
 } // namespace pillow

@@ -51,8 +51,9 @@ TetFaceLabels boundaryFaceLabels(const TetMesh& mesh, const TetBoundary& boundar
   return labels;
 }
 
-// Splits, until there are none, the edges whose ends lie in one cube face (inner edges) or on
-// one cube edge (boundary edges inside a patch); mask[v] = set of patches at vertex v.
+// Splits, until there are none, the inner edges with both ends on the boundary (a tet spanned
+// by boundary vertices alone cannot adapt to the boundary map) and the boundary edges inside a
+// patch with both ends on one cube edge; mask[v] = set of patches at vertex v.
 int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask)
 {
   std::vector<std::array<int, 2>> work;
@@ -88,6 +89,66 @@ int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask
         if (v != m)
           work.push_back({ std::min(v, m), std::max(v, m) });
   }
+  return splits;
+}
+
+// Tets with four boundary vertices and no inner edge (after splitConstrainedEdges) are caps:
+// three faces on the boundary. The boundary map makes them flat when all four vertices land
+// on one cube face; their inner face is split at its centroid, a free vertex. Returns how many.
+int splitFlatCaps(TetEdgeSplitter& splitter, std::vector<unsigned>& mask, Eigen::MatrixX3d& u)
+{
+  const TetMesh mesh = splitter.mesh();
+  const TetFaceLabels labels = splitter.faceLabels();
+  const double flat = 1e-9 / static_cast<double>(std::max<Eigen::Index>(1, mesh.tets.rows()));
+  std::vector<std::array<int, 3>> innerFaces;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+  {
+    bool allBoundary = true;
+    for (int k = 0; k < 4; ++k)
+      allBoundary = allBoundary && mask[mesh.tets(t, k)] != 0;
+    if (allBoundary && signedTetVolume(u, mesh.tets, t) <= flat)
+      for (int k = 0; k < 4; ++k)
+        if (labels(t, k) < 0)
+          innerFaces.push_back({ mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
+            mesh.tets(t, kTetFaces[k][2]) });
+  }
+  int splits = 0;
+  for (const auto& f : innerFaces)
+  {
+    const int m = splitter.splitFace(f[0], f[1], f[2]);
+    if (m < 0)
+      continue; // already cut by an earlier cap's split
+    mask.push_back(0u);
+    u.conservativeResize(m + 1, 3);
+    u.row(m) = (u.row(f[0]) + u.row(f[1]) + u.row(f[2])) / 3.0;
+    ++splits;
+  }
+  return splits;
+}
+
+// Splits the inner edges of the tets inverted in u; returns how many.
+int splitEdgesOfInvertedTets(TetEdgeSplitter& splitter, std::vector<unsigned>& mask, Eigen::MatrixX3d& u)
+{
+  const TetMesh mesh = splitter.mesh();
+  std::vector<std::array<int, 2>> edges;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    if (signedTetVolume(u, mesh.tets, t) <= 0)
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          edges.push_back({ std::min(mesh.tets(t, i), mesh.tets(t, j)), std::max(mesh.tets(t, i), mesh.tets(t, j)) });
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  int splits = 0;
+  std::vector<int> faces;
+  for (const auto& [a, b] : edges)
+    if (splitter.edgeFaceLabels(a, b, faces) && faces.empty())
+    {
+      const int m = splitter.split(a, b);
+      mask.push_back(0u);
+      u.conservativeResize(m + 1, 3);
+      u.row(m) = 0.5 * (u.row(a) + u.row(b));
+      ++splits;
+    }
   return splits;
 }
 
@@ -204,6 +265,40 @@ void harmonicInterior(const TetMesh& mesh, const std::vector<char>& boundary, Ei
     if (unknown[v] >= 0)
       u.row(v) = sol.row(unknown[v]);
 }
+
+// What untangling may move (mask[v]: the patches at v): inner vertices freely; with slide,
+// patch vertices within their cube face and edge-chain vertices along their cube edge (a
+// fixed boundary map can force tets near a concave patch edge to fold); corners never.
+std::vector<char> untangleFreedom(const std::vector<unsigned>& mask, bool slide)
+{
+  std::vector<char> freedom(mask.size(), kFixedVertex);
+  for (size_t v = 0; v < mask.size(); ++v)
+  {
+    if (mask[v] == 0)
+      freedom[v] = kFreeVertex;
+    else if (slide && popcount(mask[v]) <= 2)
+    {
+      char axes = kFreeVertex;
+      for (int p = 0; p < 6; ++p)
+        if (mask[v] >> p & 1)
+          axes &= static_cast<char>(~(1 << (p / 2)));
+      freedom[v] = axes;
+    }
+  }
+  return freedom;
+}
+
+// The boundary triangles, each in the plane of its cube face.
+std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabels& labels)
+{
+  std::vector<GuardTriangle> guards;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (int k = 0; k < 4; ++k)
+      if (labels(t, k) >= 0)
+        guards.push_back({ { mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
+          mesh.tets(t, kTetFaces[k][2]) }, labels(t, k) / 2 });
+  return guards;
+}
 } // namespace
 
 VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
@@ -246,36 +341,8 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   mapBoundary(out.mesh, labels, corner, chain, mask, out.cubeCoords);
 
   if (options.splitConstrainedEdges)
-  {
-    // Tets whose four vertices are all fixed on the boundary and that the boundary map makes
-    // flat or inverted: split their inner edges, the midpoints are free.
-    const double flat = 1e-9 / static_cast<double>(std::max<Eigen::Index>(1, out.mesh.tets.rows()));
-    std::vector<std::array<int, 2>> edges;
-    for (Eigen::Index t = 0; t < out.mesh.tets.rows(); ++t)
-    {
-      bool allBoundary = true;
-      for (int k = 0; k < 4; ++k)
-        allBoundary = allBoundary && mask[out.mesh.tets(t, k)] != 0;
-      if (allBoundary && signedTetVolume(out.cubeCoords, out.mesh.tets, t) <= flat)
-        for (int i = 0; i < 4; ++i)
-          for (int j = i + 1; j < 4; ++j)
-            edges.push_back({ std::min(out.mesh.tets(t, i), out.mesh.tets(t, j)),
-              std::max(out.mesh.tets(t, i), out.mesh.tets(t, j)) });
-    }
-    std::sort(edges.begin(), edges.end());
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-    std::vector<int> faces;
-    for (const auto& [a, b] : edges)
-      if (splitter.edgeFaceLabels(a, b, faces) && faces.empty())
-      {
-        const int m = splitter.split(a, b);
-        mask.push_back(0u);
-        out.cubeCoords.conservativeResize(m + 1, 3);
-        out.cubeCoords.row(m) = 0.5 * (out.cubeCoords.row(a) + out.cubeCoords.row(b));
-        ++out.splitEdges;
-      }
-    out.mesh = splitter.mesh();
-  }
+    out.splitFaces = splitFlatCaps(splitter, mask, out.cubeCoords);
+  out.mesh = splitter.mesh();
 
   const int nv = static_cast<int>(out.mesh.vertices.rows());
   std::vector<char> onBoundary(nv, 0);
@@ -285,13 +352,31 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   for (Eigen::Index t = 0; t < out.mesh.tets.rows(); ++t)
     out.invertedHarmonic += signedTetVolume(out.cubeCoords, out.mesh.tets, t) <= 0;
 
-  std::vector<char> movable(nv);
-  for (int v = 0; v < nv; ++v)
-    movable[v] = !onBoundary[v];
-  out.untangle = untangleTets(out.mesh.tets, out.cubeCoords, movable, options.untangle);
-
-  out.boundary = boundaryOfTetMesh(out.mesh);
+  // Untangling, and where it stalls, more freedom: the inner edges of the tets left inverted
+  // are split (the midpoints are free) and untangling resumes, a few rounds at most.
+  int lastInverted = 0;
+  for (int round = 0;; ++round)
+  {
+    labels = splitter.faceLabels();
+    const UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, untangleFreedom(mask, options.slideBoundary),
+      options.untangle, options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{});
+    const int before = round ? out.untangle.invertedBefore : r.invertedBefore;
+    out.untangle = r;
+    out.untangle.invertedBefore = before;
+    out.untangleRounds = round + 1;
+    // Refinement that does not lower the count feeds on itself (where the boundary map
+    // crowds whole regions into a point, split tets stay inverted): stop there.
+    if (r.invertedAfter == 0 || round == options.refineRounds || (round && r.invertedAfter >= lastInverted))
+      break;
+    lastInverted = r.invertedAfter;
+    const int splits = splitEdgesOfInvertedTets(splitter, mask, out.cubeCoords);
+    out.refinedEdges += splits;
+    if (splits == 0)
+      break;
+    out.mesh = splitter.mesh();
+  }
   labels = splitter.faceLabels();
+  out.boundary = boundaryOfTetMesh(out.mesh);
   out.patchOfTriangle.resize(static_cast<size_t>(out.boundary.surface.triangles.rows()));
   for (Eigen::Index f = 0; f < out.boundary.surface.triangles.rows(); ++f)
     out.patchOfTriangle[f] = labels(out.boundary.faceTet(f), oppositeLocal(out.mesh, out.boundary, f));

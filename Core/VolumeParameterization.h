@@ -21,12 +21,20 @@ namespace pillow
 
 struct VolumeParameterizationOptions
 {
-  /// Beyond the paper: split at their midpoints the edges no valid map can have — inner edges
-  /// with both ends on one patch's face (they would lie in the cube face), boundary edges inside
-  /// a patch with both ends on one edge chain (a flat triangle), and the inner edges of tets
-  /// with four boundary vertices that the boundary map alone makes flat or inverted. false:
-  /// the mesh as given (the paper's setting; such meshes keep flat or inverted tets).
+  /// Beyond the paper: split at their midpoints the edges that keep tets from adapting to the
+  /// boundary map — inner edges with both ends on the boundary (in a cube face they would lie
+  /// in it), boundary edges inside a patch with both ends on one edge chain (a flat triangle) —
+  /// and at its centroid the inner face of each cap tet (three boundary faces) the boundary map
+  /// makes flat. false: the mesh as given (the paper's setting; such meshes keep flat or
+  /// inverted tets).
   bool splitConstrainedEdges = true;
+  /// Beyond the paper: untangling may slide boundary vertices within their cube face and
+  /// edge-chain vertices along their cube edge (corners stay), keeping every boundary
+  /// triangle's orientation in its face. false: the boundary map stays as mapped (ref. [20]).
+  bool slideBoundary = true;
+  /// Beyond the paper: rounds of splitting the inner edges of the tets untangling leaves
+  /// inverted, then untangling again (0: untangle once).
+  int refineRounds = 8;
   UntangleOptions untangle;
 };
 
@@ -38,8 +46,11 @@ struct VolumeParameterization
   TetBoundary boundary;             // boundary of mesh (BoundarySurface.h)
   std::vector<int> patchOfTriangle; // per triangle of boundary.surface: patch 0..5
   int splitEdges = 0;               // edges split by splitConstrainedEdges
+  int splitFaces = 0;               // cap faces split by splitConstrainedEdges
   int invertedHarmonic = 0;         // tets with parameter volume <= 0 after the harmonic map
   UntangleReport untangle;          // untangle.invertedAfter == 0: a bijection onto the cube
+  int untangleRounds = 0;           // untangling runs (1 + refinement rounds used)
+  int refinedEdges = 0;             // inner edges split by the refinement rounds
 };
 
 /// mesh: positively oriented tets; boundary = boundaryOfTetMesh(mesh); segmentation of

@@ -180,13 +180,15 @@ int vtkPillowPartition::RequestData(
 
     pillow::VolumeParameterizationOptions options;
     options.splitConstrainedEdges = this->SplitConstrainedEdges;
+    options.slideBoundary = this->SlideBoundary;
+    options.refineRounds = this->RefineRounds;
     options.untangle.maxSweeps = this->MaxUntangleSweeps;
     const pillow::VolumeParameterization param =
       pillow::parameterizeVolume(mesh, boundary, segmentation, options);
     if (param.untangle.invertedAfter > 0)
       throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
-        " tets stay inverted after untangling (" + std::to_string(param.untangle.frozenInverted) +
-        " of them have all vertices on the boundary)");
+        " tets stay inverted after untangling and " + std::to_string(param.refinedEdges) + " edge splits (" + std::to_string(param.untangle.frozenInverted) +
+        " of them with no vertex free to move)");
     stage("parameterization", 0.6);
 
     const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords);
@@ -200,6 +202,10 @@ int vtkPillowPartition::RequestData(
     addField<vtkIntArray>(blocks, "InvertedHarmonic", param.invertedHarmonic);
     addField<vtkIntArray>(blocks, "InvertedAfterUntangle", param.untangle.invertedAfter);
     addField<vtkIntArray>(blocks, "UntangleSweeps", param.untangle.sweeps);
+    addField<vtkIntArray>(blocks, "UntangleRounds", param.untangleRounds);
+    addField<vtkIntArray>(blocks, "RefinedEdges", param.refinedEdges);
+    addField<vtkIntArray>(blocks, "SplitCapFaces", param.splitFaces);
+    addField<vtkIntArray>(blocks, "SlidBoundaryVertices", param.untangle.slidVertices);
     addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
     vtkNew<vtkIntArray> patchIds;
     patchIds->SetName("PatchId");
@@ -234,5 +240,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SegmentationMethod: " << this->SegmentationMethod << "\n";
   os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
+  os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
+  os << indent << "RefineRounds: " << this->RefineRounds << "\n";
   os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";
 }

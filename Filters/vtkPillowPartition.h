@@ -39,6 +39,16 @@ public:
   vtkGetMacro(SplitConstrainedEdges, bool);
   vtkBooleanMacro(SplitConstrainedEdges, bool);
 
+  /// Untangling may slide boundary vertices within their cube face / along their cube edge
+  /// (default on; off: the boundary map of ref. [20] stays fixed).
+  vtkSetMacro(SlideBoundary, bool);
+  vtkGetMacro(SlideBoundary, bool);
+  vtkBooleanMacro(SlideBoundary, bool);
+
+  /// Rounds of splitting the inner edges of tets left inverted, then untangling again.
+  vtkSetClampMacro(RefineRounds, int, 0, 50);
+  vtkGetMacro(RefineRounds, int);
+
   /// Gauss–Seidel sweeps the untangler may spend on the tets the harmonic map inverts.
   vtkSetClampMacro(MaxUntangleSweeps, int, 0, 10000);
   vtkGetMacro(MaxUntangleSweeps, int);
@@ -53,6 +63,8 @@ protected:
 
   int SegmentationMethod = 0;
   bool SplitConstrainedEdges = true;
+  bool SlideBoundary = true;
+  int RefineRounds = 8;
   int MaxUntangleSweeps = 200;
 
 private:

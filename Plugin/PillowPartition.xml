@@ -66,8 +66,29 @@
         <Documentation>
           Split at their midpoints the edges no valid cube map can have: inner edges with both
           ends on one boundary patch, patch edges with both ends on one patch-boundary curve,
-          and inner edges of tets that the boundary map alone makes flat. Off: the mesh as
+          and the inner face of cap tets (three boundary faces) that the boundary map makes
+          flat. Off: the mesh as
           given (such meshes keep flat or inverted tets and fail).
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SlideBoundary" command="SetSlideBoundary"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Let untangling slide boundary vertices within their cube face and patch-curve
+          vertices along their cube edge (corners stay, no boundary triangle flips). Off: the
+          boundary map stays as mapped (ref. [20]); concave patch curves then often keep
+          inverted tets.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RefineRounds" command="SetRefineRounds"
+        number_of_elements="1" default_values="8">
+        <IntRangeDomain name="range" min="0" max="50" />
+        <Documentation>
+          Where untangling stalls, split the inner edges of the tets left inverted (their
+          midpoints are free) and untangle again, at most this many rounds. 0: untangle once.
         </Documentation>
       </IntVectorProperty>
 

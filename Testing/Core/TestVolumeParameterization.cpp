@@ -104,7 +104,7 @@ TEST(VolumeParameterization, UntanglesAFoldedInterior)
   x.row(v) = Eigen::RowVector3d(0.6, 0.55, 0.5);
   std::vector<char> movable(static_cast<size_t>(x.rows()), 0);
   for (Eigen::Index i = 0; i < x.rows(); ++i)
-    movable[i] = (mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all();
+    movable[i] = (mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all() ? kFreeVertex : kFixedVertex;
   const UntangleReport rep = untangleTets(mesh.tets, x, movable);
   EXPECT_GT(rep.invertedBefore, 0);
   EXPECT_EQ(rep.invertedAfter, 0);
@@ -173,4 +173,80 @@ TEST(VolumeParameterization, EdgeSplitKeepsTheMeshConforming)
   // Still closed: the same boundary area, no new boundary faces.
   EXPECT_EQ(boundaryOfTetMesh(out).surface.triangles.rows(), boundaryOfTetMesh(cube).surface.triangles.rows());
   EXPECT_FALSE(s.edgeFaceLabels(0, centre, labels)); // the edge is gone
+}
+
+TEST(VolumeParameterization, FaceSplitKeepsTheMeshConforming)
+{
+  const TetMesh cube = test::unitCubeTetMesh(2);
+  TetFaceLabels labels = TetFaceLabels::Constant(cube.tets.rows(), 4, -1);
+  labels(0, 3) = 3; // pretend the face opposite local 3 of tet 0 is a patch face
+  TetEdgeSplitter s(cube, labels);
+  const std::array<int, 3> f{ cube.tets(0, 0), cube.tets(0, 1), cube.tets(0, 2) };
+  int around = 0;
+  for (Eigen::Index t = 0; t < cube.tets.rows(); ++t)
+  {
+    int shared = 0;
+    for (int k = 0; k < 4; ++k)
+      shared += std::find(f.begin(), f.end(), cube.tets(t, k)) != f.end();
+    around += shared == 3;
+  }
+  const int m = s.splitFace(f[0], f[1], f[2]);
+  const TetMesh out = s.mesh();
+  EXPECT_EQ(m, 27);
+  EXPECT_EQ(out.tets.rows(), cube.tets.rows() + 2 * around);
+  EXPECT_NEAR((out.vertices.row(m) - (cube.vertices.row(f[0]) + cube.vertices.row(f[1]) + cube.vertices.row(f[2])) / 3.0).norm(), 0.0, 1e-15);
+  double vol = 0;
+  for (Eigen::Index t = 0; t < out.tets.rows(); ++t)
+  {
+    EXPECT_GT(signedTetVolume(out.vertices, out.tets, t), 0.0);
+    vol += signedTetVolume(out.vertices, out.tets, t);
+    for (int k = 0; k < 4; ++k) // the vertex-to-tet index stays exact
+    {
+      const auto& vt = s.vertexTets(out.tets(t, k));
+      EXPECT_EQ(std::count(vt.begin(), vt.end(), static_cast<int>(t)), 1);
+    }
+  }
+  EXPECT_NEAR(vol, 1.0, 1e-14);
+  size_t incidences = 0;
+  for (int v = 0; v < s.vertexCount(); ++v)
+    incidences += s.vertexTets(v).size();
+  EXPECT_EQ(incidences, 4 * static_cast<size_t>(out.tets.rows()));
+  // The labelled face is now three labelled faces; the new faces are inner.
+  EXPECT_EQ((s.faceLabels().array() == 3).count(), 3);
+  EXPECT_EQ((s.faceLabels().array() >= 0).count(), 3);
+  EXPECT_EQ(s.splitFace(f[0], f[1], f[2]), -1); // the face is gone
+}
+
+TEST(VolumeParameterization, UntangleSlidesAFaceVertexWithinItsFace)
+{
+  // A vertex of the face z = 0 moved across its neighbours in the face folds the tets on it.
+  // Fixed, nothing can repair them; free to slide in x and y, untangling does, and the vertex
+  // stays exactly in the face.
+  const int n = 4;
+  const TetMesh mesh = test::unitCubeTetMesh(n);
+  const int v = 1 + (n + 1) * 1; // grid point (1,1,0)/n
+  std::vector<char> freeAxes(static_cast<size_t>(mesh.vertices.rows()), kFixedVertex);
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+    if ((mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all())
+      freeAxes[i] = kFreeVertex;
+  for (const char axes : { kFixedVertex, char(3) })
+  {
+    Eigen::MatrixX3d x = mesh.vertices;
+    x.row(v) = Eigen::RowVector3d(0.6, 0.55, 0.0);
+    freeAxes[v] = axes;
+    const UntangleReport rep = untangleTets(mesh.tets, x, freeAxes);
+    EXPECT_GT(rep.invertedBefore, 0);
+    if (axes == kFixedVertex)
+    {
+      EXPECT_GT(rep.invertedAfter, 0);
+      continue;
+    }
+    EXPECT_EQ(rep.invertedAfter, 0);
+    EXPECT_EQ(rep.slidVertices, 1);
+    EXPECT_EQ(x(v, 2), 0.0);
+    double vol = 0;
+    for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+      vol += signedTetVolume(x, mesh.tets, t);
+    EXPECT_NEAR(vol, 1.0, 1e-12);
+  }
 }

@@ -1,7 +1,7 @@
 """PillowPartition through pvpython: cube parameterization and the 7 pillow blocks.
 
 On a unit-cube tet mesh built here (the blocks are the pillowed cube itself: core volume 1/27,
-each frustum 13/81) and on the bundled octopus tet mesh: 7 named blocks, volumes summing to
+each frustum 13/81) and on the shared hand and octopus tet meshes: 7 named blocks, volumes summing to
 the input's, BlockCoords in [0, 1], and the outputs writable as .vtm.
 """
 import os
@@ -81,6 +81,17 @@ def check_blocks(blocks, input_volume):
     return volumes
 
 
+def partition_shared_model(name):
+    """Partitions a tet mesh of ../shared/data/models and checks its blocks."""
+    path = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models", name)
+    reader = simple.XMLUnstructuredGridReader(FileName=[path])
+    reader.UpdatePipeline()
+    points, cells = tets_of(sm.Fetch(reader))
+    flt, blocks = partition(reader)
+    check_blocks(blocks, tet_volumes(points, cells).sum())
+    return flt, blocks
+
+
 def write_vtm(blocks, name):
     out = os.environ.get("PILLOW_TEST_OUT", "/tmp")
     os.makedirs(out, exist_ok=True)
@@ -109,16 +120,20 @@ def test_unit_cube_blocks_are_the_pillowed_cube():
 @pytest.mark.xfail(reason="untangling leaves ~150 of ~4200 tets inverted on the octopus "
                    "(its cut-graph segmentation maps the arms very unevenly)", strict=False)
 def test_octopus():
-    path = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models", "octopus.vtu")
-    reader = simple.XMLUnstructuredGridReader(FileName=[path])
-    reader.UpdatePipeline()
-    points, cells = tets_of(sm.Fetch(reader))
-    flt, blocks = partition(reader)
-    check_blocks(blocks, tet_volumes(points, cells).sum())
+    flt, blocks = partition_shared_model("octopus.vtu")
     # Output 2: the input's boundary with six patches, for editing the segmentation.
     patch_ids = np.asarray(dsa.WrapDataObject(sm.Fetch(flt, idx=2)).CellData["PatchId"])
     assert sorted(set(patch_ids.tolist())) == [0, 1, 2, 3, 4, 5]
     write_vtm(blocks, "partition_octopus.vtm")
+
+
+def test_hand():
+    # A real tet mesh with thin fingers: the harmonic map folds tets along concave patch
+    # curves; sliding boundary vertices and refining the tets left inverted repairs them all.
+    _, blocks = partition_shared_model("hand.vtu")
+    field = blocks.GetFieldData()
+    assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
+    assert field.GetArray("InvertedHarmonic").GetValue(0) > 0  # there was something to repair
 
 
 def test_bad_input_gives_empty_output():
