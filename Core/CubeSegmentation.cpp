@@ -1,5 +1,7 @@
 #include "CubeSegmentation.h"
 
+#include "ChainStraightening.h"
+
 #include "CubeCutLabelling.h"
 #include "PolycubeLabelling.h"
 #include "PrincipalFrame.h"
@@ -295,7 +297,7 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       {
         CubeSegmentation seg = checkLabels(surface, topo, polycubeLabels(surface, topo, frame, attempt));
         seg.method = "normals";
-        return seg;
+        return options.straighten ? straightenChains(surface, topo, seg) : seg;
       }
       catch (const std::runtime_error& e)
       {
@@ -312,7 +314,7 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       {
         CubeSegmentation seg = checkLabels(surface, topo, cubeCutLabels(surface, topo, frame, axis, capScale));
         seg.method = "cut-graph";
-        return seg;
+        return options.straighten ? straightenChains(surface, topo, seg) : seg;
       }
       catch (const std::runtime_error& e)
       {

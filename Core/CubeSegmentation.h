@@ -42,6 +42,9 @@ enum class SegmentationMethod
 struct SegmentationOptions
 {
   SegmentationMethod method = SegmentationMethod::Automatic;
+  /// Beyond the paper: replace each patch-boundary curve by the shortest path between its
+  /// corners inside its two patches (ChainStraightening.h). false: the curves as labelled.
+  bool straighten = true;
 };
 
 /// Automatic segmentation of a closed, outward-oriented, genus-0 triangle surface

@@ -1,11 +1,12 @@
 #include "PillowFitting.h"
 
+#include "CertifiedJacobian.h"
+#include "CornerSpread.h"
 #include "FitEnergies.h"
 #include "InitialSolids.h"
 #include "LeastSquaresFit.h"
 #include "PillowFitData.h"
 #include "Quality.h"
-#include "CertifiedJacobian.h"
 #include "SmoothFair.h"
 #include "SolidFit.h"
 
@@ -255,33 +256,13 @@ PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids)
   return topo;
 }
 
-PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options)
+// §5.2 repair: relaxes the control points of the failing elements towards the mean of their
+// grid neighbours (a local discrete harmonic smoothing that removes folds of the sampled net);
+// outer-surface points join only when interior moves alone do not help. A round is kept only if
+// it lowers the number of failing elements. Returns how many fail at the end; rounds: how many ran.
+int smoothInvalidElements(PillowFit& fit, const PillowFitOptions& options,
+  const std::vector<std::vector<int>>& neighbours, ControlPoints& X, int bad, int& rounds)
 {
-  PillowFit fit;
-  std::array<int, 4> grid = options.grid;
-  if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
-    grid = defaultPillowGrid(partition, options.degree);
-  fit.topology = buildPillowTopology(grid, options.degree);
-  fit.solids = initialSolids(fit.topology, partition);
-  std::ostringstream s;
-  s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
-    << ", degree " << options.degree;
-  logLine(fit, s.str());
-
-  // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,
-  // relax the control points of the failing elements towards the mean of their grid neighbours
-  // (a local discrete harmonic smoothing that removes folds of the sampled net); outer-surface
-  // points join only when interior moves alone do not help. A round is kept only if it lowers
-  // the number of failing elements.
-  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
-  int bad = invalidCount(fit, options, X);
-  if (bad == 0)
-  {
-    logLine(fit, "initial solids valid");
-    return fit;
-  }
-  const int before = bad;
-  const auto grids = solidGrids(fit.topology);
   std::vector<char> outer(fit.topology.numGlobal, 0), onCurve(fit.topology.numGlobal, 0);
   for (const PillowEntity& f : fit.topology.faces)
     if (f.outer)
@@ -295,16 +276,9 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
     if (c.outer) // the 8 cube corners are the solid's corner vertices: they never move
       blockCorner[c.globalIds.front()] = blockCorner[c.globalIds.back()] = 1;
   }
-  std::vector<std::vector<int>> neighbours(fit.topology.numGlobal);
-  for (const ControlGrid& g : grids)
-    for (int d = 0; d < 3; ++d)
-      for (const auto& e : gridEdges(g, d))
-      {
-        neighbours[e.first].push_back(e.second);
-        neighbours[e.second].push_back(e.first);
-      }
   const int p = fit.topology.degree;
-  int rounds = 0, stalled = 0, ring = 0;
+  int stalled = 0, ring = 0;
+  rounds = 0;
   double relax = 0.5;
   bool moveOuter = false;
   for (; rounds < 200 && bad > 0; ++rounds)
@@ -371,6 +345,79 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
         stalled = ring = 0;
       }
     }
+  }
+  return bad;
+}
+
+PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  PillowFit fit;
+  std::array<int, 4> grid = options.grid;
+  if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
+    grid = defaultPillowGrid(partition, options.degree);
+  fit.topology = buildPillowTopology(grid, options.degree);
+  fit.solids = initialSolids(fit.topology, partition);
+  std::ostringstream s;
+  s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
+    << ", degree " << options.degree;
+  logLine(fit, s.str());
+
+  // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,
+  // relax the control points of the failing elements towards the mean of their grid neighbours
+  // (a local discrete harmonic smoothing that removes folds of the sampled net); outer-surface
+  // points join only when interior moves alone do not help. A round is kept only if it lowers
+  // the number of failing elements.
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  int bad = invalidCount(fit, options, X);
+  if (bad == 0)
+  {
+    logLine(fit, "initial solids valid");
+    return fit;
+  }
+  const int before = bad;
+  const auto grids = solidGrids(fit.topology);
+  std::vector<std::vector<int>> neighbours(fit.topology.numGlobal);
+  for (const ControlGrid& g : grids)
+    for (int d = 0; d < 3; ++d)
+      for (const auto& e : gridEdges(g, d))
+      {
+        neighbours[e.first].push_back(e.second);
+        neighbours[e.second].push_back(e.first);
+      }
+  int rounds = 0;
+  {
+    PillowFit plain = fit;
+    ControlPoints Xp = X;
+    const int left = smoothInvalidElements(plain, options, neighbours, Xp, bad, rounds);
+    if (left > 0 && options.spreadCorners)
+    {
+      // Beyond the paper: corners whose curves do not span the tangent plane, spread first.
+      ControlPoints Y = X;
+      const CornerSpreadReport spread = spreadCorners(fit.topology, neighbours, Y);
+      PillowFit spreadFit{ fit.topology, fit.solids, fit.log };
+      scatterGlobal(fit.topology, Y, spreadFit.solids);
+      int spreadRounds = 0;
+      const int spreadLeft = spread.spread ? smoothInvalidElements(spreadFit, options, neighbours, Y,
+        invalidCount(spreadFit, options, Y), spreadRounds) : left;
+      std::ostringstream r;
+      r.precision(1);
+      r << std::fixed << "initial solids: widest angle between the curves at an outer corner "
+        << spread.maxGapBefore * 180 / M_PI << "°; " << spread.spread << " corners spread (to "
+        << spread.maxGapAfter * 180 / M_PI << "°): " << spreadLeft << " invalid after repair, against "
+        << left << " without";
+      logLine(fit, r.str());
+      if (spreadLeft < left)
+      {
+        plain.solids = spreadFit.solids;
+        rounds = spreadRounds;
+        bad = spreadLeft;
+      }
+      else
+        bad = left;
+    }
+    else
+      bad = left;
+    fit.solids = plain.solids;
   }
   std::ostringstream r;
   r << "initial solids: " << before << " invalid "

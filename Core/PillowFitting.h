@@ -43,6 +43,9 @@ struct PillowFitOptions
   // Beyond the paper: eq. 25 has no fitting term, so smoothing drifts off the data. This
   // weight adds the normalized E_fit of the inner vertices to it (0 = the paper's eq. 25).
   double smoothFitWeight = 100;
+  // Beyond the paper: turn the control points around outer cube corners whose curves do not
+  // span the tangent plane (CornerSpread.h) before the §5.2 repair. false: the paper's start.
+  bool spreadCorners = true;
   std::function<void(double)> progress;    // fraction of the stage done
 };
 

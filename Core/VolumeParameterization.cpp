@@ -366,7 +366,7 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
     out.untangleRounds = round + 1;
     // Refinement that does not lower the count feeds on itself (where the boundary map
     // crowds whole regions into a point, split tets stay inverted): stop there.
-    if (r.invertedAfter == 0 || round == options.refineRounds || (round && r.invertedAfter >= lastInverted))
+    if (r.invertedAfter == 0 || round == options.refineRounds || (round && r.invertedAfter > lastInverted))
       break;
     lastInverted = r.invertedAfter;
     const int splits = splitEdgesOfInvertedTets(splitter, mask, out.cubeCoords);

@@ -2,6 +2,7 @@
 // edge chains on a box; valid segmentations (accepted by segmentationFromLabels) on procedural
 // blobs, bent and dumbbell shapes and on every test model; the label checks' messages.
 #include "BoundarySurface.h"
+#include "ChainStraightening.h"
 #include "CubeSegmentation.h"
 #include "PrincipalFrame.h"
 #include "TestMeshes.h"
@@ -442,4 +443,36 @@ TEST(CubeSegmentation, LabelChecksNameTheProblem)
   annulus[inner] = 4;
   EXPECT_EQ(message(annulus), "patch 5 is not a disk");
   EXPECT_EQ(message(std::vector<int>(labels.size(), 3)), "patch 0 (-X) is empty");
+}
+
+TEST(CubeSegmentation, StraighteningShortensTheChainsAndKeepsTheLayout)
+{
+  // The cut graph runs its cap boundaries along smooth loops (cap corners of 180°) and its side
+  // curves wherever the cut fell: straightened, every chain is a shortest path inside its two
+  // patches, no longer than before, and the labels still make six cube-like disks.
+  const TriMesh s = ellipsoid();
+  const SurfaceTopology topo = surfaceTopology(s);
+  SegmentationOptions raw{ SegmentationMethod::CutGraph };
+  raw.straighten = false;
+  const CubeSegmentation before = segmentBoundary(s, raw);
+  const CubeSegmentation after = straightenChains(s, topo, before);
+  auto length = [&](const std::vector<int>& chain) {
+    double l = 0;
+    for (size_t i = 1; i < chain.size(); ++i)
+      l += (s.vertices.row(chain[i]) - s.vertices.row(chain[i - 1])).norm();
+    return l;
+  };
+  double total0 = 0, total1 = 0;
+  for (int e = 0; e < 12; ++e)
+  {
+    total0 += length(before.edgeChain[e]);
+    total1 += length(after.edgeChain[e]);
+  }
+  EXPECT_LT(total1, 0.95 * total0);
+  expectValid(s, after);
+  EXPECT_EQ(after.cornerVertex, before.cornerVertex); // corners stay where they were
+  // A second straightening finds nothing shorter.
+  const CubeSegmentation again = straightenChains(s, topo, after, 1);
+  for (int e = 0; e < 12; ++e)
+    EXPECT_NEAR(length(again.edgeChain[e]), length(after.edgeChain[e]), 1e-9 * length(after.edgeChain[e]));
 }
