@@ -1,5 +1,8 @@
 #include "Bernstein.h"
 
+#include <algorithm>
+#include <vector>
+
 namespace pillow
 {
 
@@ -60,27 +63,35 @@ Eigen::RowVectorXd evaluateBernstein3(const Eigen::MatrixXd& coefs, const std::a
 std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
   const std::array<int, 3>& p, int dir, double t)
 {
+  // casteljau's arithmetic on whole slabs: with the array viewed as (lower, along, upper), the
+  // lines of one upper index are `lower` contiguous values per step along dir, so the inner
+  // loop is contiguous (the certificate subdivides in its inner loop).
   Eigen::MatrixXd L(coefs.rows(), coefs.cols()), R(coefs.rows(), coefs.cols());
   const int n = p[dir];
-  Eigen::MatrixXd q(n + 1, coefs.cols()), ql(n + 1, coefs.cols()), qr(n + 1, coefs.cols());
-  const int a = (dir + 1) % 3, b = (dir + 2) % 3;
-  std::array<int, 3> ijk;
-  for (int jb = 0; jb <= p[b]; ++jb)
-    for (int ja = 0; ja <= p[a]; ++ja)
+  const int lower = dir == 0 ? 1 : (dir == 1 ? p[0] + 1 : (p[0] + 1) * (p[1] + 1));
+  const int upper = static_cast<int>(coefs.rows()) / (lower * (n + 1));
+  std::vector<double> q(static_cast<size_t>(n + 1) * lower);
+  for (Eigen::Index col = 0; col < coefs.cols(); ++col)
+    for (int u = 0; u < upper; ++u)
     {
-      ijk[a] = ja;
-      ijk[b] = jb;
-      for (int i = 0; i <= n; ++i)
+      const size_t base = static_cast<size_t>(u) * (n + 1) * lower;
+      const double* in = coefs.col(col).data() + base;
+      double* left = L.col(col).data() + base;
+      double* right = R.col(col).data() + base;
+      std::copy(in, in + q.size(), q.begin());
+      std::copy_n(q.begin(), lower, left);
+      std::copy_n(q.begin() + n * lower, lower, right + n * lower);
+      for (int r = 1; r <= n; ++r)
       {
-        ijk[dir] = i;
-        q.row(i) = coefs.row(flat(p, ijk[0], ijk[1], ijk[2]));
-      }
-      casteljau(q, t, &ql, &qr);
-      for (int i = 0; i <= n; ++i)
-      {
-        ijk[dir] = i;
-        L.row(flat(p, ijk[0], ijk[1], ijk[2])) = ql.row(i);
-        R.row(flat(p, ijk[0], ijk[1], ijk[2])) = qr.row(i);
+        for (int i = 0; i + r <= n; ++i)
+        {
+          double* a = q.data() + i * lower;
+          const double* b = a + lower;
+          for (int l = 0; l < lower; ++l)
+            a[l] = (1.0 - t) * a[l] + t * b[l];
+        }
+        std::copy_n(q.begin(), lower, left + r * lower);
+        std::copy_n(q.begin() + (n - r) * lower, lower, right + (n - r) * lower);
       }
     }
   return { L, R };

@@ -20,25 +20,6 @@ std::vector<double> binomialRow(int n)
 
 int count(const std::array<int, 3>& deg) { return (deg[0] + 1) * (deg[1] + 1) * (deg[2] + 1); }
 
-// The three components of a Bernstein field of degree deg, each coefficient multiplied by
-// C(deg0,a) C(deg1,b) C(deg2,c): in this scaled basis t^a (1-t)^(deg-a) a product of
-// polynomials is the plain convolution of their coefficients.
-std::array<std::vector<double>, 3> scaledComponents(const Eigen::MatrixXd& D,
-  const std::array<int, 3>& deg)
-{
-  const auto b0 = binomialRow(deg[0]), b1 = binomialRow(deg[1]), b2 = binomialRow(deg[2]);
-  std::array<std::vector<double>, 3> out;
-  for (int comp = 0; comp < static_cast<int>(D.cols()); ++comp)
-  {
-    out[comp].resize(count(deg));
-    for (int c = 0, r = 0; c <= deg[2]; ++c)
-      for (int b = 0; b <= deg[1]; ++b)
-        for (int a = 0; a <= deg[0]; ++a, ++r)
-          out[comp][r] = D(r, comp) * b0[a] * b1[b] * b2[c];
-  }
-  return out;
-}
-
 // Offset of each coefficient index of degree deg inside the row layout of degree N >= deg:
 // index sums map to offset sums, so the convolution target of (i, j) is off_f[i] + off_g[j].
 std::vector<int> offsetsIn(const std::array<int, 3>& deg, const std::array<int, 3>& N)
@@ -76,26 +57,27 @@ int flat(const std::array<int, 3>& N, int a, int b, int c)
 }
 
 // Split direction of a piece: the largest second difference of the coefficients (the
-// coefficient-to-value gap shrinks fastest there), else the largest first difference.
+// coefficient-to-value gap shrinks fastest there), else the largest first difference. Each
+// direction is one pass over the lines along it (this runs for every piece of a certificate).
 int splitDirection(const Eigen::MatrixXd& c, const std::array<int, 3>& N)
 {
   std::array<double, 3> d1{ 0, 0, 0 }, d2{ 0, 0, 0 };
-  const int stride[3] = { 1, N[0] + 1, (N[0] + 1) * (N[1] + 1) };
-  for (int k = 0; k <= N[2]; ++k)
-    for (int j = 0; j <= N[1]; ++j)
-      for (int i = 0; i <= N[0]; ++i)
-      {
-        const int r = flat(N, i, j, k);
-        const int ijk[3] = { i, j, k };
-        for (int d = 0; d < 3; ++d)
+  const double* x = c.data();
+  const int total = count(N);
+  for (int d = 0; d < 3; ++d)
+  {
+    const int lower = d == 0 ? 1 : (d == 1 ? N[0] + 1 : (N[0] + 1) * (N[1] + 1));
+    const int block = lower * (N[d] + 1);
+    for (int base = 0; base < total; base += block)
+      for (int i = 0; i + 1 <= N[d]; ++i)
+        for (int l = 0; l < lower; ++l)
         {
-          if (ijk[d] + 1 <= N[d])
-            d1[d] = std::max(d1[d], std::abs(c(r + stride[d], 0) - c(r, 0)));
-          if (ijk[d] + 2 <= N[d])
-            d2[d] = std::max(d2[d],
-              std::abs(c(r + 2 * stride[d], 0) - 2 * c(r + stride[d], 0) + c(r, 0)));
+          const int r = base + i * lower + l;
+          d1[d] = std::max(d1[d], std::abs(x[r + lower] - x[r]));
+          if (i + 2 <= N[d])
+            d2[d] = std::max(d2[d], std::abs(x[r + 2 * lower] - 2 * x[r + lower] + x[r]));
         }
-      }
+  }
   const auto& score = *std::max_element(d2.begin(), d2.end()) > 0 ? d2 : d1;
   return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
 }
@@ -122,29 +104,91 @@ std::array<ControlPoints, 3> derivativeBernstein(const BezierElement& e)
   return D;
 }
 
-JacobianPolynomial jacobianDeterminantBernstein(const std::array<ControlPoints, 3>& D,
-  const std::array<int, 3>& p)
+JacobianKernel::JacobianKernel(const std::array<int, 3>& p)
+  : p_(p)
 {
-  const auto du = derivativeDegree(p, 0), dv = derivativeDegree(p, 1), dw = derivativeDegree(p, 2);
-  const auto m = sum(dv, dw);  // degree of H_v × H_w
-  const auto N = sum(du, m);   // degree of det J = 3p - 1
-  const auto U = scaledComponents(D[0], du), V = scaledComponents(D[1], dv),
-             W = scaledComponents(D[2], dw);
+  for (int d = 0; d < 3; ++d)
+    q_[d] = derivativeDegree(p, d);
+  const auto m = sum(q_[1], q_[2]); // degree of H_v × H_w
+  N_ = sum(q_[0], m);               // degree of det J = 3p - 1
+  for (int d = 0; d < 3; ++d)
+  {
+    const auto& q = q_[d];
+    step_[d] = d == 0 ? 1 : (d == 1 ? p[0] + 1 : (p[0] + 1) * (p[1] + 1));
+    const auto b0 = binomialRow(q[0]), b1 = binomialRow(q[1]), b2 = binomialRow(q[2]);
+    for (int c = 0; c <= q[2]; ++c)
+      for (int b = 0; b <= q[1]; ++b)
+        for (int a = 0; a <= q[0]; ++a)
+        {
+          source_[d].push_back(flat(p, a, b, c));
+          binomials_[d].push_back({ b0[a], b1[b], b2[c] });
+        }
+    for (auto& comp : H_[d])
+      comp.resize(count(q));
+  }
+  offV_ = offsetsIn(q_[1], m);
+  rowsW_ = rowOffsetsIn(q_[2], m);
+  offU_ = offsetsIn(q_[0], N_);
+  rowsX_ = rowOffsetsIn(m, N_);
+  for (auto& x : X_)
+    x.resize(count(m));
+  const auto b0 = binomialRow(N_[0]), b1 = binomialRow(N_[1]), b2 = binomialRow(N_[2]);
+  for (int c = 0; c <= N_[2]; ++c)
+    for (int b = 0; b <= N_[1]; ++b)
+      for (int a = 0; a <= N_[0]; ++a)
+        divisor_.push_back(b0[a] * b1[b] * b2[c]);
+  derivative_.resize(count(p));
+}
+
+// Component comp of H_d times C(q,a) C(q,b) C(q,c): in this scaled basis t^a (1-t)^(q-a) a
+// product of polynomials is the plain convolution of their coefficients.
+void JacobianKernel::scaleDerivative(int d, int comp, const double* derivative)
+{
+  double* out = H_[d][comp].data();
+  for (size_t r = 0; r < source_[d].size(); ++r)
+    out[r] = derivative[r] * binomials_[d][r][0] * binomials_[d][r][1] * binomials_[d][r][2];
+}
+
+void JacobianKernel::determinant(const ControlPoints& P, const Eigen::Vector3d& width, double* out)
+{
+  for (int d = 0; d < 3; ++d)
+  {
+    const double scale = p_[d] / width[d];
+    for (int comp = 0; comp < 3; ++comp)
+    {
+      const double* x = P.col(comp).data();
+      for (size_t r = 0; r < source_[d].size(); ++r)
+        derivative_[r] = scale * (x[source_[d][r] + step_[d]] - x[source_[d][r]]);
+      scaleDerivative(d, comp, derivative_.data());
+    }
+  }
+  convolve(out);
+}
+
+void JacobianKernel::determinant(const std::array<ControlPoints, 3>& D, double* out)
+{
+  for (int d = 0; d < 3; ++d)
+    for (int comp = 0; comp < 3; ++comp)
+      scaleDerivative(d, comp, D[d].col(comp).data());
+  convolve(out);
+}
+
+void JacobianKernel::convolve(double* R)
+{
+  const auto &U = H_[0], &V = H_[1], &W = H_[2];
   // X = H_v × H_w by convolution (scaled basis of degree m). Inner loops run along the
-  // contiguous first index so that they vectorize: this is the hot spot of the quality pass.
-  const std::vector<int> offV = offsetsIn(dv, m), rowsW = rowOffsetsIn(dw, m);
-  const int lenW = dw[0] + 1;
-  std::array<std::vector<double>, 3> X;
-  for (auto& x : X)
-    x.assign(count(m), 0.0);
-  for (size_t i = 0; i < offV.size(); ++i)
+  // contiguous first index so that they vectorize: this is the hot spot of the validity checks.
+  const int lenW = q_[2][0] + 1;
+  for (auto& x : X_)
+    std::fill(x.begin(), x.end(), 0.0);
+  for (size_t i = 0; i < offV_.size(); ++i)
   {
     const double vx = V[0][i], vy = V[1][i], vz = V[2][i];
-    for (size_t row = 0; row < rowsW.size(); ++row)
+    for (size_t row = 0; row < rowsW_.size(); ++row)
     {
-      double* X0 = X[0].data() + offV[i] + rowsW[row];
-      double* X1 = X[1].data() + offV[i] + rowsW[row];
-      double* X2 = X[2].data() + offV[i] + rowsW[row];
+      double* X0 = X_[0].data() + offV_[i] + rowsW_[row];
+      double* X1 = X_[1].data() + offV_[i] + rowsW_[row];
+      double* X2 = X_[2].data() + offV_[i] + rowsW_[row];
       const double* wx = W[0].data() + row * lenW;
       const double* wy = W[1].data() + row * lenW;
       const double* wz = W[2].data() + row * lenW;
@@ -157,39 +201,47 @@ JacobianPolynomial jacobianDeterminantBernstein(const std::array<ControlPoints, 
     }
   }
   // det J = H_u · X, then back from the scaled basis to Bernstein coefficients.
-  const std::vector<int> offU = offsetsIn(du, N), rowsX = rowOffsetsIn(m, N);
-  const int lenX = m[0] + 1;
-  JacobianPolynomial out;
-  out.degree = N;
-  out.coefs = Eigen::VectorXd::Zero(count(N));
-  double* R = out.coefs.data();
-  for (size_t i = 0; i < offU.size(); ++i)
+  const int lenX = q_[1][0] + q_[2][0] + 1;
+  std::fill(R, R + numCoefs(), 0.0);
+  for (size_t i = 0; i < offU_.size(); ++i)
   {
     const double ux = U[0][i], uy = U[1][i], uz = U[2][i];
-    for (size_t row = 0; row < rowsX.size(); ++row)
+    for (size_t row = 0; row < rowsX_.size(); ++row)
     {
-      double* Ri = R + offU[i] + rowsX[row];
-      const double* x0 = X[0].data() + row * lenX;
-      const double* x1 = X[1].data() + row * lenX;
-      const double* x2 = X[2].data() + row * lenX;
+      double* Ri = R + offU_[i] + rowsX_[row];
+      const double* x0 = X_[0].data() + row * lenX;
+      const double* x1 = X_[1].data() + row * lenX;
+      const double* x2 = X_[2].data() + row * lenX;
       for (int j = 0; j < lenX; ++j)
         Ri[j] += ux * x0[j] + uy * x1[j] + uz * x2[j];
     }
   }
-  const auto b0 = binomialRow(N[0]), b1 = binomialRow(N[1]), b2 = binomialRow(N[2]);
-  for (int c = 0, r = 0; c <= N[2]; ++c)
-    for (int b = 0; b <= N[1]; ++b)
-      for (int a = 0; a <= N[0]; ++a, ++r)
-        R[r] /= b0[a] * b1[b] * b2[c];
+  for (int r = 0; r < numCoefs(); ++r)
+    R[r] /= divisor_[r];
+}
+
+JacobianPolynomial jacobianDeterminantBernstein(const std::array<ControlPoints, 3>& D,
+  const std::array<int, 3>& p)
+{
+  JacobianKernel kernel(p);
+  JacobianPolynomial out;
+  out.degree = kernel.degree();
+  out.coefs.resize(kernel.numCoefs());
+  kernel.determinant(D, out.coefs.data());
   return out;
 }
 
 JacobianPolynomial jacobianDeterminantBernstein(const BezierElement& e)
 {
-  return jacobianDeterminantBernstein(derivativeBernstein(e), e.degree);
+  JacobianKernel kernel(e.degree);
+  JacobianPolynomial out;
+  out.degree = kernel.degree();
+  out.coefs.resize(kernel.numCoefs());
+  kernel.determinant(e.coefs, e.hi - e.lo, out.coefs.data());
+  return out;
 }
 
-ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth)
+ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth, bool positiveOnly)
 {
   struct Piece
   {
@@ -236,7 +288,11 @@ ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth)
       // are convex combinations of its own and only tighter.
       cert.lowerBound = std::min(cert.lowerBound, low);
       if (low <= 0)
+      {
         cert.sign = JacobianSign::Undecided;
+        if (positiveOnly)
+          return cert;
+      }
       continue;
     }
     const int dir = splitDirection(piece.c, N);

@@ -29,6 +29,37 @@ JacobianPolynomial jacobianDeterminantBernstein(const BezierElement& e);
 JacobianPolynomial jacobianDeterminantBernstein(const std::array<ControlPoints, 3>& D,
   const std::array<int, 3>& elementDegree);
 
+/// det J coefficients of elements of one degree with the index tables built once and the
+/// scratch kept between calls: for the validity checks, which certify elements many times.
+/// Same arithmetic as jacobianDeterminantBernstein (bit-identical); one kernel per thread.
+class JacobianKernel
+{
+public:
+  explicit JacobianKernel(const std::array<int, 3>& elementDegree);
+  const std::array<int, 3>& degree() const { return N_; } // of det J: 3p - 1
+  int numCoefs() const { return static_cast<int>(divisor_.size()); }
+  /// det J coefficients into out[0, numCoefs) of the element with Bernstein points P
+  /// ((p+1)^3 rows) over a parameter box of the given widths.
+  void determinant(const ControlPoints& P, const Eigen::Vector3d& width, double* out);
+  /// The same from the derivative nets of derivativeBernstein.
+  void determinant(const std::array<ControlPoints, 3>& D, double* out);
+
+private:
+  void scaleDerivative(int d, int comp, const double* derivative);
+  void convolve(double* out);
+
+  std::array<int, 3> p_, N_;
+  std::array<std::array<int, 3>, 3> q_;          // degrees of H_u, H_v, H_w
+  std::array<std::vector<int>, 3> source_;       // per derivative coefficient: its lower point
+  std::array<int, 3> step_;                      // index step of direction d in the element
+  std::array<std::vector<std::array<double, 3>>, 3> binomials_; // per coefficient: C(q,a), C(q,b), C(q,c)
+  std::vector<int> offV_, rowsW_, offU_, rowsX_;
+  std::vector<double> divisor_;                  // binomial products of degree N
+  std::array<std::array<std::vector<double>, 3>, 3> H_; // scaled components of H_u, H_v, H_w
+  std::array<std::vector<double>, 3> X_;         // H_v × H_w, scaled basis
+  std::vector<double> derivative_;               // one component of one derivative net
+};
+
 enum class JacobianSign
 {
   Positive,    // det J > 0 proven on the whole element
@@ -48,8 +79,11 @@ struct ElementCertificate
 
 /// Certificate of det J >= 0 by subdivision: each split halves one direction, the one where the
 /// coefficients' second differences (the gap between coefficients and values) are largest;
-/// at most maxDepth splits on any path (so at most 2^maxDepth leaves).
-ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth);
+/// at most maxDepth splits on any path (so at most 2^maxDepth leaves). positiveOnly: for callers
+/// that only ask whether the sign is Positive, stop at the first undecided leaf (the sign is
+/// then not Positive either way; the bounds cover only the pieces examined).
+ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth,
+  bool positiveOnly = false);
 
 /// One element: certifyJacobian(jacobianDeterminantBernstein(e), maxDepth). For local checks
 /// after moving a control point use extractElement and elementsOfControlPoint.

@@ -1,6 +1,7 @@
 #include "GFD.h"
 
 #include <cmath>
+#include <vector>
 #include <stdexcept>
 
 namespace pillow
@@ -31,30 +32,28 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
   double dot = -(D.array() * g.array()).sum(), nn = D.squaredNorm();
   // Beyond the paper, for speed: when moving every point by its full D_i (all τ_i = 1) is
   // feasible as a whole, those are the largest weights; the point-by-point search below runs
-  // only when it is not. (The reference is restored to X either way.)
-  if (validity && cosine(dot, nn, gn) > o.deltaD && validity->trySetReference(X + D))
-  {
-    validity->trySetReference(X);
+  // only when it is not.
+  if (validity && cosine(dot, nn, gn) > o.deltaD && validity->accepts(X + D))
     return cosine(dot, nn, gn);
-  }
   const int n = o.tauSteps;
+  std::vector<double> taus; // the weights keeping requirement 2), largest first
+  taus.reserve(n);
   for (Eigen::Index i = 0; i < D.rows(); ++i)
   {
     if (fixed[i] || D.row(i).squaredNorm() == 0)
       continue;
     const double di = -D.row(i).dot(g.row(i)), ni = D.row(i).squaredNorm();
-    double chosen = 0;
+    taus.clear();
     for (int t = n; t >= 1; --t)
     {
       const double tau = static_cast<double>(t) / n;
-      if (cosine(dot - (1 - tau) * di, nn - (1 - tau * tau) * ni, gn) <= o.deltaD)
-        continue;
-      const Eigen::Vector3d p = (X.row(i) + tau * D.row(i)).transpose();
-      if (validity && !validity->acceptsMove(static_cast<int>(i), p))
-        continue;
-      chosen = tau;
-      break;
+      if (cosine(dot - (1 - tau) * di, nn - (1 - tau * tau) * ni, gn) > o.deltaD)
+        taus.push_back(tau);
     }
+    int k = taus.empty() ? -1 : 0;
+    if (validity && k == 0)
+      k = validity->firstAcceptedWeight(static_cast<int>(i), X.row(i).transpose(), D.row(i).transpose(), taus);
+    const double chosen = k >= 0 ? taus[k] : 0.0;
     if (chosen < 1)
     {
       dot -= (1 - chosen) * di;

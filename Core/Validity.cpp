@@ -4,6 +4,7 @@
 #include "MinimumCone.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -171,6 +172,15 @@ bool prop3WithCones(const std::array<Vectors, 3>& T, Prop3Test test, SetCone* co
 bool prop3Holds(const std::array<Vectors, 3>& T, Prop3Test test)
 {
   return prop3WithCones(T, test, nullptr);
+}
+
+int ValidityConstraint::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
+  const Eigen::Vector3d& d, const std::vector<double>& weights)
+{
+  for (size_t k = 0; k < weights.size(); ++k)
+    if (acceptsMove(i, from + weights[k] * d))
+      return static_cast<int>(k);
+  return -1;
 }
 
 // ----------------------------------------------------------------------------------------
@@ -370,6 +380,15 @@ bool ConeValidity::trySetReference(const ControlPoints& X)
   return true;
 }
 
+bool ConeValidity::accepts(const ControlPoints& X)
+{
+  finalize();
+  std::vector<char> holds;
+  std::vector<Eigen::Vector3d> T;
+  std::vector<Cone> cones;
+  return fullCheck(X, holds, T, cones);
+}
+
 int ConeValidity::relaxViolated(const ControlPoints& X)
 {
   finalize();
@@ -521,20 +540,27 @@ bool ConeValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 // CertifiedValidity
 
 CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
-  const std::vector<ControlGrid>& grids, int numPoints, int maxDepth)
+  const std::vector<ControlGrid>& grids, int numPoints, int maxDepth, int threads)
   : solids_(solids)
+  , trial_(solids)
   , grids_(grids)
+  , pool_(std::make_unique<WorkerPool>(threads))
+  , scratch_(pool_->size())
   , pointRefs_(numPoints)
   , maxDepth_(maxDepth)
 {
   if (solids.size() != grids.size())
     throw std::invalid_argument("CertifiedValidity: one grid per solid needed");
-  int total = 0;
   for (size_t s = 0; s < solids_.size(); ++s)
   {
     ops_.push_back(bezierExtractionOperators(solids_[s]));
-    elementStart_.push_back(total);
-    total += ops_[s][0].numElements() * ops_[s][1].numElements() * ops_[s][2].numElements();
+    for (Scratch& w : scratch_)
+      w.kernels.emplace_back(solids_[s].degrees());
+    elementStart_.push_back(static_cast<int>(elements_.size()));
+    for (int c = 0; c < ops_[s][2].numElements(); ++c)
+      for (int b = 0; b < ops_[s][1].numElements(); ++b)
+        for (int a = 0; a < ops_[s][0].numElements(); ++a)
+          elements_.push_back({ static_cast<int>(s), { a, b, c } });
     const auto n = solids_[s].sizes();
     if (grids_[s].numPoints() != n[0] * n[1] * n[2])
       throw std::invalid_argument("CertifiedValidity: grid and solid sizes differ");
@@ -547,113 +573,163 @@ CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
       pointRefs_[row].emplace_back(static_cast<int>(s), l);
     }
   }
-  elementStart_.push_back(total);
-  enforced_.assign(total, 1);
+  elementStart_.push_back(static_cast<int>(elements_.size()));
+  enforced_.assign(elements_.size(), 1);
+  positive_.assign(elements_.size(), 0);
+  for (const JacobianKernel& k : scratch_[0].kernels)
+    stride_ = std::max(stride_, k.numCoefs());
+  det_.assign(elements_.size() * stride_, 0.0);
 }
 
-int CertifiedValidity::numConditions() const { return elementStart_.back(); }
+int CertifiedValidity::numConditions() const { return static_cast<int>(elements_.size()); }
 
-void CertifiedValidity::load(const ControlPoints& X)
+void CertifiedValidity::load(const ControlPoints& X, std::vector<BSplineSolid>& solids) const
 {
   if (X.rows() != static_cast<Eigen::Index>(pointRefs_.size()))
     throw std::invalid_argument("CertifiedValidity: control-point array of the wrong size");
   for (size_t r = 0; r < pointRefs_.size(); ++r)
     for (const auto& [s, l] : pointRefs_[r])
-      solids_[s].coefs.row(l) = X.row(r);
+      solids[s].coefs.row(l) = X.row(r);
 }
 
-bool CertifiedValidity::elementPositive(int s, const std::array<int, 3>& e) const
+void CertifiedValidity::elementDeterminant(int worker, const BSplineSolid& h, int id, double* out)
 {
-  const BezierElement el = extractElement(solids_[s], ops_[s], e);
-  return certifyElement(el, maxDepth_).sign == JacobianSign::Positive;
+  const Element& e = elements_[id];
+  const BezierElement el = extractElement(h, ops_[e.solid], e.index);
+  scratch_[worker].kernels[e.solid].determinant(el.coefs, el.hi - el.lo, out);
+}
+
+bool CertifiedValidity::certified(int worker, int id, const double* det)
+{
+  Scratch& w = scratch_[worker];
+  const JacobianKernel& kernel = w.kernels[elements_[id].solid];
+  w.detJ.degree = kernel.degree();
+  w.detJ.coefs = Eigen::Map<const Eigen::VectorXd>(det, kernel.numCoefs());
+  return certifyJacobian(w.detJ, maxDepth_, true).sign == JacobianSign::Positive;
+}
+
+// Appends the ids of the elements whose shape depends on point `row` and are not yet marked.
+void CertifiedValidity::elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const
+{
+  for (const auto& [s, l] : pointRefs_[row])
+  {
+    const auto n = solids_[s].sizes();
+    const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
+    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
+    for (int c = range[2][0]; c <= range[2][1]; ++c)
+      for (int b = range[1][0]; b <= range[1][1]; ++b)
+        for (int a = range[0][0]; a <= range[0][1]; ++a)
+        {
+          const int id = elementStart_[s] + a + n0 * (b + n1 * c);
+          if (!mark[id])
+          {
+            mark[id] = 1;
+            out.push_back(id);
+          }
+        }
+  }
+}
+
+std::vector<int> CertifiedValidity::elementsMovedBy(const ControlPoints& X) const
+{
+  std::vector<int> ids;
+  if (!loaded_)
+  {
+    ids.resize(elements_.size());
+    for (size_t id = 0; id < ids.size(); ++id)
+      ids[id] = static_cast<int>(id);
+    return ids;
+  }
+  std::vector<char> mark(elements_.size(), 0);
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    if (X.row(i) != reference_.row(i))
+      elementsOfPoint(static_cast<int>(i), mark, ids);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// Certifies the elements that differ between X and the reference; with stopAtFailure it ends
+// at the first enforced element that fails (the check is then invalid and incomplete).
+CertifiedValidity::Check CertifiedValidity::check(const ControlPoints& X, bool stopAtFailure)
+{
+  Check c;
+  c.elements = elementsMovedBy(X);
+  load(X, trial_);
+  const int n = static_cast<int>(c.elements.size());
+  c.positive.assign(n, 0);
+  c.det.resize(static_cast<size_t>(n) * stride_);
+  std::atomic<bool> failed{ false };
+  pool_->run(n, [&](int worker, int q) {
+    if (stopAtFailure && failed.load(std::memory_order_relaxed))
+      return;
+    const int id = c.elements[q];
+    double* det = c.det.data() + static_cast<size_t>(q) * stride_;
+    elementDeterminant(worker, trial_[elements_[id].solid], id, det);
+    c.positive[q] = certified(worker, id, det);
+    if (!c.positive[q] && enforced_[id])
+      failed = true;
+  });
+  c.valid = !failed;
+  c.X = X;
+  return c;
+}
+
+void CertifiedValidity::commit(Check& c)
+{
+  for (size_t q = 0; q < c.positive.size(); ++q)
+  {
+    positive_[c.elements[q]] = c.positive[q];
+    std::copy_n(c.det.begin() + q * stride_, stride_, det_.begin() + c.elements[q] * stride_);
+  }
+  reference_ = std::move(c.X);
+  load(reference_, solids_);
+  loaded_ = true;
+  pending_ = Check();
 }
 
 std::vector<char> CertifiedValidity::holdsAt(const ControlPoints& X)
 {
-  std::vector<ControlPoints> saved;
-  for (const auto& h : solids_)
-    saved.push_back(h.coefs);
-  load(X);
-  std::vector<char> holds(numConditions(), 0);
-  for (size_t s = 0; s < solids_.size(); ++s)
-  {
-    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements(),
-              n2 = ops_[s][2].numElements();
-    for (int c = 0; c < n2; ++c)
-      for (int b = 0; b < n1; ++b)
-        for (int a = 0; a < n0; ++a)
-          holds[elementStart_[s] + a + n0 * (b + n1 * c)] =
-            elementPositive(static_cast<int>(s), { a, b, c });
-  }
-  for (size_t s = 0; s < solids_.size(); ++s)
-    solids_[s].coefs = saved[s];
+  const Check c = check(X, false);
+  std::vector<char> holds = positive_;
+  for (size_t q = 0; q < c.elements.size(); ++q)
+    holds[c.elements[q]] = c.positive[q];
   return holds;
+}
+
+bool CertifiedValidity::accepts(const ControlPoints& X)
+{
+  Check c = check(X, true);
+  const bool ok = c.valid;
+  if (ok)
+    pending_ = std::move(c);
+  return ok;
 }
 
 bool CertifiedValidity::trySetReference(const ControlPoints& X)
 {
-  if (!loaded_)
+  if (pending_.valid && pending_.X.rows() == X.rows() && pending_.X == X)
   {
-    const auto holds = holdsAt(X);
-    for (size_t c = 0; c < holds.size(); ++c)
-      if (enforced_[c] && !holds[c])
-        return false;
-    load(X);
-    loaded_ = true;
+    commit(pending_);
     return true;
   }
-  // Only the elements whose control points moved since the reference can change sign.
-  std::vector<char> mark(numConditions(), 0);
-  std::vector<std::pair<int, std::array<int, 3>>> touched;
-  for (Eigen::Index i = 0; i < X.rows(); ++i)
-  {
-    const auto& refs = pointRefs_[i];
-    if (refs.empty() || solids_[refs[0].first].coefs.row(refs[0].second) == X.row(i))
-      continue;
-    for (const auto& [s, l] : refs)
-    {
-      const auto n = solids_[s].sizes();
-      const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
-      const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
-      for (int c = range[2][0]; c <= range[2][1]; ++c)
-        for (int b = range[1][0]; b <= range[1][1]; ++b)
-          for (int a = range[0][0]; a <= range[0][1]; ++a)
-          {
-            const int id = elementStart_[s] + a + n0 * (b + n1 * c);
-            if (!mark[id] && enforced_[id])
-            {
-              mark[id] = 1;
-              touched.push_back({ s, { a, b, c } });
-            }
-          }
-    }
-  }
-  std::vector<ControlPoints> saved;
-  for (const auto& h : solids_)
-    saved.push_back(h.coefs);
-  load(X);
-  for (const auto& [s, e] : touched)
-    if (!elementPositive(s, e))
-    {
-      for (size_t k = 0; k < solids_.size(); ++k)
-        solids_[k].coefs = saved[k];
-      return false;
-    }
+  Check c = check(X, true);
+  if (!c.valid)
+    return false;
+  commit(c);
   return true;
 }
 
 int CertifiedValidity::relaxViolated(const ControlPoints& X)
 {
-  const auto holds = holdsAt(X);
+  Check c = check(X, false);
   int relaxed = 0;
-  for (size_t c = 0; c < holds.size(); ++c)
-    if (enforced_[c] && !holds[c])
+  for (size_t q = 0; q < c.elements.size(); ++q)
+    if (enforced_[c.elements[q]] && !c.positive[q])
     {
-      enforced_[c] = 0;
+      enforced_[c.elements[q]] = 0;
       ++relaxed;
     }
-  load(X);
-  loaded_ = true;
+  commit(c);
   return relaxed;
 }
 
@@ -663,26 +739,77 @@ int CertifiedValidity::countViolations(const ControlPoints& X)
   return static_cast<int>(std::count(h.begin(), h.end(), 0));
 }
 
+// det J coefficients into out (stride_ per element of ids) with point i of the reference moved
+// to p; with certify, whether all are certified positive (stopping at the first that is not).
+bool CertifiedValidity::moveDeterminants(int i, const Eigen::Vector3d& p, const std::vector<int>& ids,
+  bool certify, double* out)
+{
+  if (!loaded_)
+    throw std::logic_error("CertifiedValidity: a move before a reference was set");
+  for (const auto& [s, l] : pointRefs_[i])
+    solids_[s].coefs.row(l) = p.transpose();
+  std::atomic<bool> failed{ false };
+  pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
+    if (certify && failed.load(std::memory_order_relaxed))
+      return;
+    double* det = out + static_cast<size_t>(q) * stride_;
+    elementDeterminant(worker, solids_[elements_[ids[q]].solid], ids[q], det);
+    if (certify && !certified(worker, ids[q], det))
+      failed = true;
+  });
+  for (const auto& [s, l] : pointRefs_[i])
+    solids_[s].coefs.row(l) = reference_.row(i);
+  return !failed;
+}
+
+std::vector<int> CertifiedValidity::enforcedElementsOfPoint(int row) const
+{
+  std::vector<char> mark(elements_.size(), 0);
+  std::vector<int> ids;
+  elementsOfPoint(row, mark, ids);
+  ids.erase(std::remove_if(ids.begin(), ids.end(), [&](int id) { return !enforced_[id]; }), ids.end());
+  return ids;
+}
+
 bool CertifiedValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 {
-  bool ok = true;
-  for (const auto& [s, l] : pointRefs_[i])
+  const std::vector<int> ids = enforcedElementsOfPoint(i);
+  std::vector<double>& det = lineDet_;
+  det.resize(ids.size() * stride_);
+  return moveDeterminants(i, p, ids, true, det.data());
+}
+
+int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
+  const Eigen::Vector3d& d, const std::vector<double>& weights)
+{
+  if (!loaded_ || from.transpose() != reference_.row(i))
+    return ValidityConstraint::firstAcceptedWeight(i, from, d, weights);
+  // The full move's coefficients per element, then (1 - w) c_reference + w c_full per weight.
+  const std::vector<int> ids = enforcedElementsOfPoint(i);
+  lineDet_.resize((ids.size() + 1) * stride_);
+  moveDeterminants(i, from + d, ids, false, lineDet_.data());
+  double* det = lineDet_.data() + ids.size() * stride_;
+  const int n = static_cast<int>(ids.size());
+  int first = 0; // the element that rejected the previous weight is tried first
+  for (size_t k = 0; k < weights.size(); ++k)
   {
-    BSplineSolid& h = solids_[s];
-    const Eigen::RowVector3d old = h.coefs.row(l);
-    h.coefs.row(l) = p.transpose();
-    const auto n = h.sizes();
-    const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
-    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
-    for (int c = range[2][0]; c <= range[2][1] && ok; ++c)
-      for (int b = range[1][0]; b <= range[1][1] && ok; ++b)
-        for (int a = range[0][0]; a <= range[0][1] && ok; ++a)
-          ok = !enforced_[elementStart_[s] + a + n0 * (b + n1 * c)] || elementPositive(s, { a, b, c });
-    h.coefs.row(l) = old;
-    if (!ok)
-      break;
+    const double w = weights[k];
+    bool ok = true;
+    for (int m = 0; m < n && ok; ++m)
+    {
+      const int q = m == 0 ? first : (m <= first ? m - 1 : m);
+      const double* full = lineDet_.data() + static_cast<size_t>(q) * stride_;
+      const double* ref = det_.data() + static_cast<size_t>(ids[q]) * stride_;
+      for (int r = 0; r < stride_; ++r)
+        det[r] = (1 - w) * ref[r] + w * full[r];
+      ok = certified(0, ids[q], det);
+      if (!ok)
+        first = q;
+    }
+    if (ok)
+      return static_cast<int>(k);
   }
-  return ok;
+  return -1;
 }
 
 // ----------------------------------------------------------------------------------------

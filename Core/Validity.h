@@ -7,9 +7,12 @@
 
 #include "BSpline.h"
 #include "BezierOperators.h"
+#include "CertifiedJacobian.h"
 #include "ControlGrid.h"
+#include "WorkerPool.h"
 
 #include <array>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -66,12 +69,20 @@ public:
   /// Makes X the reference of acceptsMove if every enforced condition holds at X (full check)
   /// and returns true; otherwise keeps the previous reference and returns false.
   virtual bool trySetReference(const ControlPoints& X) = 0;
+  /// True when every enforced condition holds at X (full check); the reference stays. A
+  /// following trySetReference(X) of the same X may reuse the work.
+  virtual bool accepts(const ControlPoints& X) = 0;
   /// Stops enforcing the conditions violated at X (a start that is not feasible), makes X the
   /// reference and returns how many were relaxed.
   virtual int relaxViolated(const ControlPoints& X) = 0;
   /// True when the reference with point i moved to p satisfies every enforced condition; only
   /// the conditions involving point i are re-tested.
   virtual bool acceptsMove(int i, const Eigen::Vector3d& p) = 0;
+  /// Index of the first weight w of `weights` (in their order) such that acceptsMove(i,
+  /// from + w d), or -1; from is point i of the reference. Implementations may share work
+  /// between the weights of one line.
+  virtual int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
+    const std::vector<double>& weights);
   /// Number of conditions (enforced or not) violated at X.
   virtual int countViolations(const ControlPoints& X) = 0;
   virtual int numConditions() const = 0;
@@ -93,6 +104,7 @@ public:
   void addGridConditions(const ControlGrid& grid);
 
   bool trySetReference(const ControlPoints& X) override;
+  bool accepts(const ControlPoints& X) override;
   int relaxViolated(const ControlPoints& X) override;
   bool acceptsMove(int i, const Eigen::Vector3d& p) override;
   int countViolations(const ControlPoints& X) override;
@@ -142,35 +154,81 @@ private:
   int stampValue_ = 0;
 };
 
-/// Certified validity of solids: det J > 0 proven (certifyElement) on every Bézier element;
-/// a move re-tests only the elements whose shape depends on the moved point.
+/// Certified validity of solids: det J > 0 proven (certifyJacobian) on every Bézier element.
+/// The certified sign of every element at the reference is kept, so every check re-certifies
+/// only the elements whose control points differ from the reference.
 class CertifiedValidity final : public ValidityConstraint
 {
 public:
   /// solids give the knot vectors; solid s has local point r at row grids[s].point(...) of
   /// the point array. maxDepth: subdivision depth of the certificate (Undecided = rejected).
+  /// threads: workers over elements (WorkerPool; the results do not depend on it).
   CertifiedValidity(const std::vector<BSplineSolid>& solids, const std::vector<ControlGrid>& grids,
-    int numPoints, int maxDepth = 4);
+    int numPoints, int maxDepth = 4, int threads = 0);
 
   bool trySetReference(const ControlPoints& X) override;
+  bool accepts(const ControlPoints& X) override;
   int relaxViolated(const ControlPoints& X) override;
   bool acceptsMove(int i, const Eigen::Vector3d& p) override;
+  /// det J is affine in the weight of a one-point move (the terms with the move vector twice
+  /// vanish), so its coefficients on a line are interpolated from the reference's and the
+  /// full move's: one determinant per element for all the weights.
+  int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
+    const std::vector<double>& weights) override;
   int countViolations(const ControlPoints& X) override;
   int numConditions() const override;
 
 private:
-  bool elementPositive(int s, const std::array<int, 3>& e) const;
+  struct Element
+  {
+    int solid;
+    std::array<int, 3> index;
+  };
+  struct Check // certificates of the elements that differ between a configuration and the reference
+  {
+    ControlPoints X;
+    std::vector<int> elements;
+    std::vector<char> positive; // per entry of elements
+    std::vector<double> det;    // per entry of elements, its det J coefficients (stride_)
+    bool valid = false;         // every enforced element among them is positive
+  };
+
+  struct Scratch // per worker
+  {
+    std::vector<JacobianKernel> kernels; // per solid
+    JacobianPolynomial detJ;
+  };
+
+  void elementDeterminant(int worker, const BSplineSolid& h, int id, double* out);
+  bool certified(int worker, int id, const double* det);
+  std::vector<int> enforcedElementsOfPoint(int row) const;
+  bool moveDeterminants(int i, const Eigen::Vector3d& p, const std::vector<int>& ids, bool certify,
+    double* out);
+  void elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const;
+  std::vector<int> elementsMovedBy(const ControlPoints& X) const;
+  Check check(const ControlPoints& X, bool stopAtFailure);
+  void commit(Check& c);
   std::vector<char> holdsAt(const ControlPoints& X);
-  void load(const ControlPoints& X);
+  void load(const ControlPoints& X, std::vector<BSplineSolid>& solids) const;
 
   std::vector<BSplineSolid> solids_; // coefs = the reference configuration
+  std::vector<BSplineSolid> trial_;  // scratch configuration of the checks
   std::vector<ControlGrid> grids_;
   std::vector<SolidExtraction> ops_;
-  std::vector<int> elementStart_;    // per solid, first element id
+  std::unique_ptr<WorkerPool> pool_;
+  std::vector<Scratch> scratch_;        // per worker
+  int stride_ = 0;                      // det J coefficients per element (the most of any solid)
+  std::vector<double> det_;             // per element: det J coefficients at the reference
+  std::vector<double> lineDet_;         // scratch of firstAcceptedWeight
+  std::vector<int> elementStart_;       // per solid, first element id
+  std::vector<Element> elements_;
   std::vector<char> enforced_;
+  std::vector<char> positive_;          // per element: certified at the reference
   std::vector<std::vector<std::pair<int, int>>> pointRefs_; // per point: (solid, local index)
+  ControlPoints reference_;
+  Check pending_;                       // the last successful accepts
   int maxDepth_;
-  bool loaded_ = false; // the solids hold the reference configuration (incremental checks)
+  bool loaded_ = false; // the reference and positive_ are set (incremental checks)
 };
 
 /// Whole objects (their grids' conditions in one go).

@@ -206,3 +206,39 @@ TEST(Validity, CertifiedAcceptsAffineRejectsFolded)
   X.row(c) = far.transpose();
   EXPECT_GT(v.countViolations(X), 0);
 }
+
+TEST(Validity, CertifiedLineSearchMatchesPointMovesOnAnyThreadCount)
+{
+  // firstAcceptedWeight interpolates det J along the line of a one-point move: it picks the
+  // weight the one-by-one acceptsMove scan picks, and the answers do not depend on threads.
+  const BSplineSolid h = jitteredSolid(5, 0.3, 7);
+  CertifiedValidity one({ h }, { gridOf(h) }, h.numCoefs(), 4, 1), two({ h }, { gridOf(h) }, h.numCoefs(), 4, 2);
+  ASSERT_TRUE(one.trySetReference(h.coefs));
+  ASSERT_TRUE(two.trySetReference(h.coefs));
+  std::vector<double> weights;
+  for (int t = 20; t >= 1; --t)
+    weights.push_back(t / 20.0);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> P(0, h.numCoefs() - 1);
+  std::normal_distribution<double> N(0, 0.3);
+  int full = 0, partial = 0, none = 0;
+  for (int trial = 0; trial < 150; ++trial)
+  {
+    const int i = P(rng);
+    const Eigen::Vector3d from = h.coefs.row(i).transpose(), d(N(rng), N(rng), N(rng));
+    int scan = -1;
+    for (size_t k = 0; k < weights.size() && scan < 0; ++k)
+      if (one.acceptsMove(i, from + weights[k] * d))
+        scan = static_cast<int>(k);
+    EXPECT_EQ(one.firstAcceptedWeight(i, from, d, weights), scan) << "trial " << trial;
+    EXPECT_EQ(two.firstAcceptedWeight(i, from, d, weights), scan) << "trial " << trial;
+    (scan == 0 ? full : scan > 0 ? partial : none)++;
+  }
+  EXPECT_GT(full, 10);
+  EXPECT_GT(partial, 10);
+  ControlPoints X = h.coefs;
+  X.row(h.index(2, 2, 2)) += Eigen::RowVector3d(2, 0, 0);
+  EXPECT_FALSE(one.accepts(X));
+  EXPECT_EQ(one.countViolations(X), two.countViolations(X));
+  EXPECT_GT(one.countViolations(X), 0);
+}
