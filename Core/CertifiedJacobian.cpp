@@ -104,6 +104,26 @@ std::array<ControlPoints, 3> derivativeBernstein(const BezierElement& e)
   return D;
 }
 
+Eigen::Vector3d derivativeBounds(const BezierElement& e)
+{
+  const auto& p = e.degree;
+  Eigen::Vector3d bound = Eigen::Vector3d::Zero();
+  for (int c = 0; c <= p[2]; ++c)
+    for (int b = 0; b <= p[1]; ++b)
+      for (int a = 0; a <= p[0]; ++a)
+      {
+        const int i = flat(p, a, b, c);
+        const int ijk[3] = { a, b, c };
+        const int step[3] = { 1, p[0] + 1, (p[0] + 1) * (p[1] + 1) };
+        for (int d = 0; d < 3; ++d)
+          if (ijk[d] < p[d])
+            bound[d] = std::max(bound[d], (e.coefs.row(i + step[d]) - e.coefs.row(i)).norm());
+      }
+  for (int d = 0; d < 3; ++d)
+    bound[d] *= p[d] / (e.hi[d] - e.lo[d]);
+  return bound;
+}
+
 JacobianKernel::JacobianKernel(const std::array<int, 3>& p)
   : p_(p)
 {

@@ -17,6 +17,11 @@ namespace pillow
 /// solid's parameters, not the local [0,1] ones); D[d] has degree p - e_d, same row index.
 std::array<ControlPoints, 3> derivativeBernstein(const BezierElement& e);
 
+/// Largest norms of the Bernstein coefficients of H_u, H_v, H_w on the element. A Bernstein
+/// coefficient of a product is a convex combination of products of the factors' coefficients,
+/// so products of these bound the coefficients of det J and of its changes.
+Eigen::Vector3d derivativeBounds(const BezierElement& e);
+
 /// det J of an element as a tensor Bernstein polynomial over the element's local [0,1]^3:
 /// coefs index a + (N0+1)*(b + (N1+1)*c), degree N = 3p - 1 per direction.
 struct JacobianPolynomial

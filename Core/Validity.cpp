@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pillow
@@ -579,6 +580,23 @@ CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
   for (const JacobianKernel& k : scratch_[0].kernels)
     stride_ = std::max(stride_, k.numCoefs());
   det_.assign(elements_.size() * stride_, 0.0);
+  fresh_.assign(elements_.size(), 0);
+  minDet_.assign(elements_.size(), 0.0);
+  bounds_.assign(elements_.size(), Eigen::Vector3d::Zero());
+  for (const SolidExtraction& ops : ops_)
+  {
+    weightMax_.emplace_back();
+    weightDiffMax_.emplace_back();
+    for (int d = 0; d < 3; ++d)
+      for (const Eigen::MatrixXd& C : ops[d].C)
+        for (Eigen::Index j = 0; j < C.cols(); ++j)
+        {
+          weightMax_.back()[d].push_back(C.col(j).cwiseAbs().maxCoeff());
+          const Eigen::Index m = C.rows() - 1;
+          weightDiffMax_.back()[d].push_back(
+            m > 0 ? (C.col(j).tail(m) - C.col(j).head(m)).cwiseAbs().maxCoeff() : 0.0);
+        }
+  }
 }
 
 int CertifiedValidity::numConditions() const { return static_cast<int>(elements_.size()); }
@@ -597,6 +615,56 @@ void CertifiedValidity::elementDeterminant(int worker, const BSplineSolid& h, in
   const Element& e = elements_[id];
   const BezierElement el = extractElement(h, ops_[e.solid], e.index);
   scratch_[worker].kernels[e.solid].determinant(el.coefs, el.hi - el.lo, out);
+}
+
+// With point i moved by τ d, H_u of element id changes by τ a d (a: the Bernstein coefficients
+// of the u-derivative of point i's basis function), likewise H_v, H_w; the terms with d twice
+// vanish, so det J changes by τ [a d·(H_v×H_w) + b d·(H_w×H_u) + c d·(H_u×H_v)], and by the
+// convex-combination bound each coefficient by at most τ |d| (|a| n_v n_w + |b| n_w n_u +
+// |c| n_u n_v). Below the returned τ every coefficient stays positive: the element is certified
+// at depth 0 without its determinant. 0 when the reference's own coefficients are not all
+// clear of rounding (1e-9 n_u n_v n_w, far above the determinant's rounding error).
+double CertifiedValidity::safeWeight(int i, int id, const Eigen::Vector3d& d) const
+{
+  const Element& e = elements_[id];
+  const BSplineSolid& h = solids_[e.solid];
+  const auto p = h.degrees();
+  const auto n = h.sizes();
+  const Eigen::Vector3d& nb = bounds_[id];
+  const double room = minDet_[id] - 1e-9 * nb.prod();
+  if (!(room > 0))
+    return 0;
+  double growth = 0;
+  for (const auto& [s, l] : pointRefs_[i])
+  {
+    if (s != e.solid)
+      continue;
+    const int ijk[3] = { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) };
+    double value[3], slope[3];
+    bool inside = true;
+    for (int dir = 0; dir < 3 && inside; ++dir)
+    {
+      const int span = ops_[s][dir].span[e.index[dir]];
+      const int j = ijk[dir] - (span - p[dir]);
+      inside = j >= 0 && j <= p[dir];
+      if (!inside)
+        break;
+      const int k = e.index[dir] * (p[dir] + 1) + j;
+      const double scale = p[dir] / (h.basis[dir].knots[span + 1] - h.basis[dir].knots[span]);
+      value[dir] = weightMax_[s][dir][k];
+      slope[dir] = scale * weightDiffMax_[s][dir][k];
+    }
+    if (inside)
+      growth += slope[0] * value[1] * value[2] * nb[1] * nb[2] +
+        value[0] * slope[1] * value[2] * nb[2] * nb[0] + value[0] * value[1] * slope[2] * nb[0] * nb[1];
+  }
+  const double rate = growth * d.norm();
+  return rate > 0 ? room / rate : std::numeric_limits<double>::infinity();
+}
+
+const JacobianKernel& CertifiedValidity::kernelOf(int id) const
+{
+  return scratch_[0].kernels[elements_[id].solid];
 }
 
 bool CertifiedValidity::certified(int worker, int id, const double* det)
@@ -648,6 +716,37 @@ std::vector<int> CertifiedValidity::elementsMovedBy(const ControlPoints& X) cons
   return ids;
 }
 
+// Entry q of c (element id at the configuration in trial_). det J at X differs from the
+// reference's by det(ΔH_u, H_v+ΔH_v, H_w+ΔH_w) + det(H_u, ΔH_v, H_w+ΔH_w) + det(H_u, H_v, ΔH_w),
+// whose coefficients the products of the derivative bounds bound: when the reference's minimum
+// coefficient exceeds that (by far more than rounding) every coefficient at X is positive and
+// the element is certified without its determinant, which is then left for later.
+void CertifiedValidity::certifyChanged(int worker, int id, Check& c, int q)
+{
+  const Element& e = elements_[id];
+  const BezierElement el = extractElement(trial_[e.solid], ops_[e.solid], e.index);
+  c.bounds[q] = derivativeBounds(el);
+  if (loaded_ && minDet_[id] > 0)
+  {
+    BezierElement change = el;
+    change.coefs -= extractElement(solids_[e.solid], ops_[e.solid], e.index).coefs;
+    const Eigen::Vector3d n = bounds_[id], dn = derivativeBounds(change);
+    const double low = minDet_[id] - (dn[0] * (n[1] + dn[1]) * (n[2] + dn[2]) +
+      n[0] * dn[1] * (n[2] + dn[2]) + n[0] * n[1] * dn[2]);
+    if (low > 1e-9 * c.bounds[q].prod())
+    {
+      c.positive[q] = 1;
+      c.minDet[q] = low;
+      return;
+    }
+  }
+  double* det = c.det.data() + static_cast<size_t>(q) * stride_;
+  scratch_[worker].kernels[e.solid].determinant(el.coefs, el.hi - el.lo, det);
+  c.positive[q] = certified(worker, id, det);
+  c.minDet[q] = *std::min_element(det, det + kernelOf(id).numCoefs());
+  c.fresh[q] = 1;
+}
+
 // Certifies the elements that differ between X and the reference; with stopAtFailure it ends
 // at the first enforced element that fails (the check is then invalid and incomplete).
 CertifiedValidity::Check CertifiedValidity::check(const ControlPoints& X, bool stopAtFailure)
@@ -657,16 +756,16 @@ CertifiedValidity::Check CertifiedValidity::check(const ControlPoints& X, bool s
   load(X, trial_);
   const int n = static_cast<int>(c.elements.size());
   c.positive.assign(n, 0);
+  c.fresh.assign(n, 0);
+  c.minDet.assign(n, 0.0);
   c.det.resize(static_cast<size_t>(n) * stride_);
+  c.bounds.resize(n);
   std::atomic<bool> failed{ false };
   pool_->run(n, [&](int worker, int q) {
     if (stopAtFailure && failed.load(std::memory_order_relaxed))
       return;
-    const int id = c.elements[q];
-    double* det = c.det.data() + static_cast<size_t>(q) * stride_;
-    elementDeterminant(worker, trial_[elements_[id].solid], id, det);
-    c.positive[q] = certified(worker, id, det);
-    if (!c.positive[q] && enforced_[id])
+    certifyChanged(worker, c.elements[q], c, q);
+    if (!c.positive[q] && enforced_[c.elements[q]])
       failed = true;
   });
   c.valid = !failed;
@@ -674,12 +773,33 @@ CertifiedValidity::Check CertifiedValidity::check(const ControlPoints& X, bool s
   return c;
 }
 
+// Computes the stale det J coefficients of the reference among ids.
+void CertifiedValidity::refreshDeterminants(const std::vector<int>& ids)
+{
+  std::vector<int> stale;
+  for (int id : ids)
+    if (!fresh_[id])
+      stale.push_back(id);
+  pool_->run(static_cast<int>(stale.size()), [&](int worker, int q) {
+    const int id = stale[q];
+    double* det = det_.data() + static_cast<size_t>(id) * stride_;
+    elementDeterminant(worker, solids_[elements_[id].solid], id, det);
+    minDet_[id] = *std::min_element(det, det + kernelOf(id).numCoefs());
+    fresh_[id] = 1;
+  });
+}
+
 void CertifiedValidity::commit(Check& c)
 {
   for (size_t q = 0; q < c.positive.size(); ++q)
   {
-    positive_[c.elements[q]] = c.positive[q];
-    std::copy_n(c.det.begin() + q * stride_, stride_, det_.begin() + c.elements[q] * stride_);
+    const int id = c.elements[q];
+    positive_[id] = c.positive[q];
+    fresh_[id] = c.fresh[q];
+    if (c.fresh[q])
+      std::copy_n(c.det.begin() + q * stride_, stride_, det_.begin() + static_cast<size_t>(id) * stride_);
+    minDet_[id] = c.minDet[q];
+    bounds_[id] = c.bounds[q];
   }
   reference_ = std::move(c.X);
   load(reference_, solids_);
@@ -782,10 +902,23 @@ bool CertifiedValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   const Eigen::Vector3d& d, const std::vector<double>& weights)
 {
-  if (!loaded_ || from.transpose() != reference_.row(i))
+  if (!loaded_ || from.transpose() != reference_.row(i) || weights.empty())
     return ValidityConstraint::firstAcceptedWeight(i, from, d, weights);
-  // The full move's coefficients per element, then (1 - w) c_reference + w c_full per weight.
-  const std::vector<int> ids = enforcedElementsOfPoint(i);
+  // Elements certified by their safe weight need nothing more; the others get the full move's
+  // coefficients, then (1 - w) c_reference + w c_full per weight.
+  const double largest = *std::max_element(weights.begin(), weights.end());
+  std::vector<int> ids;
+  std::vector<double> safe;
+  for (int id : enforcedElementsOfPoint(i))
+  {
+    const double s = safeWeight(i, id, d);
+    if (!(largest < s))
+    {
+      ids.push_back(id);
+      safe.push_back(s);
+    }
+  }
+  refreshDeterminants(ids);
   lineDet_.resize((ids.size() + 1) * stride_);
   moveDeterminants(i, from + d, ids, false, lineDet_.data());
   double* det = lineDet_.data() + ids.size() * stride_;
@@ -798,6 +931,8 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
     for (int m = 0; m < n && ok; ++m)
     {
       const int q = m == 0 ? first : (m <= first ? m - 1 : m);
+      if (w < safe[q])
+        continue;
       const double* full = lineDet_.data() + static_cast<size_t>(q) * stride_;
       const double* ref = det_.data() + static_cast<size_t>(ids[q]) * stride_;
       for (int r = 0; r < stride_; ++r)

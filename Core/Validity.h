@@ -190,6 +190,9 @@ private:
     std::vector<int> elements;
     std::vector<char> positive; // per entry of elements
     std::vector<double> det;    // per entry of elements, its det J coefficients (stride_)
+    std::vector<char> fresh;    // per entry of elements: det was computed (else bounded only)
+    std::vector<double> minDet; // per entry of elements: min of det, or a lower bound of it
+    std::vector<Eigen::Vector3d> bounds; // per entry of elements, derivativeBounds
     bool valid = false;         // every enforced element among them is positive
   };
 
@@ -200,7 +203,11 @@ private:
   };
 
   void elementDeterminant(int worker, const BSplineSolid& h, int id, double* out);
+  double safeWeight(int i, int id, const Eigen::Vector3d& d) const;
+  void certifyChanged(int worker, int id, Check& c, int q);
+  void refreshDeterminants(const std::vector<int>& ids);
   bool certified(int worker, int id, const double* det);
+  const JacobianKernel& kernelOf(int id) const;
   std::vector<int> enforcedElementsOfPoint(int row) const;
   bool moveDeterminants(int i, const Eigen::Vector3d& p, const std::vector<int>& ids, bool certify,
     double* out);
@@ -219,6 +226,13 @@ private:
   std::vector<Scratch> scratch_;        // per worker
   int stride_ = 0;                      // det J coefficients per element (the most of any solid)
   std::vector<double> det_;             // per element: det J coefficients at the reference
+  std::vector<char> fresh_;             // per element: det_ holds them (else stale)
+  std::vector<double> minDet_;          // per element: their minimum, or a lower bound of it
+  std::vector<Eigen::Vector3d> bounds_; // per element: derivativeBounds at the reference
+  // Per solid and direction, per element e and local function j (index e (p+1) + j): the
+  // largest |entry| and |difference of consecutive entries| of column j of the extraction
+  // operator, i.e. of the Bernstein coefficients of that function and of its derivative.
+  std::vector<std::array<std::vector<double>, 3>> weightMax_, weightDiffMax_;
   std::vector<double> lineDet_;         // scratch of firstAcceptedWeight
   std::vector<int> elementStart_;       // per solid, first element id
   std::vector<Element> elements_;

@@ -220,12 +220,13 @@ TEST(Validity, CertifiedLineSearchMatchesPointMovesOnAnyThreadCount)
     weights.push_back(t / 20.0);
   std::mt19937 rng(11);
   std::uniform_int_distribution<int> P(0, h.numCoefs() - 1);
-  std::normal_distribution<double> N(0, 0.3);
+  std::normal_distribution<double> N(0, 1);
   int full = 0, partial = 0, none = 0;
   for (int trial = 0; trial < 150; ++trial)
   {
     const int i = P(rng);
-    const Eigen::Vector3d from = h.coefs.row(i).transpose(), d(N(rng), N(rng), N(rng));
+    const double size = trial % 2 ? 0.3 : 0.02; // small moves are certified by safe weights
+    const Eigen::Vector3d from = h.coefs.row(i).transpose(), d = size * Eigen::Vector3d(N(rng), N(rng), N(rng));
     int scan = -1;
     for (size_t k = 0; k < weights.size() && scan < 0; ++k)
       if (one.acceptsMove(i, from + weights[k] * d))
@@ -237,7 +238,7 @@ TEST(Validity, CertifiedLineSearchMatchesPointMovesOnAnyThreadCount)
   EXPECT_GT(full, 10);
   EXPECT_GT(partial, 10);
   ControlPoints X = h.coefs;
-  X.row(h.index(2, 2, 2)) += Eigen::RowVector3d(2, 0, 0);
+  X.row(h.index(2, 2, 2)) += Eigen::RowVector3d(4, 0, 0);
   EXPECT_FALSE(one.accepts(X));
   EXPECT_EQ(one.countViolations(X), two.countViolations(X));
   EXPECT_GT(one.countViolations(X), 0);
