@@ -919,30 +919,35 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
     }
   }
   refreshDeterminants(ids);
-  lineDet_.resize((ids.size() + 1) * stride_);
+  lineDet_.resize(ids.size() * stride_);
   moveDeterminants(i, from + d, ids, false, lineDet_.data());
-  double* det = lineDet_.data() + ids.size() * stride_;
-  const int n = static_cast<int>(ids.size());
-  int first = 0; // the element that rejected the previous weight is tried first
+  auto certifiedAt = [&](int worker, int q, double w) {
+    if (w < safe[q])
+      return true;
+    const double* full = lineDet_.data() + static_cast<size_t>(q) * stride_;
+    const double* ref = det_.data() + static_cast<size_t>(ids[q]) * stride_;
+    std::vector<double>& det = scratch_[worker].line;
+    det.resize(stride_);
+    for (int r = 0; r < stride_; ++r)
+      det[r] = (1 - w) * ref[r] + w * full[r];
+    return certified(worker, ids[q], det.data());
+  };
+  // The element that rejected the previous weight goes first, alone (it mostly rejects the
+  // next one too); the others in parallel. Which element rejects steers only the order.
+  int first = 0;
   for (size_t k = 0; k < weights.size(); ++k)
   {
     const double w = weights[k];
-    bool ok = true;
-    for (int m = 0; m < n && ok; ++m)
-    {
-      const int q = m == 0 ? first : (m <= first ? m - 1 : m);
-      if (w < safe[q])
-        continue;
-      const double* full = lineDet_.data() + static_cast<size_t>(q) * stride_;
-      const double* ref = det_.data() + static_cast<size_t>(ids[q]) * stride_;
-      for (int r = 0; r < stride_; ++r)
-        det[r] = (1 - w) * ref[r] + w * full[r];
-      ok = certified(0, ids[q], det);
-      if (!ok)
-        first = q;
-    }
-    if (ok)
+    if (!ids.empty() && !certifiedAt(0, first, w))
+      continue;
+    std::atomic<int> rejected{ -1 };
+    pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
+      if (q != first && rejected.load(std::memory_order_relaxed) < 0 && !certifiedAt(worker, q, w))
+        rejected = q;
+    });
+    if (rejected < 0)
       return static_cast<int>(k);
+    first = rejected;
   }
   return -1;
 }

@@ -200,6 +200,7 @@ private:
   {
     std::vector<JacobianKernel> kernels; // per solid
     JacobianPolynomial detJ;
+    std::vector<double> line;            // det J coefficients at one weight of a line
   };
 
   void elementDeterminant(int worker, const BSplineSolid& h, int id, double* out);
