@@ -540,6 +540,23 @@ bool ConeValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 // ----------------------------------------------------------------------------------------
 // CertifiedValidity
 
+namespace
+{
+// Per element e and local function j of one direction (index e (p+1) + j): the largest |entry|
+// and |difference of consecutive entries| of column j of the element's extraction operator.
+void extractionWeightMaxima(const KnotExtraction& ops, std::vector<double>& value,
+  std::vector<double>& slope)
+{
+  for (const Eigen::MatrixXd& C : ops.C)
+    for (Eigen::Index j = 0; j < C.cols(); ++j)
+    {
+      value.push_back(C.col(j).cwiseAbs().maxCoeff());
+      const Eigen::Index m = C.rows() - 1;
+      slope.push_back(m > 0 ? (C.col(j).tail(m) - C.col(j).head(m)).cwiseAbs().maxCoeff() : 0.0);
+    }
+}
+} // namespace
+
 CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
   const std::vector<ControlGrid>& grids, int numPoints, int maxDepth, int threads)
   : solids_(solids)
@@ -588,14 +605,7 @@ CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
     weightMax_.emplace_back();
     weightDiffMax_.emplace_back();
     for (int d = 0; d < 3; ++d)
-      for (const Eigen::MatrixXd& C : ops[d].C)
-        for (Eigen::Index j = 0; j < C.cols(); ++j)
-        {
-          weightMax_.back()[d].push_back(C.col(j).cwiseAbs().maxCoeff());
-          const Eigen::Index m = C.rows() - 1;
-          weightDiffMax_.back()[d].push_back(
-            m > 0 ? (C.col(j).tail(m) - C.col(j).head(m)).cwiseAbs().maxCoeff() : 0.0);
-        }
+      extractionWeightMaxima(ops[d], weightMax_.back()[d], weightDiffMax_.back()[d]);
   }
 }
 
