@@ -4,7 +4,9 @@
 #include "MinimumCone.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pillow
@@ -171,6 +173,15 @@ bool prop3WithCones(const std::array<Vectors, 3>& T, Prop3Test test, SetCone* co
 bool prop3Holds(const std::array<Vectors, 3>& T, Prop3Test test)
 {
   return prop3WithCones(T, test, nullptr);
+}
+
+int ValidityConstraint::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
+  const Eigen::Vector3d& d, const std::vector<double>& weights)
+{
+  for (size_t k = 0; k < weights.size(); ++k)
+    if (acceptsMove(i, from + weights[k] * d))
+      return static_cast<int>(k);
+  return -1;
 }
 
 // ----------------------------------------------------------------------------------------
@@ -370,6 +381,15 @@ bool ConeValidity::trySetReference(const ControlPoints& X)
   return true;
 }
 
+bool ConeValidity::accepts(const ControlPoints& X)
+{
+  finalize();
+  std::vector<char> holds;
+  std::vector<Eigen::Vector3d> T;
+  std::vector<Cone> cones;
+  return fullCheck(X, holds, T, cones);
+}
+
 int ConeValidity::relaxViolated(const ControlPoints& X)
 {
   finalize();
@@ -520,21 +540,45 @@ bool ConeValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 // ----------------------------------------------------------------------------------------
 // CertifiedValidity
 
+namespace
+{
+// Per element e and local function j of one direction (index e (p+1) + j): the largest |entry|
+// and |difference of consecutive entries| of column j of the element's extraction operator.
+void extractionWeightMaxima(const KnotExtraction& ops, std::vector<double>& value,
+  std::vector<double>& slope)
+{
+  for (const Eigen::MatrixXd& C : ops.C)
+    for (Eigen::Index j = 0; j < C.cols(); ++j)
+    {
+      value.push_back(C.col(j).cwiseAbs().maxCoeff());
+      const Eigen::Index m = C.rows() - 1;
+      slope.push_back(m > 0 ? (C.col(j).tail(m) - C.col(j).head(m)).cwiseAbs().maxCoeff() : 0.0);
+    }
+}
+} // namespace
+
 CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
-  const std::vector<ControlGrid>& grids, int numPoints, int maxDepth)
+  const std::vector<ControlGrid>& grids, int numPoints, int maxDepth, int threads)
   : solids_(solids)
+  , trial_(solids)
   , grids_(grids)
+  , pool_(std::make_unique<WorkerPool>(threads))
+  , scratch_(pool_->size())
   , pointRefs_(numPoints)
   , maxDepth_(maxDepth)
 {
   if (solids.size() != grids.size())
     throw std::invalid_argument("CertifiedValidity: one grid per solid needed");
-  int total = 0;
   for (size_t s = 0; s < solids_.size(); ++s)
   {
     ops_.push_back(bezierExtractionOperators(solids_[s]));
-    elementStart_.push_back(total);
-    total += ops_[s][0].numElements() * ops_[s][1].numElements() * ops_[s][2].numElements();
+    for (Scratch& w : scratch_)
+      w.kernels.emplace_back(solids_[s].degrees());
+    elementStart_.push_back(static_cast<int>(elements_.size()));
+    for (int c = 0; c < ops_[s][2].numElements(); ++c)
+      for (int b = 0; b < ops_[s][1].numElements(); ++b)
+        for (int a = 0; a < ops_[s][0].numElements(); ++a)
+          elements_.push_back({ static_cast<int>(s), { a, b, c } });
     const auto n = solids_[s].sizes();
     if (grids_[s].numPoints() != n[0] * n[1] * n[2])
       throw std::invalid_argument("CertifiedValidity: grid and solid sizes differ");
@@ -547,113 +591,275 @@ CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
       pointRefs_[row].emplace_back(static_cast<int>(s), l);
     }
   }
-  elementStart_.push_back(total);
-  enforced_.assign(total, 1);
+  elementStart_.push_back(static_cast<int>(elements_.size()));
+  enforced_.assign(elements_.size(), 1);
+  positive_.assign(elements_.size(), 0);
+  for (const JacobianKernel& k : scratch_[0].kernels)
+    stride_ = std::max(stride_, k.numCoefs());
+  det_.assign(elements_.size() * stride_, 0.0);
+  fresh_.assign(elements_.size(), 0);
+  minDet_.assign(elements_.size(), 0.0);
+  bounds_.assign(elements_.size(), Eigen::Vector3d::Zero());
+  for (const SolidExtraction& ops : ops_)
+  {
+    weightMax_.emplace_back();
+    weightDiffMax_.emplace_back();
+    for (int d = 0; d < 3; ++d)
+      extractionWeightMaxima(ops[d], weightMax_.back()[d], weightDiffMax_.back()[d]);
+  }
 }
 
-int CertifiedValidity::numConditions() const { return elementStart_.back(); }
+int CertifiedValidity::numConditions() const { return static_cast<int>(elements_.size()); }
 
-void CertifiedValidity::load(const ControlPoints& X)
+void CertifiedValidity::load(const ControlPoints& X, std::vector<BSplineSolid>& solids) const
 {
   if (X.rows() != static_cast<Eigen::Index>(pointRefs_.size()))
     throw std::invalid_argument("CertifiedValidity: control-point array of the wrong size");
   for (size_t r = 0; r < pointRefs_.size(); ++r)
     for (const auto& [s, l] : pointRefs_[r])
-      solids_[s].coefs.row(l) = X.row(r);
+      solids[s].coefs.row(l) = X.row(r);
 }
 
-bool CertifiedValidity::elementPositive(int s, const std::array<int, 3>& e) const
+void CertifiedValidity::elementDeterminant(int worker, const BSplineSolid& h, int id, double* out)
 {
-  const BezierElement el = extractElement(solids_[s], ops_[s], e);
-  return certifyElement(el, maxDepth_).sign == JacobianSign::Positive;
+  const Element& e = elements_[id];
+  const BezierElement el = extractElement(h, ops_[e.solid], e.index);
+  scratch_[worker].kernels[e.solid].determinant(el.coefs, el.hi - el.lo, out);
+}
+
+// With point i moved by τ d, H_u of element id changes by τ a d (a: the Bernstein coefficients
+// of the u-derivative of point i's basis function), likewise H_v, H_w; the terms with d twice
+// vanish, so det J changes by τ [a d·(H_v×H_w) + b d·(H_w×H_u) + c d·(H_u×H_v)], and by the
+// convex-combination bound each coefficient by at most τ |d| (|a| n_v n_w + |b| n_w n_u +
+// |c| n_u n_v). Below the returned τ every coefficient stays positive: the element is certified
+// at depth 0 without its determinant. 0 when the reference's own coefficients are not all
+// clear of rounding (1e-9 n_u n_v n_w, far above the determinant's rounding error).
+double CertifiedValidity::safeWeight(int i, int id, const Eigen::Vector3d& d) const
+{
+  const Element& e = elements_[id];
+  const BSplineSolid& h = solids_[e.solid];
+  const auto p = h.degrees();
+  const auto n = h.sizes();
+  const Eigen::Vector3d& nb = bounds_[id];
+  const double room = minDet_[id] - 1e-9 * nb.prod();
+  if (!(room > 0))
+    return 0;
+  double growth = 0;
+  for (const auto& [s, l] : pointRefs_[i])
+  {
+    if (s != e.solid)
+      continue;
+    const int ijk[3] = { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) };
+    double value[3], slope[3];
+    bool inside = true;
+    for (int dir = 0; dir < 3 && inside; ++dir)
+    {
+      const int span = ops_[s][dir].span[e.index[dir]];
+      const int j = ijk[dir] - (span - p[dir]);
+      inside = j >= 0 && j <= p[dir];
+      if (!inside)
+        break;
+      const int k = e.index[dir] * (p[dir] + 1) + j;
+      const double scale = p[dir] / (h.basis[dir].knots[span + 1] - h.basis[dir].knots[span]);
+      value[dir] = weightMax_[s][dir][k];
+      slope[dir] = scale * weightDiffMax_[s][dir][k];
+    }
+    if (inside)
+      growth += slope[0] * value[1] * value[2] * nb[1] * nb[2] +
+        value[0] * slope[1] * value[2] * nb[2] * nb[0] + value[0] * value[1] * slope[2] * nb[0] * nb[1];
+  }
+  const double rate = growth * d.norm();
+  return rate > 0 ? room / rate : std::numeric_limits<double>::infinity();
+}
+
+const JacobianKernel& CertifiedValidity::kernelOf(int id) const
+{
+  return scratch_[0].kernels[elements_[id].solid];
+}
+
+bool CertifiedValidity::certified(int worker, int id, const double* det)
+{
+  Scratch& w = scratch_[worker];
+  const JacobianKernel& kernel = w.kernels[elements_[id].solid];
+  w.detJ.degree = kernel.degree();
+  w.detJ.coefs = Eigen::Map<const Eigen::VectorXd>(det, kernel.numCoefs());
+  return certifyJacobian(w.detJ, maxDepth_, true).sign == JacobianSign::Positive;
+}
+
+// Appends the ids of the elements whose shape depends on point `row` and are not yet marked.
+void CertifiedValidity::elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const
+{
+  for (const auto& [s, l] : pointRefs_[row])
+  {
+    const auto n = solids_[s].sizes();
+    const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
+    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
+    for (int c = range[2][0]; c <= range[2][1]; ++c)
+      for (int b = range[1][0]; b <= range[1][1]; ++b)
+        for (int a = range[0][0]; a <= range[0][1]; ++a)
+        {
+          const int id = elementStart_[s] + a + n0 * (b + n1 * c);
+          if (!mark[id])
+          {
+            mark[id] = 1;
+            out.push_back(id);
+          }
+        }
+  }
+}
+
+std::vector<int> CertifiedValidity::elementsMovedBy(const ControlPoints& X) const
+{
+  std::vector<int> ids;
+  if (!loaded_)
+  {
+    ids.resize(elements_.size());
+    for (size_t id = 0; id < ids.size(); ++id)
+      ids[id] = static_cast<int>(id);
+    return ids;
+  }
+  std::vector<char> mark(elements_.size(), 0);
+  for (Eigen::Index i = 0; i < X.rows(); ++i)
+    if (X.row(i) != reference_.row(i))
+      elementsOfPoint(static_cast<int>(i), mark, ids);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// Entry q of c (element id at the configuration in trial_). det J at X differs from the
+// reference's by det(ΔH_u, H_v+ΔH_v, H_w+ΔH_w) + det(H_u, ΔH_v, H_w+ΔH_w) + det(H_u, H_v, ΔH_w),
+// whose coefficients the products of the derivative bounds bound: when the reference's minimum
+// coefficient exceeds that (by far more than rounding) every coefficient at X is positive and
+// the element is certified without its determinant, which is then left for later.
+void CertifiedValidity::certifyChanged(int worker, int id, Check& c, int q)
+{
+  const Element& e = elements_[id];
+  const BezierElement el = extractElement(trial_[e.solid], ops_[e.solid], e.index);
+  c.bounds[q] = derivativeBounds(el);
+  if (loaded_ && minDet_[id] > 0)
+  {
+    BezierElement change = el;
+    change.coefs -= extractElement(solids_[e.solid], ops_[e.solid], e.index).coefs;
+    const Eigen::Vector3d n = bounds_[id], dn = derivativeBounds(change);
+    const double low = minDet_[id] - (dn[0] * (n[1] + dn[1]) * (n[2] + dn[2]) +
+      n[0] * dn[1] * (n[2] + dn[2]) + n[0] * n[1] * dn[2]);
+    if (low > 1e-9 * c.bounds[q].prod())
+    {
+      c.positive[q] = 1;
+      c.minDet[q] = low;
+      return;
+    }
+  }
+  double* det = c.det.data() + static_cast<size_t>(q) * stride_;
+  scratch_[worker].kernels[e.solid].determinant(el.coefs, el.hi - el.lo, det);
+  c.positive[q] = certified(worker, id, det);
+  c.minDet[q] = *std::min_element(det, det + kernelOf(id).numCoefs());
+  c.fresh[q] = 1;
+}
+
+// Certifies the elements that differ between X and the reference; with stopAtFailure it ends
+// at the first enforced element that fails (the check is then invalid and incomplete).
+CertifiedValidity::Check CertifiedValidity::check(const ControlPoints& X, bool stopAtFailure)
+{
+  Check c;
+  c.elements = elementsMovedBy(X);
+  load(X, trial_);
+  const int n = static_cast<int>(c.elements.size());
+  c.positive.assign(n, 0);
+  c.fresh.assign(n, 0);
+  c.minDet.assign(n, 0.0);
+  c.det.resize(static_cast<size_t>(n) * stride_);
+  c.bounds.resize(n);
+  std::atomic<bool> failed{ false };
+  pool_->run(n, [&](int worker, int q) {
+    if (stopAtFailure && failed.load(std::memory_order_relaxed))
+      return;
+    certifyChanged(worker, c.elements[q], c, q);
+    if (!c.positive[q] && enforced_[c.elements[q]])
+      failed = true;
+  });
+  c.valid = !failed;
+  c.X = X;
+  return c;
+}
+
+// Computes the stale det J coefficients of the reference among ids.
+void CertifiedValidity::refreshDeterminants(const std::vector<int>& ids)
+{
+  std::vector<int> stale;
+  for (int id : ids)
+    if (!fresh_[id])
+      stale.push_back(id);
+  pool_->run(static_cast<int>(stale.size()), [&](int worker, int q) {
+    const int id = stale[q];
+    double* det = det_.data() + static_cast<size_t>(id) * stride_;
+    elementDeterminant(worker, solids_[elements_[id].solid], id, det);
+    minDet_[id] = *std::min_element(det, det + kernelOf(id).numCoefs());
+    fresh_[id] = 1;
+  });
+}
+
+void CertifiedValidity::commit(Check& c)
+{
+  for (size_t q = 0; q < c.positive.size(); ++q)
+  {
+    const int id = c.elements[q];
+    positive_[id] = c.positive[q];
+    fresh_[id] = c.fresh[q];
+    if (c.fresh[q])
+      std::copy_n(c.det.begin() + q * stride_, stride_, det_.begin() + static_cast<size_t>(id) * stride_);
+    minDet_[id] = c.minDet[q];
+    bounds_[id] = c.bounds[q];
+  }
+  reference_ = std::move(c.X);
+  load(reference_, solids_);
+  loaded_ = true;
+  pending_ = Check();
 }
 
 std::vector<char> CertifiedValidity::holdsAt(const ControlPoints& X)
 {
-  std::vector<ControlPoints> saved;
-  for (const auto& h : solids_)
-    saved.push_back(h.coefs);
-  load(X);
-  std::vector<char> holds(numConditions(), 0);
-  for (size_t s = 0; s < solids_.size(); ++s)
-  {
-    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements(),
-              n2 = ops_[s][2].numElements();
-    for (int c = 0; c < n2; ++c)
-      for (int b = 0; b < n1; ++b)
-        for (int a = 0; a < n0; ++a)
-          holds[elementStart_[s] + a + n0 * (b + n1 * c)] =
-            elementPositive(static_cast<int>(s), { a, b, c });
-  }
-  for (size_t s = 0; s < solids_.size(); ++s)
-    solids_[s].coefs = saved[s];
+  const Check c = check(X, false);
+  std::vector<char> holds = positive_;
+  for (size_t q = 0; q < c.elements.size(); ++q)
+    holds[c.elements[q]] = c.positive[q];
   return holds;
+}
+
+bool CertifiedValidity::accepts(const ControlPoints& X)
+{
+  Check c = check(X, true);
+  const bool ok = c.valid;
+  if (ok)
+    pending_ = std::move(c);
+  return ok;
 }
 
 bool CertifiedValidity::trySetReference(const ControlPoints& X)
 {
-  if (!loaded_)
+  if (pending_.valid && pending_.X.rows() == X.rows() && pending_.X == X)
   {
-    const auto holds = holdsAt(X);
-    for (size_t c = 0; c < holds.size(); ++c)
-      if (enforced_[c] && !holds[c])
-        return false;
-    load(X);
-    loaded_ = true;
+    commit(pending_);
     return true;
   }
-  // Only the elements whose control points moved since the reference can change sign.
-  std::vector<char> mark(numConditions(), 0);
-  std::vector<std::pair<int, std::array<int, 3>>> touched;
-  for (Eigen::Index i = 0; i < X.rows(); ++i)
-  {
-    const auto& refs = pointRefs_[i];
-    if (refs.empty() || solids_[refs[0].first].coefs.row(refs[0].second) == X.row(i))
-      continue;
-    for (const auto& [s, l] : refs)
-    {
-      const auto n = solids_[s].sizes();
-      const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
-      const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
-      for (int c = range[2][0]; c <= range[2][1]; ++c)
-        for (int b = range[1][0]; b <= range[1][1]; ++b)
-          for (int a = range[0][0]; a <= range[0][1]; ++a)
-          {
-            const int id = elementStart_[s] + a + n0 * (b + n1 * c);
-            if (!mark[id] && enforced_[id])
-            {
-              mark[id] = 1;
-              touched.push_back({ s, { a, b, c } });
-            }
-          }
-    }
-  }
-  std::vector<ControlPoints> saved;
-  for (const auto& h : solids_)
-    saved.push_back(h.coefs);
-  load(X);
-  for (const auto& [s, e] : touched)
-    if (!elementPositive(s, e))
-    {
-      for (size_t k = 0; k < solids_.size(); ++k)
-        solids_[k].coefs = saved[k];
-      return false;
-    }
+  Check c = check(X, true);
+  if (!c.valid)
+    return false;
+  commit(c);
   return true;
 }
 
 int CertifiedValidity::relaxViolated(const ControlPoints& X)
 {
-  const auto holds = holdsAt(X);
+  Check c = check(X, false);
   int relaxed = 0;
-  for (size_t c = 0; c < holds.size(); ++c)
-    if (enforced_[c] && !holds[c])
+  for (size_t q = 0; q < c.elements.size(); ++q)
+    if (enforced_[c.elements[q]] && !c.positive[q])
     {
-      enforced_[c] = 0;
+      enforced_[c.elements[q]] = 0;
       ++relaxed;
     }
-  load(X);
-  loaded_ = true;
+  commit(c);
   return relaxed;
 }
 
@@ -663,26 +869,97 @@ int CertifiedValidity::countViolations(const ControlPoints& X)
   return static_cast<int>(std::count(h.begin(), h.end(), 0));
 }
 
+// det J coefficients into out (stride_ per element of ids) with point i of the reference moved
+// to p; with certify, whether all are certified positive (stopping at the first that is not).
+bool CertifiedValidity::moveDeterminants(int i, const Eigen::Vector3d& p, const std::vector<int>& ids,
+  bool certify, double* out)
+{
+  if (!loaded_)
+    throw std::logic_error("CertifiedValidity: a move before a reference was set");
+  for (const auto& [s, l] : pointRefs_[i])
+    solids_[s].coefs.row(l) = p.transpose();
+  std::atomic<bool> failed{ false };
+  pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
+    if (certify && failed.load(std::memory_order_relaxed))
+      return;
+    double* det = out + static_cast<size_t>(q) * stride_;
+    elementDeterminant(worker, solids_[elements_[ids[q]].solid], ids[q], det);
+    if (certify && !certified(worker, ids[q], det))
+      failed = true;
+  });
+  for (const auto& [s, l] : pointRefs_[i])
+    solids_[s].coefs.row(l) = reference_.row(i);
+  return !failed;
+}
+
+std::vector<int> CertifiedValidity::enforcedElementsOfPoint(int row) const
+{
+  std::vector<char> mark(elements_.size(), 0);
+  std::vector<int> ids;
+  elementsOfPoint(row, mark, ids);
+  ids.erase(std::remove_if(ids.begin(), ids.end(), [&](int id) { return !enforced_[id]; }), ids.end());
+  return ids;
+}
+
 bool CertifiedValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 {
-  bool ok = true;
-  for (const auto& [s, l] : pointRefs_[i])
+  const std::vector<int> ids = enforcedElementsOfPoint(i);
+  std::vector<double>& det = lineDet_;
+  det.resize(ids.size() * stride_);
+  return moveDeterminants(i, p, ids, true, det.data());
+}
+
+int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
+  const Eigen::Vector3d& d, const std::vector<double>& weights)
+{
+  if (!loaded_ || from.transpose() != reference_.row(i) || weights.empty())
+    return ValidityConstraint::firstAcceptedWeight(i, from, d, weights);
+  // Elements certified by their safe weight need nothing more; the others get the full move's
+  // coefficients, then (1 - w) c_reference + w c_full per weight.
+  const double largest = *std::max_element(weights.begin(), weights.end());
+  std::vector<int> ids;
+  std::vector<double> safe;
+  for (int id : enforcedElementsOfPoint(i))
   {
-    BSplineSolid& h = solids_[s];
-    const Eigen::RowVector3d old = h.coefs.row(l);
-    h.coefs.row(l) = p.transpose();
-    const auto n = h.sizes();
-    const auto range = elementsOfControlPoint(ops_[s], { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) });
-    const int n0 = ops_[s][0].numElements(), n1 = ops_[s][1].numElements();
-    for (int c = range[2][0]; c <= range[2][1] && ok; ++c)
-      for (int b = range[1][0]; b <= range[1][1] && ok; ++b)
-        for (int a = range[0][0]; a <= range[0][1] && ok; ++a)
-          ok = !enforced_[elementStart_[s] + a + n0 * (b + n1 * c)] || elementPositive(s, { a, b, c });
-    h.coefs.row(l) = old;
-    if (!ok)
-      break;
+    const double s = safeWeight(i, id, d);
+    if (!(largest < s))
+    {
+      ids.push_back(id);
+      safe.push_back(s);
+    }
   }
-  return ok;
+  refreshDeterminants(ids);
+  lineDet_.resize(ids.size() * stride_);
+  moveDeterminants(i, from + d, ids, false, lineDet_.data());
+  auto certifiedAt = [&](int worker, int q, double w) {
+    if (w < safe[q])
+      return true;
+    const double* full = lineDet_.data() + static_cast<size_t>(q) * stride_;
+    const double* ref = det_.data() + static_cast<size_t>(ids[q]) * stride_;
+    std::vector<double>& det = scratch_[worker].line;
+    det.resize(stride_);
+    for (int r = 0; r < stride_; ++r)
+      det[r] = (1 - w) * ref[r] + w * full[r];
+    return certified(worker, ids[q], det.data());
+  };
+  // The element that rejected the previous weight goes first, alone (it mostly rejects the
+  // next one too); the others in parallel. Which element rejects steers only the order.
+  int first = 0;
+  for (size_t k = 0; k < weights.size(); ++k)
+  {
+    const double w = weights[k];
+    if (!ids.empty() && !certifiedAt(0, first, w))
+      continue;
+    std::atomic<int> rejected{ -1 };
+    pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
+      if (q != first && rejected.load(std::memory_order_relaxed) < 0 && !certifiedAt(worker, q, w))
+        rejected = q;
+    });
+    if (rejected < 0)
+      return static_cast<int>(k);
+    first = rejected;
+  }
+  return -1;
 }
 
 // ----------------------------------------------------------------------------------------
