@@ -18,18 +18,10 @@ double diagonalOf(const Eigen::MatrixX3d& v)
 template <typename Eval>
 FitError errorOver(const Eigen::MatrixX3d& vertices, Eval&& eval)
 {
-  FitError e;
-  const double diag = diagonalOf(vertices);
-  double sum = 0;
+  Eigen::VectorXd d(vertices.rows());
   for (Eigen::Index i = 0; i < vertices.rows(); ++i)
-  {
-    const double d = (eval(i) - vertices.row(i).transpose()).norm();
-    sum += d * d;
-    e.maxRel = std::max(e.maxRel, d);
-  }
-  e.rmsRel = vertices.rows() ? std::sqrt(sum / vertices.rows()) / diag : 0.0;
-  e.maxRel /= diag;
-  return e;
+    d[i] = (eval(i) - vertices.row(i).transpose()).norm();
+  return relativeFitError(d, vertices);
 }
 
 // Parameter of a patch at face coordinates (s, t) of side `side`.
@@ -51,6 +43,15 @@ Eigen::Vector3d outwardTransverse(const BSplineSolid& h, int side, const Eigen::
   return (side - 1) % 2 ? d : Eigen::Vector3d(-d);
 }
 } // namespace
+
+FitError relativeFitError(const Eigen::VectorXd& distances, const Eigen::MatrixX3d& vertices)
+{
+  if (distances.size() == 0)
+    return {};
+  const double diag = diagonalOf(vertices);
+  return { std::sqrt(distances.squaredNorm() / static_cast<double>(distances.size())) / diag,
+    distances.maxCoeff() / diag };
+}
 
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& cubeCoords)

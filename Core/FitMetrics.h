@@ -16,6 +16,9 @@ struct FitError
   double maxRel = 0;
 };
 
+/// RMS and max of per-vertex distances, divided by the bounding-box diagonal of the vertices.
+FitError relativeFitError(const Eigen::VectorXd& distances, const Eigen::MatrixX3d& vertices);
+
 /// Fitting error of the 7 pillow solids at mesh vertices with cube parameters cubeCoords
 /// (each point evaluated in the block holding its cube point, PillowLayout.h).
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,

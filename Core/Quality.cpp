@@ -3,11 +3,11 @@
 #include "Bernstein.h"
 #include "CertifiedJacobian.h"
 #include "GaussLegendre.h"
+#include "JsonText.h"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <thread>
@@ -164,26 +164,6 @@ ElementResult assessElement(const PatchContext& pc, int flatElement, const Gauss
   return r;
 }
 
-std::string jsonNumber(double v)
-{
-  if (!std::isfinite(v))
-    return "null";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
-std::string jsonString(const std::string& s)
-{
-  std::string out = "\"";
-  for (char c : s)
-  {
-    if (c == '"' || c == '\\')
-      out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
 } // namespace
 
 QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const QualityOptions& options)

@@ -1,8 +1,13 @@
 // pillow-cli: plain C++ commands of the `pillow` script that need no ParaView.
-//   pillow-cli check SOLIDS.xml   prints the contract's `quality` JSON object of the solids.
+//   pillow-cli check SOLIDS.xml [--mesh MESH]   prints the contract's `quality` JSON object.
 // Bad input: one line "pillow: <file>: <problem>" on stderr and exit code 2.
+#include "BoundaryDistance.h"
 #include "GismoXml.h"
+#include "JsonText.h"
 #include "Quality.h"
+#ifdef PILLOW_CLI_MESH
+#include "pillow_mesh_file.h"
+#endif
 
 #include <cstring>
 #include <iostream>
@@ -12,38 +17,87 @@
 namespace
 {
 
+const char* const kUsage = "usage: pillow check SOLIDS.xml [--mesh MESH]";
+
+// The contract's fitting error ‖H(u_i) − V_i‖ needs every vertex's parameters u_i, which only
+// `pillow run` knows; from a bare mesh, the boundary is what can be compared (interior
+// vertices lie inside the solids, at distance 0).
+const char* const kHelp =
+  "usage: pillow check SOLIDS.xml [--mesh MESH]\n"
+  "  Prints one JSON object: the quality of the G+Smo solids (min/avg scaled Jacobian,\n"
+  "  low_sj_volume_ratio, certified_positive, uncertified_elements, volume, ...).\n"
+  "  --mesh MESH (.vtu .vtp .vtk .stl .ply .obj; a tet mesh or a closed surface) adds\n"
+  "  fitting_error_rms_rel and fitting_error_max_rel: the RMS and max distance of the\n"
+  "  mesh's boundary vertices to the closest point of the solids' outer boundary faces,\n"
+  "  divided by the mesh's bounding-box diagonal, and fitting_error_points (their number).\n";
+
 int usage(const std::string& problem)
 {
-  std::cerr << "pillow: " << problem << " (usage: pillow check SOLIDS.xml)\n";
+  std::cerr << "pillow: " << problem << " (" << kUsage << ")\n";
   return 2;
+}
+
+int fail(const std::string& path, const std::string& problem)
+{
+  std::cerr << "pillow: " << (problem.rfind(path + ": ", 0) == 0 ? problem : path + ": " + problem) << "\n";
+  return 2;
+}
+
+// The one-line object `object` with `fields` ("\"a\":1,...") added at its end.
+std::string withFields(std::string object, const std::string& fields)
+{
+  object.insert(object.size() - 1, "," + fields);
+  return object;
+}
+
+std::string fittingErrorFields(const pillow::FitError& e, Eigen::Index points)
+{
+  return "\"fitting_error_rms_rel\":" + pillow::jsonNumber(e.rmsRel) +
+    ",\"fitting_error_max_rel\":" + pillow::jsonNumber(e.maxRel) +
+    ",\"fitting_error_points\":" + std::to_string(points);
 }
 
 int check(int argc, char** argv)
 {
+  if (argc == 3 && (std::strcmp(argv[2], "--help") == 0 || std::strcmp(argv[2], "-h") == 0))
+  {
+    std::cout << kHelp;
+    return 0;
+  }
   if (argc < 3)
     return usage("check needs a solids file");
   const std::string path = argv[2];
+  std::string mesh;
   for (int i = 3; i < argc; ++i)
   {
-    // The fitting error needs each mesh vertex's parameters from the pipeline's cube map,
-    // which a bare tet mesh does not carry; `pillow run` reports it instead.
-    if (std::strcmp(argv[i], "--mesh") == 0)
-      return usage("check: --mesh is not supported yet; `pillow run` reports the fitting error");
-    return usage(std::string("check: unknown argument '") + argv[i] + "'");
+    if (std::strcmp(argv[i], "--mesh") == 0 && i + 1 < argc && mesh.empty())
+      mesh = argv[++i];
+    else
+      return usage(std::string("check: unexpected argument '") + argv[i] + "'");
+  }
+  Eigen::MatrixX3d points;
+  if (!mesh.empty())
+  {
+#ifdef PILLOW_CLI_MESH
+    std::string error;
+    if (!pillow::readMeshBoundaryPoints(mesh, points, error))
+      return fail(mesh, error);
+#else
+    return usage("check: --mesh needs the VTK readers (build with PILLOW_WITH_PARAVIEW=ON)");
+#endif
   }
   try
   {
     const pillow::MultiPatch mp = pillow::readGismoXml(path);
-    std::cout << pillow::qualityJson(pillow::assessQuality(mp.patches)) << "\n";
+    std::string json = pillow::qualityJson(pillow::assessQuality(mp.patches));
+    if (!mesh.empty())
+      json = withFields(json, fittingErrorFields(pillow::boundaryFittingError(mp, points), points.rows()));
+    std::cout << json << "\n";
     return 0;
   }
   catch (const std::exception& e)
   {
-    std::string msg = e.what();
-    if (msg.rfind(path + ": ", 0) != 0)
-      msg = path + ": " + msg;
-    std::cerr << "pillow: " << msg << "\n";
-    return 2;
+    return fail(path, e.what());
   }
 }
 

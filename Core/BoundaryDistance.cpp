@@ -1,0 +1,143 @@
+#include "BoundaryDistance.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace pillow
+{
+
+namespace
+{
+
+struct FaceSamples
+{
+  BSplineSurface surface;
+  Eigen::MatrixX3d points;
+  Eigen::MatrixX2d params;
+  double spacing = 0; // largest distance between neighbouring samples
+};
+
+// Parameters of an n-per-element sampling of one direction (element breaks included).
+std::vector<double> sampleParameters(const KnotVector& kv, int n)
+{
+  const std::vector<double> br = kv.breaks();
+  std::vector<double> out;
+  for (size_t e = 0; e + 1 < br.size(); ++e)
+    for (int i = 0; i < n; ++i)
+      out.push_back(br[e] + (br[e + 1] - br[e]) * i / n);
+  out.push_back(br.back());
+  return out;
+}
+
+FaceSamples sampleFace(BSplineSurface surface, const BoundaryDistanceOptions& options)
+{
+  FaceSamples f;
+  std::array<std::vector<double>, 2> t;
+  for (int d = 0; d < 2; ++d)
+  {
+    // Coarser per element on fine grids, so a face costs at most maxSamplesPerDirection^2.
+    const int elements = static_cast<int>(surface.basis[d].breaks().size()) - 1;
+    const int n = std::clamp(options.maxSamplesPerDirection / std::max(1, elements), 2,
+      options.samplesPerElement);
+    t[d] = sampleParameters(surface.basis[d], n);
+  }
+  const Eigen::Index nu = static_cast<Eigen::Index>(t[0].size()), nv = static_cast<Eigen::Index>(t[1].size());
+  f.points.resize(nu * nv, 3);
+  f.params.resize(nu * nv, 2);
+  for (Eigen::Index j = 0; j < nv; ++j)
+    for (Eigen::Index i = 0; i < nu; ++i)
+    {
+      f.params.row(i + nu * j) << t[0][i], t[1][j];
+      f.points.row(i + nu * j) = evaluateSurface(surface, t[0][i], t[1][j]).row(0);
+    }
+  for (Eigen::Index j = 0; j < nv; ++j)
+    for (Eigen::Index i = 0; i < nu; ++i)
+    {
+      const Eigen::RowVector3d p = f.points.row(i + nu * j);
+      if (i + 1 < nu)
+        f.spacing = std::max(f.spacing, (f.points.row(i + 1 + nu * j) - p).norm());
+      if (j + 1 < nv)
+        f.spacing = std::max(f.spacing, (f.points.row(i + nu * (j + 1)) - p).norm());
+    }
+  f.surface = std::move(surface);
+  return f;
+}
+
+// Distance from p to the face, from the start parameters st: Gauss–Newton on |S(st) - p|^2
+// clamped to the parameter box; a step is kept only when it brings S closer to p, so the
+// result never exceeds the start's distance.
+double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eigen::Vector2d st,
+  int steps)
+{
+  const Eigen::Vector2d lo(s.basis[0].front(), s.basis[1].front());
+  const Eigen::Vector2d hi(s.basis[0].back(), s.basis[1].back());
+  Eigen::Matrix3d e = evaluateSurface(s, st[0], st[1]);
+  double best = (e.row(0).transpose() - p).norm();
+  for (int it = 0; it < steps && best > 0; ++it)
+  {
+    Eigen::Matrix<double, 3, 2> J;
+    J << e.row(1).transpose(), e.row(2).transpose();
+    const Eigen::Vector3d r = e.row(0).transpose() - p;
+    const Eigen::Matrix2d A = J.transpose() * J;
+    if (!(std::abs(A.determinant()) > 0))
+      break;
+    Eigen::Vector2d step = A.inverse() * (-J.transpose() * r);
+    bool improved = false;
+    for (int halving = 0; halving < 20 && !improved; ++halving, step *= 0.5)
+    {
+      const Eigen::Vector2d trial = (st + step).cwiseMax(lo).cwiseMin(hi);
+      const Eigen::Matrix3d et = evaluateSurface(s, trial[0], trial[1]);
+      const double d = (et.row(0).transpose() - p).norm();
+      if (d < best)
+      {
+        improved = true;
+        best = d;
+        st = trial;
+        e = et;
+      }
+    }
+    if (!improved)
+      break;
+  }
+  return best;
+}
+
+} // namespace
+
+Eigen::VectorXd distancesToBoundary(const MultiPatch& mp, const Eigen::MatrixX3d& points,
+  const BoundaryDistanceOptions& options)
+{
+  std::vector<FaceSamples> faces;
+  for (const PatchSide& side : mp.boundaries)
+    faces.push_back(sampleFace(boundarySurface(mp.patches[side.patch], side.side), options));
+  Eigen::VectorXd out = Eigen::VectorXd::Constant(points.rows(), std::numeric_limits<double>::infinity());
+  std::vector<Eigen::Index> nearest(faces.size());
+  std::vector<double> sampleDistance(faces.size());
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+  {
+    const Eigen::RowVector3d p = points.row(i);
+    double closest = std::numeric_limits<double>::infinity();
+    for (size_t f = 0; f < faces.size(); ++f)
+    {
+      sampleDistance[f] = std::sqrt((faces[f].points.rowwise() - p).rowwise().squaredNorm().minCoeff(&nearest[f]));
+      closest = std::min(closest, sampleDistance[f]);
+    }
+    // Every point of a face is within two sample spacings of one of its samples, so a face
+    // whose nearest sample is farther than that beyond the closest one cannot hold the
+    // closest point.
+    for (size_t f = 0; f < faces.size(); ++f)
+      if (sampleDistance[f] - 2 * faces[f].spacing <= closest)
+        out[i] = std::min(out[i], projectedDistance(faces[f].surface, p.transpose(),
+          faces[f].params.row(nearest[f]).transpose(), options.newtonSteps));
+  }
+  return out;
+}
+
+FitError boundaryFittingError(const MultiPatch& mp, const Eigen::MatrixX3d& points,
+  const BoundaryDistanceOptions& options)
+{
+  return relativeFitError(distancesToBoundary(mp, points, options), points);
+}
+
+} // namespace pillow

@@ -1,0 +1,125 @@
+"""`pillow-cli check SOLIDS.xml --mesh MESH`: the fitting error of the solids against a mesh's
+boundary vertices (distance to the solids' boundary over the mesh's bounding-box diagonal),
+checked on the pillowed unit cube against meshes of the cube and of a cube scaled about its
+centre (exact distances), from a tet mesh and from a closed surface; bad meshes give one line.
+"""
+import itertools
+import json
+import math
+import os
+import subprocess
+
+import pytest
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
+from vtkmodules.vtkFiltersSources import vtkCubeSource
+from vtkmodules.vtkFiltersCore import vtkTriangleFilter
+from vtkmodules.vtkIOGeometry import vtkSTLWriter
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+SRC = os.environ["PILLOW_SOURCE_DIR"]
+CUBE = os.path.join(SRC, "Testing", "Data", "pillowed_cube.xml")
+BAD = os.path.join(SRC, "Testing", "Data", "bad")
+OUT = os.path.join(os.environ["PILLOW_TEST_OUT"], "check_mesh")
+os.makedirs(OUT, exist_ok=True)
+N = 4  # cells per cube edge of the tet mesh
+
+
+def cube_tet_mesh(scale):
+    """The cube [0,1]^3 scaled about its centre, as N^3 cells of 6 tets (Kuhn split)."""
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    vid = lambda i, j, k: i + (N + 1) * (j + (N + 1) * k)
+    for k, j, i in itertools.product(range(N + 1), repeat=3):
+        pts.InsertNextPoint(*(0.5 + scale * (c / N - 0.5) for c in (i, j, k)))
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(pts)
+    for k, j, i in itertools.product(range(N), repeat=3):
+        c = [vid(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1)) for a in range(8)]
+        for p, (a, b) in enumerate([(1, 3), (2, 3), (2, 6), (4, 6), (4, 5), (1, 5)]):
+            t = [c[0], c[a], c[b], c[7]]
+            if p % 2:
+                t[1], t[2] = t[2], t[1]
+            grid.InsertNextCell(VTK_TETRA, 4, t)
+    path = os.path.join(OUT, "cube_%g.vtu" % scale)
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(path)
+    w.SetInputData(grid)
+    assert w.Write()
+    return path
+
+
+def cube_surface(scale):
+    """The same cube's surface as 12 triangles in an STL file."""
+    box = vtkCubeSource()
+    box.SetCenter(0.5, 0.5, 0.5)
+    box.SetXLength(scale), box.SetYLength(scale), box.SetZLength(scale)
+    tri = vtkTriangleFilter()
+    tri.SetInputConnection(box.GetOutputPort())
+    path = os.path.join(OUT, "cube_%g.stl" % scale)
+    w = vtkSTLWriter()
+    w.SetFileName(path)
+    w.SetInputConnection(tri.GetOutputPort())
+    assert w.Write()
+    return path
+
+
+def expected_error(scale, grid):
+    """RMS and max distance of the scaled cube's boundary grid points to the unit cube's surface,
+    over the scaled cube's diagonal: a point beyond the faces by (a, b, c) is at |(a, b, c)|, a
+    point inside at its distance to the nearest face."""
+    coords = [0.5 + scale * (c / grid - 0.5) for c in range(grid + 1)]
+    d = []
+    for p in itertools.product(coords, repeat=3):
+        if any(c in (coords[0], coords[-1]) for c in p):
+            outside = math.sqrt(sum(max(0.0, c - 1, -c) ** 2 for c in p))
+            d.append(outside if outside > 0 else min(min(c, 1 - c) for c in p))
+    diag = scale * math.sqrt(3)
+    return math.sqrt(sum(x * x for x in d) / len(d)) / diag, max(d) / diag, len(d)
+
+
+def check(*args):
+    return subprocess.run([os.path.join(os.environ["PILLOW_BIN"], "pillow-cli"), "check", CUBE, *args],
+                          capture_output=True, text=True, timeout=120)
+
+
+@pytest.mark.parametrize("scale", [1.0, 1.1, 0.9])
+@pytest.mark.parametrize("kind", ["tets", "surface"])
+def test_fitting_error_against_a_scaled_cube(kind, scale):
+    mesh = cube_tet_mesh(scale) if kind == "tets" else cube_surface(scale)
+    r = check("--mesh", mesh)
+    assert r.returncode == 0, r.stderr
+    q = json.loads(r.stdout)
+    assert q["min_scaled_jacobian"] == pytest.approx(1 / math.sqrt(3), abs=1e-12)
+    rms, mx, points = expected_error(scale, N if kind == "tets" else 1)
+    tol = 1e-12 if kind == "tets" else 1e-7  # STL stores single-precision coordinates
+    assert q["fitting_error_points"] == points
+    assert q["fitting_error_rms_rel"] == pytest.approx(rms, abs=tol)
+    assert q["fitting_error_max_rel"] == pytest.approx(mx, abs=tol)
+    if scale == 1.1:
+        assert q["fitting_error_max_rel"] == pytest.approx(0.05 / 1.1, abs=tol)  # the corners
+
+
+@pytest.mark.parametrize("name,problem", [
+    ("torus.vtu", "boundary has genus 1"),
+    ("hexahedra.vtu", "cell 0 is a hexahedron"),
+    ("garbage.vtu", "Error parsing XML"),
+    ("open.obj", "surface is not closed"),
+    ("nan.vtu", "vertex 4 has a NaN coordinate"),
+])
+def test_bad_mesh_gives_one_line(name, problem):
+    path = os.path.join(BAD, name)
+    r = check("--mesh", path)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.startswith("pillow: %s: " % path) and r.stderr.count("\n") == 1, r.stderr
+    assert problem in r.stderr
+
+
+def test_missing_or_unknown_mesh_gives_one_line():
+    r = check("--mesh", os.path.join(OUT, "missing.vtu"))
+    assert (r.returncode, r.stderr) == (2, "pillow: %s: cannot read the file\n" % os.path.join(OUT, "missing.vtu"))
+    r = check("--mesh", CUBE)
+    assert r.returncode == 2
+    assert r.stderr == "pillow: %s: no mesh reader for this file type (.vtu .vtp .vtk .stl .ply .obj)\n" % CUBE
+    r = check("--mesh")
+    assert r.returncode == 2 and r.stderr.startswith("pillow: check: unexpected argument '--mesh'")
