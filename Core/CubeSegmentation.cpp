@@ -3,6 +3,7 @@
 #include "CubeCutLabelling.h"
 #include "PolycubeLabelling.h"
 #include "PrincipalFrame.h"
+#include "SurfaceRepair.h"
 #include "SurfaceTopology.h"
 
 #include <stdexcept>
@@ -278,11 +279,7 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
   const SurfaceTopology topo = surfaceTopology(surface);
   if (nv - 3 * nt / 2 + nt != 2)
     fail("the surface is not a sphere (V - E + F = " + std::to_string(nv - 3 * nt / 2 + nt) + ", expected 2)");
-  double volume = 0; // 6 × the enclosed volume, positive for an outward-oriented surface
-  for (long t = 0; t < nt; ++t)
-    volume += surface.vertices.row(surface.triangles(t, 0))
-                .dot(surface.vertices.row(surface.triangles(t, 1)).cross(surface.vertices.row(surface.triangles(t, 2))));
-  if (!(volume > 0))
+  if (!(enclosedVolume(surface) > 0))
     fail("the surface is oriented inward (its enclosed volume is not positive)");
   const PrincipalFrame frame = principalFrame(surface);
 

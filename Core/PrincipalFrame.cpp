@@ -45,22 +45,17 @@ Eigen::MatrixXd snapToWorld(const Eigen::MatrixXd& basis)
 PrincipalFrame principalFrame(const TriMesh& surface)
 {
   const Eigen::Index nt = surface.triangles.rows();
+  auto corner = [&](Eigen::Index t, int k) -> Eigen::Vector3d {
+    return surface.vertices.row(surface.triangles(t, k)).transpose();
+  };
   double area = 0;
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   Eigen::VectorXd vertexArea = Eigen::VectorXd::Zero(surface.vertices.rows());
   for (Eigen::Index t = 0; t < nt; ++t)
   {
-    const Eigen::Vector3d a = surface.vertices.row(surface.triangles(t, 0));
-    const Eigen::Vector3d b = surface.vertices.row(surface.triangles(t, 1));
-    const Eigen::Vector3d c = surface.vertices.row(surface.triangles(t, 2));
-    const double at = 0.5 * (b - a).cross(c - a).norm();
-    const Eigen::Vector3d s = a + b + c;
-    // Exact moments of the uniform measure on a triangle: E[x] = s/3,
-    // E[x x^T] = (a a^T + b b^T + c c^T + s s^T) / 12.
+    const double at = 0.5 * (corner(t, 1) - corner(t, 0)).cross(corner(t, 2) - corner(t, 0)).norm();
     area += at;
-    first += at * s / 3.0;
-    second += at * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose()) / 12.0;
+    first += at * (corner(t, 0) + corner(t, 1) + corner(t, 2)) / 3.0;
     for (int k = 0; k < 3; ++k)
       vertexArea(surface.triangles(t, k)) += at / 3.0;
   }
@@ -68,7 +63,18 @@ PrincipalFrame principalFrame(const TriMesh& surface)
   if (!(area > 0))
     return f;
   f.center = first / area;
-  const Eigen::Matrix3d cov = second / area - f.center * f.center.transpose();
+  // Second moments about the centre, not E[x x^T] - c c^T: far from the origin that difference
+  // cancels the variances away.
+  Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
+  for (Eigen::Index t = 0; t < nt; ++t)
+  {
+    const Eigen::Vector3d a = corner(t, 0) - f.center, b = corner(t, 1) - f.center, c = corner(t, 2) - f.center;
+    const double at = 0.5 * (b - a).cross(c - a).norm();
+    const Eigen::Vector3d s = a + b + c;
+    // Exact moments of the uniform measure on a triangle: E[x x^T] = (a a^T + b b^T + c c^T + s s^T) / 12.
+    second += at * (a * a.transpose() + b * b.transpose() + c * c.transpose() + s * s.transpose()) / 12.0;
+  }
+  const Eigen::Matrix3d cov = second / area;
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   // Descending variances.
   Eigen::Vector3d lambda(eig.eigenvalues()(2), eig.eigenvalues()(1), eig.eigenvalues()(0));

@@ -217,10 +217,15 @@ std::vector<std::pair<int, int>> smoothAwayIntersections(
 
 double enclosedVolume(const TriMesh& s)
 {
+  if (s.vertices.rows() == 0)
+    return 0;
+  // Cones from a vertex of the surface, not from the origin: far from the origin the cones'
+  // volumes are huge and cancel the enclosed one away.
+  const Eigen::RowVector3d apex = s.vertices.row(0);
   double v = 0;
   for (Eigen::Index t = 0; t < s.triangles.rows(); ++t)
-    v += s.vertices.row(s.triangles(t, 0))
-           .dot(s.vertices.row(s.triangles(t, 1)).cross(s.vertices.row(s.triangles(t, 2))));
+    v += (s.vertices.row(s.triangles(t, 0)) - apex)
+           .dot((s.vertices.row(s.triangles(t, 1)) - apex).cross(s.vertices.row(s.triangles(t, 2)) - apex));
   return v / 6.0;
 }
 
