@@ -1,5 +1,6 @@
 # pvpython pipeline tests. test_*.py run under pvpython + pytest (no display needed);
-# render_*.py run under pvbatch inside Xvfb (rendering; retried by `ctest --repeat`).
+# cs_*.py the same against a pvserver; render_*.py run under pvbatch inside Xvfb (rendering;
+# retried by `ctest --repeat`).
 set(pillow_plugin "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/PillowSplines/PillowSplines.so")
 set(pillow_py_env
   "PILLOW_PLUGIN=${pillow_plugin}"
@@ -15,6 +16,18 @@ foreach(test_file IN LISTS pillow_py_tests)
     COMMAND ParaView::pvpython -m pytest -q -p no:cacheprovider "${test_file}")
   set_tests_properties(python.${name} PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS python
     TIMEOUT 600)
+endforeach()
+
+# Client-server tests: cs_*.py under pvpython + pytest, each starting its own pvserver on a
+# free localhost port (pvserver_session.py) and loading the plugin there.
+file(GLOB pillow_cs_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cs_*.py")
+foreach(test_file IN LISTS pillow_cs_tests)
+  get_filename_component(name "${test_file}" NAME_WE)
+  add_test(NAME client_server.${name}
+    COMMAND ParaView::pvpython -m pytest -q -p no:cacheprovider "${test_file}")
+  set_tests_properties(client_server.${name} PROPERTIES
+    ENVIRONMENT "${pillow_py_env};PILLOW_PVSERVER=$<TARGET_FILE:ParaView::pvserver>"
+    LABELS "python;client_server" TIMEOUT 600)
 endforeach()
 
 find_program(XVFB_RUN xvfb-run REQUIRED)
