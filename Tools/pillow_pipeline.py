@@ -5,10 +5,13 @@ reader -> [TetGenMesh] -> PillowPartition -> CurveFit -> SurfaceFit -> TBSFit ->
 Used by run.py (./pillow run), demo.py and bench.py.
 """
 import argparse
+import glob
 import json
 import os
 import resource
+import shutil
 import sys
+import tempfile
 import time
 
 STAGES = ["partition", "curves", "surfaces", "solids", "smooth"]
@@ -110,7 +113,6 @@ class _Messages:
     """Collects VTK's errors in a log file instead of letting them print multi-line noise."""
 
     def __init__(self):
-        import tempfile
         from vtkmodules.vtkCommonCore import vtkLogger
         import atexit
         fd, self.path = tempfile.mkstemp(prefix="pillow-vtk-", suffix=".log")
@@ -173,19 +175,41 @@ def peak_rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
 
+def _open(pv, path, what):
+    """ParaView's reader of the file; OpenDataFile returns None for unknown extensions and
+    raises for files no reader of the extension accepts."""
+    try:
+        reader = pv.OpenDataFile(path)
+    except RuntimeError:
+        reader = None
+    if reader is None:
+        raise PillowError("cannot read %s'%s': no reader accepts this file" % (what, path))
+    return reader
+
+
 def run_chain(opts):
-    """Runs the chain, writes the contract files into opts.out, returns the report dict."""
+    """Runs the chain, writes the contract files into opts.out, returns the report dict.
+    The files are written into a hidden folder of opts.out first and moved in when the run
+    ends, so that a run that fails or crashes half-way leaves nothing that looks like a result."""
+    os.makedirs(opts.out, exist_ok=True)
+    remove_results(opts.out)
+    work = tempfile.mkdtemp(prefix=".pillow-run-", dir=opts.out)
+    try:
+        report = _run_chain_into(opts, work)
+        for name in sorted(os.listdir(work)):
+            os.replace(os.path.join(work, name), os.path.join(opts.out, name))
+        return report
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def _run_chain_into(opts, work):
     import paraview.simple as pv
     from paraview import servermanager as sm
 
     ns = vars(pv)
     load_plugin(ns)
     messages = _Messages()
-    os.makedirs(opts.out, exist_ok=True)
-    for stale in ("solids.xml", "solids.vtu", "report.json", "jacobian.png"):
-        path = os.path.join(opts.out, stale)
-        if os.path.exists(path):
-            os.remove(path)
     t0 = time.time()
     stage_seconds = {}
     model = os.path.splitext(os.path.basename(opts.mesh))[0]
@@ -196,9 +220,7 @@ def run_chain(opts):
         stage_seconds[name] = round(time.time() - start, 3)
         return result
 
-    reader = pv.OpenDataFile(opts.mesh)
-    if reader is None:
-        raise PillowError("cannot read '%s': no reader for this file type" % opts.mesh)
+    reader = _open(pv, opts.mesh, "")
     info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
     mesh = reader
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
@@ -206,14 +228,12 @@ def run_chain(opts):
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
     partition_args = {"Input": mesh}
     if opts.patches:
-        patches = pv.OpenDataFile(opts.patches)
-        if patches is None:
-            raise PillowError("cannot read patches '%s': no reader for this file type" % opts.patches)
+        patches = _open(pv, opts.patches, "patches ")
         _update(patches, messages, "cannot read patches '%s'" % opts.patches)
         partition_args["Patches"] = patches
     partition = ns["PillowPartition"](**partition_args)
     timed("partition", lambda: _update(partition, messages, "partition failed"))
-    pv.SaveData(os.path.join(opts.out, "partition.vtm"), proxy=partition)
+    pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
     mesh_info = partition.GetDataInformation(1)
 
     report = {
@@ -227,7 +247,7 @@ def run_chain(opts):
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,
                       total_seconds=round(time.time() - t0, 3), peak_rss_mb=round(peak_rss_mb(), 1))
-        _write_json(os.path.join(opts.out, "report.json"), report)
+        _write_json(os.path.join(work, "report.json"), report)
         return report
 
     fit_props = {"Degree": opts.degree, "Validity": 1 if opts.validity == "certified" else 0}
@@ -284,10 +304,10 @@ def run_chain(opts):
     if report["grid"] is not None:
         report["grid"] = [int(g) for g in report["grid"]]
 
-    _write_vtu(sm.Fetch(sj, idx=0), os.path.join(opts.out, "solids.vtu"))
+    _write_vtu(sm.Fetch(sj, idx=0), os.path.join(work, "solids.vtu"))
     try:
         import pillow_render
-        pillow_render.render_jacobian(sj, os.path.join(opts.out, "jacobian.png"))
+        pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png"))
     except Exception as e:  # a picture must not hide the numbers; say it
         print("pillow: warning: jacobian.png not rendered (%s)" % e, file=sys.stderr)
     certified = report["quality"]["certified_positive"]
@@ -297,17 +317,35 @@ def run_chain(opts):
     report["total_seconds"] = round(time.time() - t0, 3)
     report["peak_rss_mb"] = round(peak_rss_mb(), 1)
     if certified:
-        writer = ns["GismoWriter"](Input=last, FileName=os.path.join(opts.out, "solids.xml"))
+        writer = ns["GismoWriter"](Input=last, FileName=os.path.join(work, "solids.xml"))
         writer.UpdatePipeline()
         err = messages.take_error()
-        if err or not os.path.isfile(os.path.join(opts.out, "solids.xml")):
+        if err or not os.path.isfile(os.path.join(work, "solids.xml")):
             raise PillowError("writing solids.xml failed: %s" % (err or "no file written"))
-    _write_json(os.path.join(opts.out, "report.json"), report)
+    _write_json(os.path.join(work, "report.json"), report)
     if not certified:
+        remove_results(work, keep=("report.json",))
         fail("result NOT certified valid: %d Bézier elements without a proof of det J > 0, "
-             "min scaled Jacobian %.4g; no solids.xml written (see report.json)"
+             "min scaled Jacobian %.4g; no solids written (see report.json)"
              % (report["quality"]["uncertified_elements"], report["quality"]["min_scaled_jacobian"] or 0))
     return report
+
+
+RESULT_FILES = ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png")
+
+
+def remove_results(out, keep=()):
+    """Deletes the result files of a run from out (partition.vtm with its folder of pieces) and
+    the work folders of crashed runs."""
+    for work in glob.glob(os.path.join(out, ".pillow-run-*")):
+        shutil.rmtree(work, ignore_errors=True)
+    for name in RESULT_FILES:
+        path = os.path.join(out, name)
+        if name not in keep and os.path.exists(path):
+            os.remove(path)
+    pieces = os.path.join(out, "partition")
+    if "partition.vtm" not in keep and os.path.isdir(pieces):
+        shutil.rmtree(pieces)
 
 
 def _table_row(table):

@@ -2,7 +2,8 @@
 
 Runs under pvbatch with the plugin (env PILLOW_PLUGIN). Writes DIR/partition.vtm,
 DIR/solids.xml, DIR/solids.vtu, DIR/report.json and DIR/jacobian.png (see the contract).
-Any failure: one line "pillow: ..." on stderr, a non-zero exit, and no solids.xml.
+Any failure: one line "pillow: ..." on stderr, a non-zero exit, and no result file in DIR
+(a result not certified valid leaves only report.json, with status "invalid").
 """
 import os
 import sys
@@ -19,8 +20,8 @@ def main(argv):
         return pp.fail(str(e))
     try:
         report = pp.run_chain(opts)
-    except pp.PillowError as e:
-        return pp.fail(str(e))
+    except Exception as e:  # noqa: BLE001 (one line, not a traceback, whatever went wrong)
+        return pp.fail(str(e) if isinstance(e, pp.PillowError) else "internal error: %r" % e)
     return 0 if report.get("status") == "ok" else 1
 
 

@@ -1,0 +1,109 @@
+"""`pillow run` (Tools/run.py under pvbatch) never leaves a file that looks like a result after
+a failure: stale results of an earlier run are gone after a run on bad input, and a run that
+dies half-way (pvbatch aborts when it renders jacobian.png without an X display on Debian's
+VTK) leaves either all of its files or none of them."""
+import itertools
+import os
+import subprocess
+
+import pytest
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+SRC = os.environ["PILLOW_SOURCE_DIR"]
+OUT = os.path.join(os.environ["PILLOW_TEST_OUT"], "run_failure")
+RESULTS = ["jacobian.png", "partition", "partition.vtm", "report.json", "solids.vtu", "solids.xml"]
+os.makedirs(OUT, exist_ok=True)
+
+
+def run(out, *args, display=True):
+    env = dict(os.environ)
+    if not display:
+        env.pop("DISPLAY", None)
+    cmd = ["pvbatch", os.path.join(SRC, "Tools", "run.py"), *args, "-o", out]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600, env=env)
+
+
+def stale_results(name):
+    """A folder holding files named like every result of a run."""
+    out = os.path.join(OUT, name)
+    os.makedirs(os.path.join(out, "partition"), exist_ok=True)
+    for f in RESULTS:
+        if f != "partition":
+            with open(os.path.join(out, f), "w") as fh:
+                fh.write("stale\n")
+    return out
+
+
+def results_in(out):
+    return sorted(f for f in os.listdir(out) if f in RESULTS)
+
+
+def work_folders_in(out):
+    """Hidden folders a run writes into before moving its files in (left by a crashed run)."""
+    return [f for f in os.listdir(out) if f.startswith(".pillow-run-")]
+
+
+def small_cube_mesh():
+    """The unit cube as 2^3 cells of 6 tets (Kuhn split), a .vtu file."""
+    n = 2
+    pts = vtkPoints()
+    pts.SetDataTypeToDouble()
+    for k, j, i in itertools.product(range(n + 1), repeat=3):
+        pts.InsertNextPoint(i / n, j / n, k / n)
+    grid = vtkUnstructuredGrid()
+    grid.SetPoints(pts)
+    vid = lambda i, j, k: i + (n + 1) * (j + (n + 1) * k)
+    for k, j, i in itertools.product(range(n), repeat=3):
+        c = [vid(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1)) for a in range(8)]
+        for p, (a, b) in enumerate([(1, 3), (2, 3), (2, 6), (4, 6), (4, 5), (1, 5)]):
+            t = [c[0], c[a], c[b], c[7]]
+            if p % 2:
+                t[1], t[2] = t[2], t[1]
+            grid.InsertNextCell(VTK_TETRA, 4, t)
+    path = os.path.join(OUT, "cube.vtu")
+    w = vtkXMLUnstructuredGridWriter()
+    w.SetFileName(path)
+    w.SetInputData(grid)
+    assert w.Write()
+    return path
+
+
+@pytest.mark.parametrize("mesh,problem", [
+    ("torus.vtu", "partition failed: PillowPartition: boundary has genus 1"),
+    ("garbage.vtu", "cannot read '%s': no reader accepts this file" % os.path.join(SRC, "Testing", "Data", "bad", "garbage.vtu")),
+])
+def test_bad_input_leaves_no_result(mesh, problem):
+    out = stale_results("bad_" + mesh)
+    r = run(out, os.path.join(SRC, "Testing", "Data", "bad", mesh))
+    assert r.returncode == 2
+    assert r.stderr.startswith("pillow: ") and r.stderr.count("\n") == 1 and problem in r.stderr, r.stderr
+    assert results_in(out) == [] and work_folders_in(out) == []
+
+
+def test_bad_option_touches_nothing():
+    out = stale_results("bad_option")
+    r = run(out, small_cube_mesh(), "--degree", "9")
+    assert (r.returncode, r.stderr) == (2, "pillow: --degree must be in 1..5, got 9\n")
+    # Options are checked before anything is touched.
+    assert results_in(out) == [f for f in RESULTS]
+
+
+def test_partition_stage_writes_its_results_only():
+    out = stale_results("until_partition")
+    r = run(out, small_cube_mesh(), "--until", "partition")
+    assert r.returncode == 0, r.stderr
+    assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+
+
+def test_a_run_dying_half_way_leaves_all_files_or_none():
+    out = stale_results("no_display")
+    r = run(out, small_cube_mesh(), "--method", "single", "--grid", "4,4,4,4", display=False)
+    if r.returncode == 0:
+        assert results_in(out) == RESULTS
+    else:
+        assert results_in(out) == [], r.stderr[-2000:]
+    # The next run clears what a crash left.
+    r = run(out, os.path.join(SRC, "Testing", "Data", "bad", "torus.vtu"))
+    assert r.returncode == 2 and results_in(out) == [] and work_folders_in(out) == []
