@@ -15,3 +15,30 @@ if(PILLOW_WITH_PARAVIEW)
   add_subdirectory(Filters)
   add_subdirectory(Python)
 endif()
+
+# AddressSanitizer + UBSan, label `asan` (left out of `./pillow test`: building takes minutes;
+# run with `./pillow test --asan` or `ctest -L asan`): a core-only build tree build/asan of the
+# same sources (no VTK, so no uninstrumented VTK code in the way), then its unit tests and
+# `pillow-cli check` on good and bad files. Any sanitizer report fails the test.
+if(NOT PILLOW_SANITIZE)
+  set(asan_dir "${CMAKE_BINARY_DIR}/asan")
+  add_test(NAME asan.configure COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_SOURCE_DIR}" -B "${asan_dir}"
+    -G "${CMAKE_GENERATOR}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPILLOW_WITH_PARAVIEW=OFF -DPILLOW_SANITIZE=ON)
+  add_test(NAME asan.build COMMAND "${CMAKE_COMMAND}" --build "${asan_dir}" --target PillowCoreTests pillow-cli)
+  set_tests_properties(asan.configure PROPERTIES LABELS asan FIXTURES_SETUP asan_configured)
+  set_tests_properties(asan.build PROPERTIES LABELS asan TIMEOUT 1800
+    FIXTURES_REQUIRED asan_configured FIXTURES_SETUP asan_built)
+  set(asan_env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1"
+    "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
+  add_test(NAME asan.core_tests COMMAND "${asan_dir}/bin/PillowCoreTests")
+  add_test(NAME asan.cli_check_good COMMAND "${asan_dir}/bin/pillow-cli" check
+    "${CMAKE_SOURCE_DIR}/Data/sample_solids.xml")
+  # Exit code 2 with one message is the expected answer to a broken file; a sanitizer abort is not.
+  add_test(NAME asan.cli_check_bad COMMAND "${asan_dir}/bin/pillow-cli" check
+    "${CMAKE_SOURCE_DIR}/Testing/Data/bad/truncated.vtu")
+  set_tests_properties(asan.core_tests asan.cli_check_good PROPERTIES LABELS asan
+    FIXTURES_REQUIRED asan_built ENVIRONMENT "${asan_env}" TIMEOUT 1200)
+  set_tests_properties(asan.cli_check_good PROPERTIES PASS_REGULAR_EXPRESSION "\"certified_positive\":true")
+  set_tests_properties(asan.cli_check_bad PROPERTIES LABELS asan FIXTURES_REQUIRED asan_built
+    ENVIRONMENT "${asan_env}" PASS_REGULAR_EXPRESSION "^pillow: [^\n]*truncated.vtu: [^\n]+\n$")
+endif()
