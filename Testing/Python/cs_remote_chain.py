@@ -1,7 +1,8 @@
 """The plugin in client-server mode: a pvserver on a free localhost port loads the plugin
 (LoadPlugin(remote=True)), runs the reader + ScaledJacobian and a small fitting chain
 (Sphere -> TetGenMesh -> PillowPartition -> CurveFit -> SurfaceFit -> TBSFit -> ScaledJacobian)
-remotely, and the client fetches the numbers back. Bad input leaves the server alive."""
+remotely, and the client fetches the numbers back. Bad input leaves the server alive.
+A single pvserver process needs neither mpiexec nor a display when nothing is rendered."""
 import math
 import os
 
