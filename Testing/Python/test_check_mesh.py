@@ -2,11 +2,13 @@
 boundary vertices (distance to the solids' boundary over the mesh's bounding-box diagonal),
 checked on the pillowed unit cube against meshes of the cube and of a cube scaled about its
 centre (exact distances), from a tet mesh and from a closed surface; bad meshes give one line.
+Quality and fitting error do not change when solids and mesh are scaled or moved far away.
 """
 import itertools
 import json
 import math
 import os
+import re
 import subprocess
 
 import pytest
@@ -25,13 +27,14 @@ os.makedirs(OUT, exist_ok=True)
 N = 4  # cells per cube edge of the tet mesh
 
 
-def cube_tet_mesh(scale):
-    """The cube [0,1]^3 scaled about its centre, as N^3 cells of 6 tets (Kuhn split)."""
+def cube_tet_mesh(scale, place=lambda x: x):
+    """The cube [0,1]^3 scaled about its centre, as N^3 cells of 6 tets (Kuhn split), each
+    coordinate then mapped by place."""
     pts = vtkPoints()
     pts.SetDataTypeToDouble()
     vid = lambda i, j, k: i + (N + 1) * (j + (N + 1) * k)
     for k, j, i in itertools.product(range(N + 1), repeat=3):
-        pts.InsertNextPoint(*(0.5 + scale * (c / N - 0.5) for c in (i, j, k)))
+        pts.InsertNextPoint(*(place(0.5 + scale * (c / N - 0.5)) for c in (i, j, k)))
     grid = vtkUnstructuredGrid()
     grid.SetPoints(pts)
     for k, j, i in itertools.product(range(N), repeat=3):
@@ -41,7 +44,7 @@ def cube_tet_mesh(scale):
             if p % 2:
                 t[1], t[2] = t[2], t[1]
             grid.InsertNextCell(VTK_TETRA, 4, t)
-    path = os.path.join(OUT, "cube_%g.vtu" % scale)
+    path = os.path.join(OUT, "cube_%g_%g.vtu" % (scale, place(0.0)))
     w = vtkXMLUnstructuredGridWriter()
     w.SetFileName(path)
     w.SetInputData(grid)
@@ -78,9 +81,21 @@ def expected_error(scale, grid):
     return math.sqrt(sum(x * x for x in d) / len(d)) / diag, max(d) / diag, len(d)
 
 
-def check(*args):
-    return subprocess.run([os.path.join(os.environ["PILLOW_BIN"], "pillow-cli"), "check", CUBE, *args],
+def check(*args, solids=CUBE):
+    return subprocess.run([os.path.join(os.environ["PILLOW_BIN"], "pillow-cli"), "check", solids, *args],
                           capture_output=True, text=True, timeout=120)
+
+
+def placed_solids(scale, shift):
+    """pillowed_cube.xml with every control point x replaced by scale * x + shift."""
+    with open(CUBE, encoding="utf-8") as f:
+        text = f.read()
+    place = lambda m: "\n".join(" ".join(repr(scale * float(v) + shift) for v in line.split())
+                                for line in m.group(1).strip().splitlines())
+    path = os.path.join(OUT, "cube_solids_%g_%g.xml" % (scale, shift))
+    with open(path, "w", encoding="utf-8") as f:
+        f.write(re.sub(r"(?<=<coefs geoDim=\"3\">)([^<]*)(?=</coefs>)", lambda m: "\n" + place(m) + "\n", text))
+    return path
 
 
 @pytest.mark.parametrize("scale", [1.0, 1.1, 0.9])
@@ -123,3 +138,17 @@ def test_missing_or_unknown_mesh_gives_one_line():
     assert r.stderr == "pillow: %s: no mesh reader for this file type (.vtu .vtp .vtk .stl .ply .obj)\n" % CUBE
     r = check("--mesh")
     assert r.returncode == 2 and r.stderr.startswith("pillow: check: unexpected argument '--mesh'")
+
+
+@pytest.mark.parametrize("scale,shift", [(1e-6, 0.0), (1e6, 0.0), (1.0, 1e6)])
+def test_quality_and_fitting_error_do_not_depend_on_units_or_position(scale, shift):
+    place = lambda x: scale * x + shift
+    r = check("--mesh", cube_tet_mesh(1.1, place), solids=placed_solids(scale, shift))
+    assert r.returncode == 0, r.stderr
+    q = json.loads(r.stdout)
+    assert q["min_scaled_jacobian"] == pytest.approx(1 / math.sqrt(3), abs=1e-9)
+    assert q["volume"] == pytest.approx(scale ** 3, rel=1e-9)
+    assert (q["certified_positive"], q["uncertified_elements"]) == (True, 0)
+    rms, mx, _ = expected_error(1.1, N)
+    assert q["fitting_error_rms_rel"] == pytest.approx(rms, rel=1e-6)
+    assert q["fitting_error_max_rel"] == pytest.approx(mx, rel=1e-6)
