@@ -180,12 +180,14 @@ TEST(ScaleInvariance, FittedSolids)
     const QualityReport q = assessQuality(s);
     const FitError e = pillowFittingError(s, moved);
     EXPECT_TRUE(q.certifiedPositive) << p.name;
-    EXPECT_LT(relativeDifference(q.minScaledJacobian, q0.minScaledJacobian), 0.01) << p.name;
-    EXPECT_LT(relativeDifference(q.avgScaledJacobian, q0.avgScaledJacobian), 0.01) << p.name;
-    EXPECT_LT(relativeDifference(e.rmsRel, e0.rmsRel), 0.01) << p.name;
+    // Measured: 1e-15 when scaled, 1e-11 (SJ) and 1e-7 (fitting error) when moved, where
+    // the coordinates keep 1e-10 of the unit size.
+    EXPECT_LT(relativeDifference(q.minScaledJacobian, q0.minScaledJacobian), 1e-8) << p.name;
+    EXPECT_LT(relativeDifference(q.avgScaledJacobian, q0.avgScaledJacobian), 1e-8) << p.name;
+    EXPECT_LT(relativeDifference(e.rmsRel, e0.rmsRel), 1e-5) << p.name;
     double moveRel = 0; // largest control-point difference, relative to the unit cube's size
     for (size_t i = 0; i < s.size(); ++i)
       moveRel = std::max(moveRel, (s[i].coefs - placed(solids[i].coefs, p)).cwiseAbs().maxCoeff() / p.scale);
-    EXPECT_LT(moveRel, 0.01) << p.name;
+    EXPECT_LT(moveRel, 1e-6) << p.name;
   }
 }
