@@ -16,17 +16,17 @@ if(PILLOW_WITH_PARAVIEW)
   add_subdirectory(Python)
 endif()
 
-# AddressSanitizer + UBSan, label `asan` (left out of `./pillow test`: building takes minutes;
-# run with `./pillow test --asan` or `ctest -L asan`): a core-only build tree build/asan of the
-# same sources (no VTK, so no uninstrumented VTK code in the way), then its unit tests and
-# `pillow-cli check` on good and bad files. Any sanitizer report fails the test.
+# AddressSanitizer + UBSan, label `asan`, left out of `./pillow test` (its build takes 15-45 min
+# on 2 shared cores); run with `./pillow test --asan` or `ctest -L asan`. A core-only build tree
+# build/asan of the same sources (no VTK, so no uninstrumented VTK code in the way), then its
+# unit tests and `pillow-cli check` on good and bad files. Any sanitizer report fails the test.
 if(NOT PILLOW_SANITIZE)
   set(asan_dir "${CMAKE_BINARY_DIR}/asan")
   add_test(NAME asan.configure COMMAND "${CMAKE_COMMAND}" -S "${CMAKE_SOURCE_DIR}" -B "${asan_dir}"
     -G "${CMAKE_GENERATOR}" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPILLOW_WITH_PARAVIEW=OFF -DPILLOW_SANITIZE=ON)
   add_test(NAME asan.build COMMAND "${CMAKE_COMMAND}" --build "${asan_dir}" --target PillowCoreTests pillow-cli)
   set_tests_properties(asan.configure PROPERTIES LABELS asan FIXTURES_SETUP asan_configured)
-  set_tests_properties(asan.build PROPERTIES LABELS asan TIMEOUT 1800
+  set_tests_properties(asan.build PROPERTIES LABELS asan TIMEOUT 3600
     FIXTURES_REQUIRED asan_configured FIXTURES_SETUP asan_built)
   set(asan_env "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1"
     "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1")
