@@ -304,10 +304,10 @@ def _run_chain_into(opts, work):
     if report["grid"] is not None:
         report["grid"] = [int(g) for g in report["grid"]]
 
-    _write_vtu(sm.Fetch(sj, idx=0), os.path.join(work, "solids.vtu"))
+    timed("write", lambda: _write_vtu(sm.Fetch(sj, idx=0), os.path.join(work, "solids.vtu")))
     try:
         import pillow_render
-        pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png"))
+        timed("render", lambda: pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png")))
     except Exception as e:  # a picture must not hide the numbers; say it
         print("pillow: warning: jacobian.png not rendered (%s)" % e, file=sys.stderr)
     certified = report["quality"]["certified_positive"]

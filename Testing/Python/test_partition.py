@@ -117,8 +117,8 @@ def test_unit_cube_blocks_are_the_pillowed_cube():
     write_vtm(blocks, "partition_cube.vtm")
 
 
-@pytest.mark.xfail(reason="untangling leaves ~150 of ~4200 tets inverted on the octopus "
-                   "(its cut-graph segmentation maps the arms very unevenly)", strict=False)
+@pytest.mark.xfail(reason="untangling leaves hundreds of ~4200 tets inverted on the octopus: "
+                   "the harmonic map crowds each long arm into a sliver of its cube face", strict=False)
 def test_octopus():
     flt, blocks = partition_shared_model("octopus.vtu")
     # Output 2: the input's boundary with six patches, for editing the segmentation.
