@@ -1,0 +1,30 @@
+"""`./pillow demo` as users meet it: the whole chain on the bundled sample surface writes every
+contract file, certified, with the fitting error and quality of the small ellipsoid (pvbatch
+under Xvfb: it renders jacobian.png)."""
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Tools"))
+import demo  # noqa: E402
+
+out = os.path.join(os.environ["PILLOW_TEST_OUT"], "demo")
+
+
+def check(cond, what):
+    if not cond:
+        print("FAILED:", what)
+        sys.exit(1)
+
+
+check(demo.main(["--out", out]) == 0, "demo exit status")
+for name in ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png"):
+    check(os.path.getsize(os.path.join(out, name)) > 0, name)
+with open(os.path.join(out, "report.json")) as f:
+    r = json.load(f)
+q = r["quality"]
+check(r["grid"] == [6, 6, 6, 4] and q["elements"] == 27 + 6 * 9, "grid %s, %s elements" % (r["grid"], q["elements"]))
+check(q["certified_positive"] and q["uncertified_elements"] == 0, "certified")
+check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
+check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
+print("demo ok:", r["fitting_error_rms_rel"], q["avg_scaled_jacobian"])
