@@ -12,12 +12,11 @@ import re
 import subprocess
 
 import pytest
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
 from vtkmodules.vtkFiltersSources import vtkCubeSource
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkIOGeometry import vtkSTLWriter
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+from pillow_test_meshes import kuhn_cube_grid, write_vtu
 
 SRC = os.environ["PILLOW_SOURCE_DIR"]
 CUBE = os.path.join(SRC, "Testing", "Data", "pillowed_cube.xml")
@@ -30,27 +29,8 @@ N = 4  # cells per cube edge of the tet mesh
 def cube_tet_mesh(scale, place=lambda x: x):
     """The cube [0,1]^3 scaled about its centre, as N^3 cells of 6 tets (Kuhn split), each
     coordinate then mapped by place."""
-    pts = vtkPoints()
-    pts.SetDataTypeToDouble()
-    vid = lambda i, j, k: i + (N + 1) * (j + (N + 1) * k)
-    for k, j, i in itertools.product(range(N + 1), repeat=3):
-        pts.InsertNextPoint(*(place(0.5 + scale * (c / N - 0.5)) for c in (i, j, k)))
-    grid = vtkUnstructuredGrid()
-    grid.SetPoints(pts)
-    for k, j, i in itertools.product(range(N), repeat=3):
-        c = [vid(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1)) for a in range(8)]
-        for p, (a, b) in enumerate([(1, 3), (2, 3), (2, 6), (4, 6), (4, 5), (1, 5)]):
-            t = [c[0], c[a], c[b], c[7]]
-            if p % 2:
-                t[1], t[2] = t[2], t[1]
-            grid.InsertNextCell(VTK_TETRA, 4, t)
-    path = os.path.join(OUT, "cube_%g_%g.vtu" % (scale, place(0.0)))
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(path)
-    w.SetInputData(grid)
-    assert w.Write()
-    return path
-
+    grid = kuhn_cube_grid(N, lambda c: place(0.5 + scale * (c - 0.5)))
+    return write_vtu(grid, os.path.join(OUT, "cube_%g_%g.vtu" % (scale, place(0.0))))
 
 def cube_surface(scale):
     """The same cube's surface as 12 triangles in an STL file."""

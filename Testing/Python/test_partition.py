@@ -11,35 +11,13 @@ import pytest
 from paraview import servermanager as sm
 from paraview import simple
 from vtkmodules.numpy_interface import dataset_adapter as dsa
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
+from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter
+
+from pillow_test_meshes import kuhn_cube_grid
 
 simple.LoadPlugin(os.environ["PILLOW_PLUGIN"], remote=False, ns=globals())
 NAMES = ["Core", "-X", "+X", "-Y", "+Y", "-Z", "+Z"]
-
-
-def unit_cube_grid(n):
-    """The unit cube as n^3 cells of 6 positively oriented tets (Kuhn split)."""
-    pts = vtkPoints()
-    vid = lambda i, j, k: i + (n + 1) * (j + (n + 1) * k)
-    for k in range(n + 1):
-        for j in range(n + 1):
-            for i in range(n + 1):
-                pts.InsertNextPoint(i / n, j / n, k / n)
-    grid = vtkUnstructuredGrid()
-    grid.SetPoints(pts)
-    paths = [(1, 3), (2, 3), (2, 6), (4, 6), (4, 5), (1, 5)]
-    for k in range(n):
-        for j in range(n):
-            for i in range(n):
-                c = [vid(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1)) for a in range(8)]
-                for p, (a, b) in enumerate(paths):
-                    t = [c[0], c[a], c[b], c[7]]
-                    if p % 2:
-                        t[1], t[2] = t[2], t[1]
-                    grid.InsertNextCell(VTK_TETRA, 4, t)
-    return grid
 
 
 def tet_volumes(points, cells):
@@ -102,7 +80,7 @@ def write_vtm(blocks, name):
 
 
 def test_unit_cube_blocks_are_the_pillowed_cube():
-    grid = unit_cube_grid(4)
+    grid = kuhn_cube_grid(4)
     src = simple.TrivialProducer()
     src.GetClientSideObject().SetOutput(grid)
     _, blocks = partition(src)

@@ -2,14 +2,12 @@
 a failure: stale results of an earlier run are gone after a run on bad input, and a run that
 dies half-way (pvbatch aborts when it renders jacobian.png without an X display on Debian's
 VTK) leaves either all of its files or none of them."""
-import itertools
 import os
 import subprocess
 
 import pytest
-from vtkmodules.vtkCommonCore import vtkPoints
-from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
-from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+from pillow_test_meshes import kuhn_cube_grid, write_vtu
 
 SRC = os.environ["PILLOW_SOURCE_DIR"]
 OUT = os.path.join(os.environ["PILLOW_TEST_OUT"], "run_failure")
@@ -47,28 +45,7 @@ def work_folders_in(out):
 
 def small_cube_mesh():
     """The unit cube as 2^3 cells of 6 tets (Kuhn split), a .vtu file."""
-    n = 2
-    pts = vtkPoints()
-    pts.SetDataTypeToDouble()
-    for k, j, i in itertools.product(range(n + 1), repeat=3):
-        pts.InsertNextPoint(i / n, j / n, k / n)
-    grid = vtkUnstructuredGrid()
-    grid.SetPoints(pts)
-    vid = lambda i, j, k: i + (n + 1) * (j + (n + 1) * k)
-    for k, j, i in itertools.product(range(n), repeat=3):
-        c = [vid(i + (a & 1), j + ((a >> 1) & 1), k + ((a >> 2) & 1)) for a in range(8)]
-        for p, (a, b) in enumerate([(1, 3), (2, 3), (2, 6), (4, 6), (4, 5), (1, 5)]):
-            t = [c[0], c[a], c[b], c[7]]
-            if p % 2:
-                t[1], t[2] = t[2], t[1]
-            grid.InsertNextCell(VTK_TETRA, 4, t)
-    path = os.path.join(OUT, "cube.vtu")
-    w = vtkXMLUnstructuredGridWriter()
-    w.SetFileName(path)
-    w.SetInputData(grid)
-    assert w.Write()
-    return path
-
+    return write_vtu(kuhn_cube_grid(2), os.path.join(OUT, "cube.vtu"))
 
 @pytest.mark.parametrize("mesh,problem", [
     ("torus.vtu", "partition failed: PillowPartition: boundary has genus 1"),
