@@ -176,14 +176,13 @@ CornerSpreadReport spreadCorners(const PillowTopology& topo, const std::vector<s
           continue;
         const double a0 = f.angle(t);
         // Out of cube order nothing is a sector of both: only the curves themselves turn.
-        const bool isCurve = std::find(c.curveNext.begin(), c.curveNext.end(), j) != c.curveNext.end();
+        const auto curve = std::find(c.curveNext.begin(), c.curveNext.end(), j);
         double a1 = a0;
         if (ordered)
           a1 = warpAngle(a0, theta, phi, c.orientation);
-        else if (isCurve)
-          a1 = phi[std::find(c.curveNext.begin(), c.curveNext.end(), j) - c.curveNext.begin()];
-        double turn = std::remainder(a1 - a0, 2 * kPi) * (1.0 - (r - 1.0) / rings);
-        const double a = a0 + turn;
+        else if (curve != c.curveNext.end())
+          a1 = phi[curve - c.curveNext.begin()];
+        const double a = a0 + std::remainder(a1 - a0, 2 * kPi) * (1.0 - (r - 1.0) / rings);
         X.row(j) = (x0 + h * f.n + t.norm() * (std::cos(a) * f.u + std::sin(a) * f.v)).transpose();
       }
     }

@@ -363,10 +363,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   logLine(fit, s.str());
 
   // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,
-  // relax the control points of the failing elements towards the mean of their grid neighbours
-  // (a local discrete harmonic smoothing that removes folds of the sampled net); outer-surface
-  // points join only when interior moves alone do not help. A round is kept only if it lowers
-  // the number of failing elements.
+  // they are repaired (smoothInvalidElements).
   ControlPoints X = gatherGlobal(fit.topology, fit.solids);
   int bad = invalidCount(fit, options, X);
   if (bad == 0)
@@ -384,40 +381,35 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
         neighbours[e.first].push_back(e.second);
         neighbours[e.second].push_back(e.first);
       }
+  const std::vector<BSplineSolid> sampled = fit.solids;
+  const ControlPoints sampledX = X;
   int rounds = 0;
+  bad = smoothInvalidElements(fit, options, neighbours, X, bad, rounds);
+  if (bad > 0 && options.spreadCorners)
   {
-    PillowFit plain = fit;
-    ControlPoints Xp = X;
-    const int left = smoothInvalidElements(plain, options, neighbours, Xp, bad, rounds);
-    if (left > 0 && options.spreadCorners)
+    // Beyond the paper: corners whose curves do not span the tangent plane, spread first,
+    // then the same repair from there; the better of the two is kept.
+    ControlPoints Y = sampledX;
+    const CornerSpreadReport spread = spreadCorners(fit.topology, neighbours, Y);
+    PillowFit trial{ fit.topology, sampled, {} };
+    scatterGlobal(fit.topology, Y, trial.solids);
+    int trialRounds = 0;
+    const int left = spread.spread
+      ? smoothInvalidElements(trial, options, neighbours, Y, invalidCount(trial, options, Y), trialRounds)
+      : bad;
+    std::ostringstream r;
+    r.precision(1);
+    r << std::fixed << "initial solids: widest angle between the curves at an outer corner "
+      << spread.maxGapBefore * 180 / M_PI << "°; " << spread.spread << " corners spread (to "
+      << spread.maxGapAfter * 180 / M_PI << "°): " << left << " invalid after repair, against "
+      << bad << " without";
+    logLine(fit, r.str());
+    if (left < bad)
     {
-      // Beyond the paper: corners whose curves do not span the tangent plane, spread first.
-      ControlPoints Y = X;
-      const CornerSpreadReport spread = spreadCorners(fit.topology, neighbours, Y);
-      PillowFit spreadFit{ fit.topology, fit.solids, fit.log };
-      scatterGlobal(fit.topology, Y, spreadFit.solids);
-      int spreadRounds = 0;
-      const int spreadLeft = spread.spread ? smoothInvalidElements(spreadFit, options, neighbours, Y,
-        invalidCount(spreadFit, options, Y), spreadRounds) : left;
-      std::ostringstream r;
-      r.precision(1);
-      r << std::fixed << "initial solids: widest angle between the curves at an outer corner "
-        << spread.maxGapBefore * 180 / M_PI << "°; " << spread.spread << " corners spread (to "
-        << spread.maxGapAfter * 180 / M_PI << "°): " << spreadLeft << " invalid after repair, against "
-        << left << " without";
-      logLine(fit, r.str());
-      if (spreadLeft < left)
-      {
-        plain.solids = spreadFit.solids;
-        rounds = spreadRounds;
-        bad = spreadLeft;
-      }
-      else
-        bad = left;
-    }
-    else
+      fit.solids = trial.solids;
+      rounds = trialRounds;
       bad = left;
-    fit.solids = plain.solids;
+    }
   }
   std::ostringstream r;
   r << "initial solids: " << before << " invalid "
