@@ -30,13 +30,13 @@ foreach(test_file IN LISTS pillow_cs_tests)
     LABELS "python;client_server" TIMEOUT 600)
 endforeach()
 
-find_program(XVFB_RUN xvfb-run REQUIRED)
+find_program(XVFB Xvfb REQUIRED)
+set(pillow_with_xvfb "${PROJECT_SOURCE_DIR}/Tools/with-xvfb")
 file(GLOB pillow_render_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/render_*.py")
 foreach(test_file IN LISTS pillow_render_tests)
   get_filename_component(name "${test_file}" NAME_WE)
   add_test(NAME render.${name}
-    COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24"
-      $<TARGET_FILE:ParaView::pvbatch> "${test_file}")
+    COMMAND "${pillow_with_xvfb}" $<TARGET_FILE:ParaView::pvbatch> "${test_file}")
   set_tests_properties(render.${name} PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS render
     TIMEOUT 600)
 endforeach()
@@ -45,7 +45,7 @@ endforeach()
 find_program(PARAVIEW_GUI paraview)
 if(PARAVIEW_GUI)
   add_test(NAME gui.plugin_loads
-    COMMAND "${XVFB_RUN}" -a -s "-screen 0 1280x1024x24" "${PARAVIEW_GUI}"
+    COMMAND "${pillow_with_xvfb}" "${PARAVIEW_GUI}"
       "--script=${CMAKE_CURRENT_SOURCE_DIR}/gui_plugin.py" --exit)
   set_tests_properties(gui.plugin_loads PROPERTIES ENVIRONMENT "${pillow_py_env}" LABELS render
     PASS_REGULAR_EXPRESSION "GUI-OK 189" TIMEOUT 300)

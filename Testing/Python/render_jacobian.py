@@ -1,7 +1,7 @@
 """Regression image: the cut-away of the "ball" sample (Tools/pillow_samples.py) coloured by
 scaled Jacobian (Tools/pillow_render.py), against Testing/Baselines/jacobian.png.
 
-pvbatch under xvfb-run. Exit 0 when at most MAX_BAD_PIXELS of the pixels differ by more than
+pvbatch under Tools/with-xvfb. Exit 0 when at most MAX_BAD_PIXELS of the pixels differ by more than
 PIXEL_TOLERANCE in some channel; otherwise the new image and a difference image are written to
 PILLOW_TEST_OUT and the exit code is 1. `--update` rewrites the baseline.
 """
