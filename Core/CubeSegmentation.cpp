@@ -273,6 +273,12 @@ CubeSegmentation segmentationFromLabels(const TriMesh& surface, const std::vecto
   return checkLabels(surface, surfaceTopology(surface), labels);
 }
 
+CubeSegmentation segmentationFromLabels(const TriMesh& surface, const SurfaceTopology& topo,
+  const std::vector<int>& labels)
+{
+  return checkLabels(surface, topo, labels);
+}
+
 CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptions& options)
 {
   const long nv = surface.vertices.rows(), nt = surface.triangles.rows();
@@ -284,6 +290,11 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
   if (!(enclosedVolume(surface) > 0))
     fail("the surface is oriented inward (its enclosed volume is not positive)");
   const PrincipalFrame frame = principalFrame(surface);
+  auto improved = [&](CubeSegmentation seg) {
+    if (options.straighten)
+      seg = straightenChains(surface, topo, seg);
+    return options.relocateCorners ? relocateCorners(surface, topo, seg) : seg;
+  };
 
   std::string lastError;
   if (options.method != SegmentationMethod::CutGraph)
@@ -294,7 +305,7 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       {
         CubeSegmentation seg = checkLabels(surface, topo, polycubeLabels(surface, topo, frame, attempt));
         seg.method = "normals";
-        return options.straighten ? straightenChains(surface, topo, seg) : seg;
+        return improved(seg);
       }
       catch (const std::runtime_error& e)
       {
@@ -311,7 +322,7 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       {
         CubeSegmentation seg = checkLabels(surface, topo, cubeCutLabels(surface, topo, frame, axis, capScale));
         seg.method = "cut-graph";
-        return options.straighten ? straightenChains(surface, topo, seg) : seg;
+        return improved(seg);
       }
       catch (const std::runtime_error& e)
       {

@@ -6,6 +6,7 @@
 // cubeEdgeCorners().
 #pragma once
 
+#include "SurfaceTopology.h"
 #include "TetMesh.h"
 
 #include <array>
@@ -45,6 +46,11 @@ struct SegmentationOptions
   /// Beyond the paper: replace each patch-boundary curve by the shortest path between its
   /// corners inside its two patches (ChainStraightening.h). false: the curves as labelled.
   bool straighten = true;
+  /// Beyond the paper: slide corners whose curves leave into one half-plane (a patch angle over
+  /// 150° at the grid scale) or that sit next to another corner, along a curve
+  /// (ChainStraightening.h). Off by default: it rescues some layouts whose initial solids
+  /// cannot be valid and spoils some that were, so `run` turns it on only when those fail.
+  bool relocateCorners = false;
 };
 
 /// Automatic segmentation of a closed, outward-oriented, genus-0 triangle surface
@@ -61,6 +67,9 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
 /// in a right-handed arrangement; returns the corners and edge chains, or throws
 /// std::runtime_error naming the problem (e.g. "patch 3 has 2 components").
 CubeSegmentation segmentationFromLabels(const TriMesh& surface, const std::vector<int>& labels);
+/// The same with the surface's topology already built (surfaceTopology).
+CubeSegmentation segmentationFromLabels(const TriMesh& surface, const SurfaceTopology& topo,
+  const std::vector<int>& labels);
 
 /// Display name of patch p: "-X", "+X", "-Y", "+Y", "-Z", "+Z".
 std::string patchName(int p);

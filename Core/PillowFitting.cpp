@@ -1,5 +1,6 @@
 #include "PillowFitting.h"
 
+#include "BezierExtraction.h"
 #include "CertifiedJacobian.h"
 #include "CornerSpread.h"
 #include "FitEnergies.h"
@@ -418,26 +419,36 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   logLine(fit, r.str());
   if (bad > 0)
   {
-    std::ostringstream where;
+    // Where they are: the message should point at the place in the model.
+    std::ostringstream where, first;
+    first.precision(4);
     for (int b = 0; b < kPillowBlocks; ++b)
     {
       int n = 0, u = 0;
       const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
+      const std::vector<BezierElement> elements = extractBezier(fit.solids[b]);
       for (size_t e = 0; e < cert.size(); ++e)
       {
         const ElementCertificate& c = cert[e];
-        n += c.sign != JacobianSign::Positive, u += c.sign == JacobianSign::Undecided;
+        if (c.sign == JacobianSign::Positive)
+          continue;
+        if (first.tellp() == 0)
+        {
+          const Eigen::Vector3d x = evaluateBezier(elements[e], c.minPoint);
+          first << ", the first in block " << b << " near (" << x(0) << ", " << x(1) << ", " << x(2) << ")";
+        }
+        ++n;
+        u += c.sign == JacobianSign::Undecided;
       }
       where << (b ? ", " : "") << "block " << b << ": " << n << " (" << u << " undecided)";
     }
     logLine(fit, "initial solids: elements without det J > 0 per block: " + where.str());
-  }
-  if (bad > 0)
     throw std::runtime_error("no valid initial solids: " + std::to_string(bad) +
       (options.validity == PillowValidity::Certified ? " Bézier elements without det J > 0"
                                                      : " sub-grids fail Proposition 3") +
-      " after repair (try a finer --grid" +
+      first.str() + " after repair (try a finer --grid or PillowPartition's RelocateCorners" +
       (options.validity == PillowValidity::Paper ? " or the certified validity)" : ")"));
+  }
   return fit;
 }
 

@@ -174,6 +174,7 @@ int vtkPillowPartition::RequestData(
     {
       pillow::SegmentationOptions options;
       options.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
+      options.relocateCorners = this->RelocateCorners;
       segmentation = pillow::segmentBoundary(boundary.surface, options);
     }
     stage("segmentation", 0.2);
@@ -239,6 +240,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SegmentationMethod: " << this->SegmentationMethod << "\n";
+  os << indent << "RelocateCorners: " << this->RelocateCorners << "\n";
   os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "RefineRounds: " << this->RefineRounds << "\n";

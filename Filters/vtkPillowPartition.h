@@ -34,6 +34,12 @@ public:
   vtkSetClampMacro(SegmentationMethod, int, 0, 2);
   vtkGetMacro(SegmentationMethod, int);
 
+  /// Automatic segmentation: slide corners with a patch angle over 150° or next to another
+  /// corner along a curve (pillow::SegmentationOptions::relocateCorners; default off).
+  vtkSetMacro(RelocateCorners, bool);
+  vtkGetMacro(RelocateCorners, bool);
+  vtkBooleanMacro(RelocateCorners, bool);
+
   /// Split the edges no valid cube map can have (VolumeParameterizationOptions).
   vtkSetMacro(SplitConstrainedEdges, bool);
   vtkGetMacro(SplitConstrainedEdges, bool);
@@ -62,6 +68,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SegmentationMethod = 0;
+  bool RelocateCorners = false;
   bool SplitConstrainedEdges = true;
   bool SlideBoundary = true;
   int RefineRounds = 8;

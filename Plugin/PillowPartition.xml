@@ -60,6 +60,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="RelocateCorners" command="SetRelocateCorners"
+        number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Automatic segmentation: slide patch corners along a patch curve where the three
+          curves leave into one half-plane (a patch angle over 150° at the scale of a control
+          point spacing) or where two corners sit close together (a curve under 0.3 of the mean
+          of its parallel curves): no valid solid starts there. Try it when CurveFit reports no
+          valid initial solids; `pillow run` does so by itself. Off: the corners as labelled.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="SplitConstrainedEdges" command="SetSplitConstrainedEdges"
         number_of_elements="1" default_values="1">
         <BooleanDomain name="bool" />

@@ -216,9 +216,10 @@ def _run_chain_into(opts, work):
 
     def timed(name, fn):
         start = time.time()
-        result = fn()
-        stage_seconds[name] = round(time.time() - start, 3)
-        return result
+        try:
+            return fn()
+        finally:  # a stage run twice (see corner relocation below) counts both times
+            stage_seconds[name] = round(stage_seconds.get(name, 0) + time.time() - start, 3)
 
     reader = _open(pv, opts.mesh, "")
     info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
@@ -231,10 +232,51 @@ def _run_chain_into(opts, work):
         patches = _open(pv, opts.patches, "patches ")
         _update(patches, messages, "cannot read patches '%s'" % opts.patches)
         partition_args["Patches"] = patches
-    partition = ns["PillowPartition"](**partition_args)
-    timed("partition", lambda: _update(partition, messages, "partition failed"))
+    fit_props = {"Degree": opts.degree, "Validity": 1 if opts.validity == "certified" else 0}
+    if opts.grid:
+        fit_props["Grid"] = opts.grid
+    weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
+                    "lambda_h": "LambdaH", "mu_h": "MuH", "lambda_f": "LambdaF"}
+    chain = [("curves", "CurveFit", ("lambda_c",)),
+             ("surfaces", "SurfaceFit", ("lambda_s", "mu_s")),
+             ("solids", "TBSFit", ("lambda_h", "mu_h")),
+             ("smooth", "SmoothFair", ("lambda_f",))]
+
+    def stage_proxy(stage, proxy_name, weights, upstream):
+        props = dict(fit_props) if stage == "curves" else {}
+        for w in weights:
+            if w in opts.weights:
+                props[weight_props[w]] = opts.weights[w]
+        return ns[proxy_name](Input=upstream, **props)
+
+    def run_stage(stage, proxy):
+        timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage))
+        return proxy
+
+    # Where the partition or the initial solids (the curves stage) fail with the corners as
+    # labelled, the automatic segmentation is tried again with corner relocation
+    # (PillowPartition.RelocateCorners): it rescues some models and spoils others.
+    fits_pillow = opts.method != "single" and opts.until != "partition"
+    relocations = (0,) if opts.patches else (0, 1)
+    first_error = None
+    for relocate in relocations:
+        partition = ns["PillowPartition"](RelocateCorners=relocate, **partition_args)
+        curves = stage_proxy(*chain[0], partition) if fits_pillow else None
+        try:
+            timed("partition", lambda: _update(partition, messages, "partition failed"))
+            if curves:
+                run_stage("curves", curves)
+            break
+        except PillowError as e:
+            if relocate == relocations[-1]:
+                if first_error and str(e) != first_error:
+                    raise PillowError("%s with relocated corners (as labelled: %s)" % (e, first_error))
+                raise
+            first_error = str(e)
+            for proxy in (curves, partition):
+                if proxy:
+                    pv.Delete(proxy)
     pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
-    mesh_info = partition.GetDataInformation(1)
 
     report = {
         "model": model,
@@ -243,6 +285,7 @@ def _run_chain_into(opts, work):
         "input_tets": int(mesh.GetDataInformation().GetNumberOfCells()),
         "degree": opts.degree,
         "validity": opts.validity,
+        "corners_relocated": bool(relocate),
     }
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,
@@ -250,32 +293,17 @@ def _run_chain_into(opts, work):
         _write_json(os.path.join(work, "report.json"), report)
         return report
 
-    fit_props = {"Degree": opts.degree, "Validity": 1 if opts.validity == "certified" else 0}
-    if opts.grid:
-        fit_props["Grid"] = opts.grid
-    weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
-                    "lambda_h": "LambdaH", "mu_h": "MuH", "lambda_f": "LambdaF"}
-    last = None
     if opts.method == "single":
         last = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1), Degree=opts.degree,
                                     **({"Grid": opts.grid} if opts.grid else {}))
         timed("single", lambda: _update(last, messages, "single-solid fit failed"))
     else:
-        chain = [("curves", "CurveFit", ("lambda_c",)),
-                 ("surfaces", "SurfaceFit", ("lambda_s", "mu_s")),
-                 ("solids", "TBSFit", ("lambda_h", "mu_h")),
-                 ("smooth", "SmoothFair", ("lambda_f",))]
-        upstream = partition
-        for stage, proxy_name, weights in chain:
-            props = dict(fit_props) if stage == "curves" else {}
-            for w in weights:
-                if w in opts.weights:
-                    props[weight_props[w]] = opts.weights[w]
-            proxy = ns[proxy_name](Input=upstream, **props)
-            timed(stage, lambda p=proxy, s=stage: _update(p, messages, "%s stage failed" % s))
-            upstream = last = proxy
-            if stage == opts.until:
-                break
+        last = curves
+        if opts.until != "curves":
+            for stage, proxy_name, weights in chain[1:]:
+                last = run_stage(stage, stage_proxy(stage, proxy_name, weights, last))
+                if stage == opts.until:
+                    break
     sj = ns["ScaledJacobian"](Input=last)
     timed("quality", lambda: _update(sj, messages, "quality analysis failed"))
 

@@ -207,7 +207,10 @@ CubeSegmentation segmentAndReport(const std::string& name, const TriMesh& s,
   CubeSegmentation seg = segmentBoundary(s, options);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << "[segment] " << name << ": " << s.triangles.rows() << " triangles, " << seg.method << ", "
-            << seconds << " s\n";
+            << seconds << " s, widest corner angles";
+  for (const CornerSectors& c : cornerSectors(s, surfaceTopology(s), seg))
+    std::cout << " " << std::lround(c.widest());
+  std::cout << "\n";
   return seg;
 }
 
@@ -475,4 +478,71 @@ TEST(CubeSegmentation, StraighteningShortensTheChainsAndKeepsTheLayout)
   const CubeSegmentation again = straightenChains(s, topo, after, 1);
   for (int e = 0; e < 12; ++e)
     EXPECT_NEAR(length(again.edgeChain[e]), length(after.edgeChain[e]), 1e-9 * length(after.edgeChain[e]));
+}
+
+namespace
+{
+// Labels of the sphere's triangles by the cube face their centroid, mapped by A, points to
+// (largest |coordinate|): A = identity gives the cube's own layout, 120° at every corner.
+std::vector<int> cubeProjectionLabels(const TriMesh& s, const Eigen::Matrix3d& A)
+{
+  std::vector<int> labels(s.triangles.rows());
+  for (int t = 0; t < s.triangles.rows(); ++t)
+  {
+    const Eigen::Vector3d c = A * centroid(s, t);
+    int axis = 0;
+    c.cwiseAbs().maxCoeff(&axis);
+    labels[t] = 2 * axis + (c(axis) > 0);
+  }
+  return labels;
+}
+} // namespace
+
+TEST(CubeSegmentation, CornerSectorsOfTheCubeLayoutAreEven)
+{
+  // A box's corner: the three edges, seen along the corner's mean normal, 120° apart.
+  const TriMesh box = boxSurface(6, Eigen::Vector3d(1, 1, 1));
+  for (const CornerSectors& c : cornerSectors(box, surfaceTopology(box), segmentBoundary(box)))
+    for (const double d : c.degrees)
+      EXPECT_NEAR(d, 120.0, 1.0);
+  // The sphere labelled by the cube's faces, curves straightened (great-circle arcs): the
+  // same up to the mesh's resolution, and each corner's three patches counter-clockwise about
+  // the outward normal sum to 360°.
+  const TriMesh sphere = icosphere(5);
+  const SurfaceTopology topo = surfaceTopology(sphere);
+  const CubeSegmentation seg = straightenChains(sphere, topo,
+    segmentationFromLabels(sphere, cubeProjectionLabels(sphere, Eigen::Matrix3d::Identity())));
+  for (const CornerSectors& c : cornerSectors(sphere, topo, seg))
+  {
+    EXPECT_NEAR(c.degrees[0] + c.degrees[1] + c.degrees[2], 360.0, 1e-9);
+    for (const double d : c.degrees)
+      EXPECT_NEAR(d, 120.0, 8.0);
+  }
+}
+
+TEST(CubeSegmentation, CornerRelocationEvensOutSkewedCorners)
+{
+  // Labels by a sheared cube projection: corners whose curves leave into one half-plane (a
+  // patch angle over 150°). Relocation brings every corner to at most 150° and keeps six
+  // cube-like disks; a cube layout already even is left as it is.
+  const TriMesh sphere = icosphere(5);
+  const SurfaceTopology topo = surfaceTopology(sphere);
+  Eigen::Matrix3d shear;
+  shear << 1, 0.9, 0, 0, 1, 0.6, 0, 0, 1;
+  const CubeSegmentation skewed =
+    straightenChains(sphere, topo, segmentationFromLabels(sphere, cubeProjectionLabels(sphere, shear)));
+  double before = 0;
+  for (const CornerSectors& c : cornerSectors(sphere, topo, skewed))
+    before = std::max(before, c.widest());
+  EXPECT_GT(before, 160.0);
+  const CubeSegmentation relocated = relocateCorners(sphere, topo, skewed);
+  expectValid(sphere, relocated);
+  double after = 0;
+  for (const CornerSectors& c : cornerSectors(sphere, topo, relocated))
+    after = std::max(after, c.widest());
+  std::cout << "[relocate] widest corner angle " << before << " -> " << after << "\n";
+  EXPECT_LE(after, 150.0);
+  const CubeSegmentation even =
+    straightenChains(sphere, topo, segmentationFromLabels(sphere, cubeProjectionLabels(sphere, Eigen::Matrix3d::Identity())));
+  EXPECT_EQ(relocateCorners(sphere, topo, even).patchOfTriangle, even.patchOfTriangle);
 }
