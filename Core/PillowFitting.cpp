@@ -3,6 +3,7 @@
 #include "BezierExtraction.h"
 #include "CertifiedJacobian.h"
 #include "CornerSpread.h"
+#include "ElementUntangle.h"
 #include "FitEnergies.h"
 #include "InitialSolids.h"
 #include "LeastSquaresFit.h"
@@ -257,6 +258,43 @@ PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids)
   return topo;
 }
 
+// The 8 cube corners: the solids' corner vertices, interpolated points of the surface that no
+// repair moves.
+std::vector<char> cubeCornerMask(const PillowTopology& topo)
+{
+  std::vector<char> corner(topo.numGlobal, 0);
+  for (const PillowEntity& c : topo.curves)
+    if (c.outer)
+      corner[c.globalIds.front()] = corner[c.globalIds.back()] = 1;
+  return corner;
+}
+
+// The control points (global ids) of the elements without certified det J > 0 (element e of
+// a direction uses points e..e+p).
+std::set<int> failingElementPoints(const PillowFit& fit)
+{
+  const int p = fit.topology.degree;
+  std::set<int> points;
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    const auto n = fit.topology.sizes[b];
+    const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
+    const int e0 = n[0] - p, e1 = n[1] - p;
+    for (size_t e = 0; e < cert.size(); ++e)
+    {
+      if (cert[e].sign == JacobianSign::Positive)
+        continue;
+      const int ei = static_cast<int>(e) % e0, ej = (static_cast<int>(e) / e0) % e1,
+                ek = static_cast<int>(e) / (e0 * e1);
+      for (int c = ek; c <= ek + p; ++c)
+        for (int bb = ej; bb <= ej + p; ++bb)
+          for (int a = ei; a <= ei + p; ++a)
+            points.insert(fit.topology.globalId[b][a + n[0] * (bb + n[1] * c)]);
+    }
+  }
+  return points;
+}
+
 // §5.2 repair: relaxes the control points of the failing elements towards the mean of their
 // grid neighbours (a local discrete harmonic smoothing that removes folds of the sampled net);
 // outer-surface points join only when interior moves alone do not help. A round is kept only if
@@ -269,40 +307,17 @@ int smoothInvalidElements(PillowFit& fit, const PillowFitOptions& options,
     if (f.outer)
       for (int id : f.globalIds)
         outer[id] = 1;
-  std::vector<char> blockCorner(fit.topology.numGlobal, 0);
+  const std::vector<char> blockCorner = cubeCornerMask(fit.topology);
   for (const PillowEntity& c : fit.topology.curves)
-  {
     for (int id : c.globalIds)
       onCurve[id] = 1; // curve points join the outer ones in the second phase
-    if (c.outer) // the 8 cube corners are the solid's corner vertices: they never move
-      blockCorner[c.globalIds.front()] = blockCorner[c.globalIds.back()] = 1;
-  }
-  const int p = fit.topology.degree;
   int stalled = 0, ring = 0;
   rounds = 0;
   double relax = 0.5;
   bool moveOuter = false;
   for (; rounds < 200 && bad > 0; ++rounds)
   {
-    // Control points of the failing elements (element e of a direction uses points e..e+p).
-    std::set<int> active;
-    for (int b = 0; b < kPillowBlocks; ++b)
-    {
-      const auto n = fit.topology.sizes[b];
-      const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
-      const int e0 = n[0] - p, e1 = n[1] - p;
-      for (size_t e = 0; e < cert.size(); ++e)
-      {
-        if (cert[e].sign == JacobianSign::Positive)
-          continue;
-        const int ei = static_cast<int>(e) % e0, ej = (static_cast<int>(e) / e0) % e1,
-                  ek = static_cast<int>(e) / (e0 * e1);
-        for (int c = ek; c <= ek + p; ++c)
-          for (int bb = ej; bb <= ej + p; ++bb)
-            for (int a = ei; a <= ei + p; ++a)
-              active.insert(fit.topology.globalId[b][a + n[0] * (bb + n[1] * c)]);
-      }
-    }
+    std::set<int> active = failingElementPoints(fit);
     for (int r = 0; r < ring; ++r)
     {
       std::set<int> grown = active;
@@ -412,10 +427,43 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
       bad = left;
     }
   }
+  int untangled = 0;
+  if (bad > 0 && options.validity == PillowValidity::Certified && options.untangleElements)
+  {
+    // The points of the failing elements and their grid neighbours, the cube corners kept;
+    // each may move a quarter of its mean distance to its neighbours per sweep.
+    X = gatherGlobal(fit.topology, fit.solids);
+    std::set<int> active = failingElementPoints(fit);
+    for (const int i : std::set<int>(active))
+      active.insert(neighbours[i].begin(), neighbours[i].end());
+    const std::vector<char> corner = cubeCornerMask(fit.topology);
+    std::vector<int> points;
+    std::vector<double> steps;
+    for (const int i : active)
+    {
+      if (corner[i] || neighbours[i].empty())
+        continue;
+      double mean = 0;
+      for (const int j : neighbours[i])
+        mean += (X.row(j) - X.row(i)).norm();
+      points.push_back(i);
+      steps.push_back(0.25 * mean / neighbours[i].size());
+    }
+    const int left = untangleElements(fit.solids, solidGrids(fit.topology), points, steps, X);
+    if (left < bad)
+    {
+      scatterGlobal(fit.topology, X, fit.solids);
+      untangled = bad - left;
+      bad = left;
+    }
+  }
   std::ostringstream r;
   r << "initial solids: " << before << " invalid "
     << (options.validity == PillowValidity::Certified ? "Bézier elements" : "sub-grids (Prop. 3)")
-    << "; repaired by " << rounds << " rounds of grid smoothing, " << bad << " left";
+    << "; repaired by " << rounds << " rounds of grid smoothing";
+  if (untangled > 0)
+    r << " and " << untangled << " untangled on the det J model";
+  r << ", " << bad << " left";
   logLine(fit, r.str());
   if (bad > 0)
   {

@@ -46,6 +46,9 @@ struct PillowFitOptions
   // Beyond the paper: turn the control points around outer cube corners whose curves do not
   // span the tangent plane (CornerSpread.h) before the §5.2 repair. false: the paper's start.
   bool spreadCorners = true;
+  // Beyond the paper: where the repair leaves elements without det J > 0, move their control
+  // points on the exact det J model (ElementUntangle.h; certified validity only).
+  bool untangleElements = true;
   std::function<void(double)> progress;    // fraction of the stage done
 };
 

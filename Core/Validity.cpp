@@ -892,6 +892,33 @@ bool CertifiedValidity::moveDeterminants(int i, const Eigen::Vector3d& p, const 
   return !failed;
 }
 
+CertifiedValidity::PointMoveModel CertifiedValidity::pointMoveModel(int i, double step)
+{
+  std::vector<char> mark(elements_.size(), 0);
+  std::vector<int> ids;
+  elementsOfPoint(i, mark, ids);
+  const size_t n = ids.size() * stride_;
+  std::vector<double> base(n), moved(n);
+  const Eigen::Vector3d p = reference_.row(i).transpose();
+  moveDeterminants(i, p, ids, false, base.data());
+  std::vector<size_t> used; // the slots of real coefficients (an element may have fewer than stride_)
+  for (size_t q = 0; q < ids.size(); ++q)
+    for (int k = 0; k < kernelOf(ids[q]).numCoefs(); ++k)
+      used.push_back(q * stride_ + k);
+  PointMoveModel model;
+  model.value.resize(used.size());
+  model.gradient.resize(used.size(), 3);
+  for (size_t k = 0; k < used.size(); ++k)
+    model.value(k) = base[used[k]];
+  for (int d = 0; d < 3; ++d)
+  {
+    moveDeterminants(i, p + step * Eigen::Vector3d::Unit(d), ids, false, moved.data());
+    for (size_t k = 0; k < used.size(); ++k)
+      model.gradient(k, d) = (moved[used[k]] - base[used[k]]) / step;
+  }
+  return model;
+}
+
 std::vector<int> CertifiedValidity::enforcedElementsOfPoint(int row) const
 {
   std::vector<char> mark(elements_.size(), 0);

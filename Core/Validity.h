@@ -178,6 +178,16 @@ public:
   int countViolations(const ControlPoints& X) override;
   int numConditions() const override;
 
+  /// The det J coefficients of the elements around point i of the reference as exact affine
+  /// functions of its move d: value[k] + gradient.row(k) d, coefficients of the elements in
+  /// order, each element's in its own order. step: the length of the probing moves.
+  struct PointMoveModel
+  {
+    Eigen::VectorXd value;
+    Eigen::MatrixX3d gradient;
+  };
+  PointMoveModel pointMoveModel(int i, double step);
+
 private:
   struct Element
   {

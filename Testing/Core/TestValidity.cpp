@@ -1,5 +1,6 @@
 // Propositions 1-3 and the minimum cone on known answers; the fast Prop. 3 test against the
 // exhaustive one; local re-checks of single moves against full checks.
+#include "ElementUntangle.h"
 #include "MinimumCone.h"
 #include "SolidFit.h"
 #include "Validity.h"
@@ -242,4 +243,55 @@ TEST(Validity, CertifiedLineSearchMatchesPointMovesOnAnyThreadCount)
   EXPECT_FALSE(one.accepts(X));
   EXPECT_EQ(one.countViolations(X), two.countViolations(X));
   EXPECT_GT(one.countViolations(X), 0);
+}
+
+TEST(Validity, DetJIsAffineInOnePointsPosition)
+{
+  // The move model of a point predicts the det J coefficients after any move of it exactly.
+  const BSplineSolid h = jitteredSolid(5, 0.3, 3);
+  CertifiedValidity v({ h }, { gridOf(h) }, h.numCoefs(), 4);
+  ASSERT_TRUE(v.trySetReference(h.coefs));
+  const int i = h.index(1, 2, 3);
+  const CertifiedValidity::PointMoveModel m = v.pointMoveModel(i, 0.01);
+  const Eigen::Vector3d d(0.4, -0.7, 0.25);
+  ControlPoints X = h.coefs;
+  X.row(i) += d.transpose();
+  CertifiedValidity w({ h }, { gridOf(h) }, h.numCoefs(), 4);
+  w.relaxViolated(X);
+  const CertifiedValidity::PointMoveModel moved = w.pointMoveModel(i, 0.01);
+  ASSERT_EQ(moved.value.size(), m.value.size());
+  const Eigen::VectorXd predicted = m.value + m.gradient * d;
+  EXPECT_LT((moved.value - predicted).cwiseAbs().maxCoeff(), 1e-9 * m.value.cwiseAbs().maxCoeff());
+}
+
+TEST(ElementUntangle, APulledInteriorPointComesBackAndTheBoundaryStays)
+{
+  // An affine solid with one inner control point pulled through its neighbours: the elements
+  // around it fold. Untangling the inner points makes every element certified again without
+  // touching the boundary control points.
+  const BSplineSolid h = jitteredSolid(6, 0.0, 1);
+  ControlPoints X = h.coefs;
+  X.row(h.index(2, 3, 2)) += Eigen::RowVector3d(2.5, -1.0, 0.5);
+  CertifiedValidity before({ h }, { gridOf(h) }, h.numCoefs(), 4);
+  const int folded = before.relaxViolated(X);
+  ASSERT_GT(folded, 0);
+  std::vector<int> points;
+  std::vector<double> steps;
+  for (int k = 1; k < 5; ++k)
+    for (int j = 1; j < 5; ++j)
+      for (int i = 1; i < 5; ++i)
+      {
+        points.push_back(h.index(i, j, k));
+        steps.push_back(0.25 / 5);
+      }
+  const ControlPoints start = X;
+  EXPECT_EQ(untangleElements({ h }, { gridOf(h) }, points, steps, X), 0);
+  CertifiedValidity after({ h }, { gridOf(h) }, h.numCoefs(), 4);
+  EXPECT_EQ(after.relaxViolated(X), 0);
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i)
+        if (i == 0 || j == 0 || k == 0 || i == 5 || j == 5 || k == 5)
+          EXPECT_EQ(X.row(h.index(i, j, k)), start.row(h.index(i, j, k)));
+  std::cout << "[untangle] " << folded << " folded elements of 27 certified again\n";
 }

@@ -114,20 +114,19 @@ def test_hand():
     assert field.GetArray("InvertedHarmonic").GetValue(0) > 0  # there was something to repair
 
 
-def test_corner_relocation_gives_the_penguin_valid_initial_solids():
+def test_corner_relocation_keeps_the_partition_sound():
     # The penguin's labelled corners include two close together (a curve 0.03 of the mean of
-    # its parallel curves): no valid solid starts there, and CurveFit gives an empty output.
-    # Relocated, the partition is as sound and the curves stage starts and fits.
+    # its parallel curves; without the det J untangling of CurveFit no valid solid starts
+    # there). Relocated: seven sound blocks, and the curves stage starts and fits.
     path = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models", "penguin.obj")
     mesh = TetGenMesh(Input=simple.OpenDataFile(path))
     mesh.UpdatePipeline()
     points, cells = tets_of(sm.Fetch(mesh))
-    for relocate, valid in ((0, False), (1, True)):
-        part = PillowPartition(Input=mesh, RelocateCorners=relocate)
-        curves = CurveFit(Input=part, Degree=3)
-        curves.UpdatePipeline()
-        assert (curves.GetDataInformation().GetNumberOfPoints() > 0) == valid, "RelocateCorners=%d" % relocate
+    part = PillowPartition(Input=mesh, RelocateCorners=1)
+    curves = CurveFit(Input=part, Degree=3)
+    curves.UpdatePipeline()
     check_blocks(sm.Fetch(part), tet_volumes(points, cells).sum())
+    assert curves.GetDataInformation().GetNumberOfPoints() > 0
 
 
 def test_bad_input_gives_empty_output():
