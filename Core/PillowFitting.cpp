@@ -7,10 +7,12 @@
 #include "LeastSquaresFit.h"
 #include "PillowFitData.h"
 #include "Quality.h"
+#include "ScaledJacobianBarrier.h"
 #include "SmoothFair.h"
 #include "SolidFit.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -29,6 +31,9 @@ namespace
 
 constexpr double kLeastSquaresFairness = 1e-6;
 constexpr int kCertifyDepth = 4;
+// μ of the quality pass's proximity term (pillowRaiseJacobian): a mean squared move of one
+// control-net edge costs as much as a mean barrier of μ.
+constexpr double kJacobianProximity = 0.01;
 
 std::vector<ControlGrid> solidGrids(const PillowTopology& topo)
 {
@@ -586,6 +591,107 @@ void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, co
   report(options.progress, 1.0);
   logLine(fit, "smooth/fair: " + std::to_string(r.iterations) + " GFD iterations, energy " +
     std::to_string(r.initialEnergy) + " -> " + std::to_string(r.energy) + " (" + r.stopReason + ")");
+}
+
+void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
+{
+  if (!(options.jacobianTarget > 0))
+    return;
+  const auto start = std::chrono::steady_clock::now();
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  auto validity = solidsConstraint(fit, options);
+  const auto grids = solidGrids(fit.topology);
+  StageProblem sp;
+  sp.fixed.assign(fit.topology.numGlobal, 0);
+  for (const PillowEntity& f : fit.topology.faces)
+    if (f.outer && !options.jacobianMovesBoundary)
+      for (int id : f.globalIds)
+        sp.fixed[id] = 1;
+  for (const PillowEntity& c : fit.topology.curves) // the 8 outer cube corners stay in any case
+    if (c.outer)
+      sp.fixed[c.globalIds.front()] = sp.fixed[c.globalIds.back()] = 1;
+  auto barrier = std::make_shared<ScaledJacobianBarrier>(fit.solids, grids, options.jacobianTarget);
+  const double weight = 1.0 / barrier->numSamples(); // a mean, like the normalized energies
+  auto curvature = std::make_shared<std::vector<Eigen::Matrix3d>>();
+  sp.terms.push_back([barrier, weight, curvature](const ControlPoints& Y, ControlPoints* g) {
+    return barrier->value(Y, weight, g, g ? curvature.get() : nullptr);
+  });
+  GFDProblem p;
+  p.fixed = sp.fixed;
+  p.validity = validity.get();
+  p.characteristicLength = 0;
+  for (const ControlGrid& g : grids)
+    for (int d = 0; d < 3; ++d)
+      p.characteristicLength += meanEdgeLength(X, gridEdges(g, d)) / 21.0;
+  // Proximity to the smooth stage's result, μ/(N h²) Σ‖X_i − X0_i‖² over the N free points (h
+  // the mean control-net edge): the pass moves what the barrier asks for and leaves the rest.
+  const double free = static_cast<double>(std::count(sp.fixed.begin(), sp.fixed.end(), 0));
+  const double mu = kJacobianProximity / (std::max(free, 1.0) * std::pow(p.characteristicLength, 2));
+  const ControlPoints X0 = X;
+  sp.terms.push_back([X0, mu](const ControlPoints& Y, ControlPoints* g) {
+    const ControlPoints R = Y - X0;
+    if (g)
+      *g += 2 * mu * R;
+    return mu * R.squaredNorm();
+  });
+  // The outer points slide in the surface: their gradients and directions are projected into
+  // the tangent plane (normal of the first outer face that has them, from its control net).
+  std::vector<Eigen::Vector3d> normal(fit.topology.numGlobal, Eigen::Vector3d::Zero());
+  for (const PillowEntity& f : fit.topology.faces)
+    if (f.outer && options.jacobianMovesBoundary)
+    {
+      const int n0 = f.sizes[0], n1 = f.sizes[1];
+      auto at = [&](int a, int b) { return Eigen::Vector3d(X.row(f.globalIds[a + n0 * b])); };
+      for (int b = 0; b < n1; ++b)
+        for (int a = 0; a < n0; ++a)
+        {
+          Eigen::Vector3d& n = normal[f.globalIds[a + n0 * b]];
+          if (n.squaredNorm() == 0)
+            n = (at(std::min(a + 1, n0 - 1), b) - at(std::max(a - 1, 0), b))
+                  .cross(at(a, std::min(b + 1, n1 - 1)) - at(a, std::max(b - 1, 0)))
+                  .normalized();
+        }
+    }
+  auto tangential = [normal](ControlPoints& M) {
+    for (Eigen::Index i = 0; i < M.rows(); ++i)
+      if (normal[i].squaredNorm() > 0)
+        M.row(i) -= M.row(i).dot(normal[i].transpose()) * normal[i].transpose();
+  };
+  p.energy = [&sp, tangential](const ControlPoints& Y, ControlPoints* grad) {
+    double e = 0;
+    for (const auto& t : sp.terms)
+      e += t(Y, grad);
+    if (grad)
+      tangential(*grad);
+    return e;
+  };
+  // Block-Jacobi preconditioner: per point the barrier's Gauss–Newton block plus the proximity's
+  // 2μ, at the configuration of the last gradient (GFD takes gradients only at accepted
+  // configurations, where it then asks for the direction).
+  p.precondition = [curvature, mu, tangential](const ControlPoints& r) {
+    ControlPoints d = ControlPoints::Zero(r.rows(), 3);
+    for (Eigen::Index i = 0; i < r.rows(); ++i)
+    {
+      Eigen::Matrix3d M = Eigen::Matrix3d::Identity() * 2 * mu;
+      if (static_cast<Eigen::Index>(curvature->size()) == r.rows())
+        M += (*curvature)[i];
+      d.row(i) = M.ldlt().solve(r.row(i).transpose()).transpose();
+    }
+    tangential(d);
+    return d;
+  };
+  const double before = barrier->minimum(X);
+  GFDOptions o = gfdOptions(options, 1e-6);
+  o.deltaD = 0.01;
+  const GFDResult r = minimizeGFD(p, X, o);
+  X = r.X;
+  scatterGlobal(fit.topology, X, fit.solids);
+  std::ostringstream s;
+  s << "jacobian: min scaled Jacobian at " << barrier->numSamples() << " samples " << before << " -> "
+    << barrier->minimum(X) << " (target " << options.jacobianTarget << "), " << r.iterations
+    << " GFD iterations (" << r.stopReason << "), "
+    << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() << " s";
+  logLine(fit, s.str());
 }
 
 } // namespace pillow

@@ -46,6 +46,13 @@ struct PillowFitOptions
   // Beyond the paper: turn the control points around outer cube corners whose curves do not
   // span the tangent plane (CornerSpread.h) before the §5.2 repair. false: the paper's start.
   bool spreadCorners = true;
+  // Beyond the paper: after eq. 25, raise the scaled Jacobian where it is below this target
+  // (pillowRaiseJacobian); 0 = off, the paper's result.
+  double jacobianTarget = 0.3;
+  // With it, the outer control points move too (not the 8 outer cube corners), in the surface's
+  // tangent plane: a patch corner near 180° or a sheared outer face bounds the scaled Jacobian
+  // there, whatever the inner points do.
+  bool jacobianMovesBoundary = true;
   std::function<void(double)> progress;    // fraction of the stage done
 };
 
@@ -77,6 +84,14 @@ void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, con
 void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
 void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
 void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
+
+/// Beyond the paper, the end of the smooth stage when options.jacobianTarget > 0: the GFD on
+/// the barrier E_SJ (ScaledJacobianBarrier.h) plus the proximity to the solids it starts from,
+/// moving every control point off the outer boundary (so the pillow edges and the core corners
+/// too, whose first control points fix det J at the block corners) and, with
+/// options.jacobianMovesBoundary, the outer ones but the 8 cube corners, in the surface's
+/// tangent plane. The validity condition holds after every move.
+void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options);
 
 /// The topology of solids produced by an earlier stage (grid and degree read off them).
 PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids);

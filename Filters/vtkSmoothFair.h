@@ -1,7 +1,10 @@
 /**
  * @class vtkSmoothFair
  * @brief Improves smoothness across the 7 solids and their fairness (paper eq. 25):
- * (1-λf) E_smooth + λf E_fair subject to the validity constraint and fixed boundaries.
+ * (1-λf) E_smooth + λf E_fair subject to the validity constraint and fixed boundaries; then
+ * (beyond the paper, JacobianTarget > 0) raises the scaled Jacobian below the target by moving
+ * every control point off the outer boundary, and the outer ones but the cube corners with
+ * JacobianMovesBoundary (pillow::pillowRaiseJacobian).
  */
 #pragma once
 
@@ -17,6 +20,14 @@ public:
   vtkSetClampMacro(LambdaF, double, 0.0, 1.0);
   vtkGetMacro(LambdaF, double);
 
+  /// Scaled Jacobian the quality pass after eq. 25 raises the samples towards; 0: no pass.
+  vtkSetClampMacro(JacobianTarget, double, 0.0, 1.0);
+  vtkGetMacro(JacobianTarget, double);
+
+  /// The quality pass moves the outer control points too (not the 8 outer cube corners).
+  vtkSetMacro(JacobianMovesBoundary, bool);
+  vtkGetMacro(JacobianMovesBoundary, bool);
+
 protected:
   vtkSmoothFair() = default;
   ~vtkSmoothFair() override = default;
@@ -28,6 +39,8 @@ protected:
     const pillow::PillowFitOptions& options) override;
 
   double LambdaF = 0.1;
+  double JacobianTarget = 0.3;
+  bool JacobianMovesBoundary = true;
 
 private:
   vtkSmoothFair(const vtkSmoothFair&) = delete;

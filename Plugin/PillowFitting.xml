@@ -107,6 +107,14 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>λf of eq. (25): weight of the fairness energy E_fair against the smoothness energy E_smooth (weight 1 − λf).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="JacobianTarget" command="SetJacobianTarget" number_of_elements="1" default_values="0.3">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Beyond the paper: after eq. (25), a quality pass raises the scaled Jacobian wherever it is below this target. It minimizes a barrier on the scaled Jacobian at 4 samples per knot span and direction, plus the fitting error of the inner vertices, with the GFD algorithm. It moves every control point off the outer boundary: the interior, the inner faces and curves (the pillow edges and the core corners, which fix det J at the block corners). The validity constraint holds after every move. 0: no pass, which is the paper's result.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="JacobianMovesBoundary" command="SetJacobianMovesBoundary" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Beyond the paper: the quality pass also moves the outer control points, except the 8 outer cube corners. The fitting error of the boundary vertices holds them on the surface. A patch corner near 180° or a sheared outer face limits the scaled Jacobian there, whatever the inner points do. Off: the outer boundary stays as SurfaceFit left it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper (Propositions 1-3)"/>

@@ -1,0 +1,53 @@
+// Beyond the paper: a barrier energy on low scaled Jacobian, for raising the worst elements of
+// valid solids by moving their control points (PillowFitting.h, pillowRaiseJacobian). At the
+// samples q of a lattice in each solid, per direction and element the abscissae of the quality
+// report (Quality.h): {0, 1/2, 1} and the gaussPoints Gauss–Legendre nodes, so the lattice
+// holds every sample of the report (and their mixed tensor products),
+//   E_SJ(X) = Σ_q φ(SJ_q / t),  φ(r) = r − 1 − ln r for r < 1, 0 for r >= 1, +∞ for r <= 0,
+// SJ = det J / (|H_u| |H_v| |H_w|) (Quality.h) and t the target. φ is C¹ at r = 1 and grows like
+// −ln r as SJ → 0: the energy sees only the samples below the target, and the worst dominate.
+// H_d = (N'_d ⊗ N_e ⊗ N_f) P by sum factorization on each solid's grid; the gradient from the
+// samples below the target, dSJ/dH_u = (H_v × H_w) / (|H_u||H_v||H_w|) − SJ H_u / |H_u|², etc.,
+// and the Gauss–Newton curvature φ'' ∇SJ ∇SJᵀ (φ'' = 1/SJ²) per control point: a 3×3 block
+// whose inverse turns the gradient into a Newton step on the worst samples (SJ roughly doubles).
+#pragma once
+
+#include "BSpline.h"
+#include "ControlGrid.h"
+
+#include <vector>
+
+namespace pillow
+{
+
+class ScaledJacobianBarrier
+{
+public:
+  /// solids give the knot vectors; solid s has local point l at row grids[s].point(...) of the
+  /// point array. target in (0, 1]; gaussPoints >= 1 (the report's QualityOptions::gaussPoints).
+  ScaledJacobianBarrier(const std::vector<BSplineSolid>& solids, const std::vector<ControlGrid>& grids,
+    double target, int gaussPoints = 4);
+
+  /// weight · E_SJ(X); adds weight · ∇E_SJ to *grad when given, and sets *curvature (one per
+  /// row of X) to weight times the Gauss–Newton diagonal blocks (+∞ if a sample has SJ <= 0).
+  double value(const ControlPoints& X, double weight, ControlPoints* grad,
+    std::vector<Eigen::Matrix3d>* curvature = nullptr) const;
+  /// The smallest SJ over the samples.
+  double minimum(const ControlPoints& X) const;
+  int numSamples() const;
+
+private:
+  struct Solid
+  {
+    ControlGrid grid;
+    std::array<Eigen::MatrixXd, 3> values, derivatives; // samples × control points, per direction
+    std::array<std::vector<int>, 3> first;              // per sample: its first non-zero column
+  };
+  // H_u, H_v, H_w of solid s at its samples (rows: first abscissa fastest).
+  std::array<Eigen::MatrixXd, 3> jacobians(const Solid& s, const ControlPoints& X) const;
+
+  std::vector<Solid> solids_;
+  double target_;
+};
+
+} // namespace pillow

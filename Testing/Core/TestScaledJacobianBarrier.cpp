@@ -1,0 +1,146 @@
+// The scaled-Jacobian barrier (beyond the paper): its gradient against finite differences, and
+// the quality pass of the pillow chain on solids with a pinched outer cube corner: min SJ rises
+// back above the target, the result stays certified, the outer boundary (or, when it may move,
+// the 8 cube corners) stays bit for bit, the same input gives the same output.
+#include "InitialSolids.h"
+#include "PillowFitting.h"
+#include "Quality.h"
+#include "ScaledJacobianBarrier.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+using namespace pillow;
+
+namespace
+{
+ControlGrid gridOfSolid(const BSplineSolid& h)
+{
+  ControlGrid g;
+  g.sizes = h.sizes();
+  g.degrees = h.degrees();
+  return g;
+}
+
+Eigen::Vector3d warp(const Eigen::Vector3d& x)
+{
+  return Eigen::Vector3d(x[0] + 0.08 * std::sin(M_PI * x[1]), x[1] + 0.06 * std::sin(M_PI * x[2]),
+    x[2] + 0.05 * std::sin(M_PI * x[0]) * x[1]);
+}
+} // namespace
+
+TEST(ScaledJacobianBarrier, GradientMatchesFiniteDifferences)
+{
+  const KnotVector kv = KnotVector::uniformClamped(2, 4);
+  BSplineSolid h = affineSolid({ kv, kv, kv }, Eigen::Vector3d(1, 2, 0.5).asDiagonal(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < h.numCoefs(); ++i) // a smooth, non-affine shear
+    h.coefs.row(i) += 0.1 * Eigen::RowVector3d(std::sin(3.0 * i), std::cos(5.0 * i), std::sin(7.0 * i));
+  ASSERT_TRUE(assessQuality({ h }).certifiedPositive);
+  const ScaledJacobianBarrier barrier({ h }, { gridOfSolid(h) }, 1.0, 1); // every sample active
+  EXPECT_EQ(barrier.numSamples(), 5 * 5 * 5);
+  ControlPoints g = ControlPoints::Zero(h.numCoefs(), 3);
+  const double E = barrier.value(h.coefs, 0.7, &g);
+  EXPECT_GT(E, 0);
+  const double step = 1e-6;
+  for (int i : { 0, 13, 31, 63 })
+    for (int c = 0; c < 3; ++c)
+    {
+      ControlPoints Xp = h.coefs, Xm = h.coefs;
+      Xp(i, c) += step;
+      Xm(i, c) -= step;
+      const double fd = (barrier.value(Xp, 0.7, nullptr) - barrier.value(Xm, 0.7, nullptr)) / (2 * step);
+      EXPECT_NEAR(g(i, c), fd, 1e-6 * std::max(1.0, std::abs(fd))) << "point " << i << " coordinate " << c;
+    }
+  // With one Gauss point (the midpoint) its samples are the element nodes {0, 1/2, 1}^3.
+  double nodes = 1;
+  for (int k = 0; k <= 4; ++k)
+    for (int j = 0; j <= 4; ++j)
+      for (int i = 0; i <= 4; ++i)
+        nodes = std::min(nodes, scaledJacobian(evaluateSolid(h, Eigen::Vector3d(i, j, k) / 4.0).jacobian));
+  EXPECT_NEAR(barrier.minimum(h.coefs), nodes, 1e-12);
+  // Above the target the barrier is zero; an inverted sample makes it infinite.
+  const ScaledJacobianBarrier low({ h }, { gridOfSolid(h) }, 1e-3, 1);
+  EXPECT_EQ(low.value(h.coefs, 1.0, nullptr), 0.0);
+  ControlPoints flat = h.coefs;
+  flat.col(2).setZero();
+  EXPECT_TRUE(std::isinf(barrier.value(flat, 1.0, nullptr)));
+}
+
+TEST(ScaledJacobianBarrier, RaisePassLiftsAPinchedPillowEdgeAndKeepsTheBoundary)
+{
+  const PillowPartitionResult p = test::syntheticPillowPartition(8, warp);
+  PillowFitOptions o;
+  o.grid = { 6, 6, 6, 4 };
+  o.maxIterations = 100;
+  PillowFit fit = pillowInitialSolids(p, o);
+  const double healthy = assessQuality(fit.solids).minScaledJacobian;
+  // The failure mode of the real models: at an outer cube corner, the first control point of
+  // the pillow edge (block 1, local (0,0,1)) turned down into the outer face's plane, as far as
+  // the solids stay certified; the corner's scaled Jacobian is then near zero.
+  const auto& ids = fit.topology.globalId[1];
+  const auto n = fit.solids[1].sizes();
+  auto id = [&](int i, int j, int k) { return ids[i + n[0] * (j + n[1] * k)]; };
+  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
+  const Eigen::Vector3d c = X.row(id(0, 0, 0)), e = X.row(id(0, 0, 1));
+  const Eigen::Vector3d normal =
+    (X.row(id(1, 0, 0)) - X.row(id(0, 0, 0))).cross(X.row(id(0, 1, 0)) - X.row(id(0, 0, 0))).transpose().normalized();
+  const Eigen::Vector3d edge = e - c, flat = edge - edge.dot(normal) * normal;
+  double pinched = healthy;
+  for (double f = 0.01; f < 1.0; f += 0.01)
+  {
+    ControlPoints Y = X;
+    Y.row(id(0, 0, 1)) = (c + (1 - f) * edge + f * flat).transpose();
+    std::vector<BSplineSolid> trial = fit.solids;
+    scatterGlobal(fit.topology, Y, trial);
+    const QualityReport q = assessQuality(trial);
+    if (!q.certifiedPositive)
+      break;
+    fit.solids = trial;
+    pinched = q.minScaledJacobian;
+  }
+  ASSERT_LT(pinched, 0.15);
+  ASSERT_TRUE(assessQuality(fit.solids).certifiedPositive);
+
+  // The paper's boundary: every outer control point stays bit for bit.
+  o.jacobianMovesBoundary = false;
+  PillowFit raised = fit, again = fit;
+  pillowRaiseJacobian(raised, o);
+  pillowRaiseJacobian(again, o);
+  const QualityReport q = assessQuality(raised.solids);
+  EXPECT_TRUE(q.certifiedPositive);
+  EXPECT_GT(q.minScaledJacobian, 0.25); // the barrier balances the proximity just below its target
+  std::cout << "min SJ healthy " << healthy << ", pinched " << pinched << ", raised " << q.minScaledJacobian
+            << "\n" << raised.log;
+  for (int b = 1; b < kPillowBlocks; ++b) // the outer faces of the frusta (w = 0)
+  {
+    const auto s = fit.solids[b].sizes();
+    for (int v = 0; v < s[1]; ++v)
+      for (int u = 0; u < s[0]; ++u)
+      {
+        const int k = fit.solids[b].index(u, v, 0);
+        EXPECT_TRUE((raised.solids[b].coefs.row(k).array() == fit.solids[b].coefs.row(k).array()).all());
+      }
+  }
+  for (int b = 0; b < kPillowBlocks; ++b) // deterministic: bit for bit
+    EXPECT_TRUE((raised.solids[b].coefs.array() == again.solids[b].coefs.array()).all());
+  // With the boundary moving too, the 8 outer cube corners still stay.
+  o.jacobianMovesBoundary = true;
+  PillowFit slid = fit;
+  pillowRaiseJacobian(slid, o);
+  const QualityReport qs = assessQuality(slid.solids);
+  EXPECT_TRUE(qs.certifiedPositive);
+  EXPECT_GT(qs.minScaledJacobian, 0.25);
+  for (int b = 1; b < kPillowBlocks; ++b)
+  {
+    const auto s = fit.solids[b].sizes();
+    for (int corner : { fit.solids[b].index(0, 0, 0), fit.solids[b].index(s[0] - 1, 0, 0),
+           fit.solids[b].index(0, s[1] - 1, 0), fit.solids[b].index(s[0] - 1, s[1] - 1, 0) })
+      EXPECT_TRUE((slid.solids[b].coefs.row(corner).array() == fit.solids[b].coefs.row(corner).array()).all());
+  }
+  // Off, the pass leaves the solids untouched (the paper's result).
+  PillowFit off = fit;
+  o.jacobianTarget = 0;
+  pillowRaiseJacobian(off, o);
+  for (int b = 0; b < kPillowBlocks; ++b)
+    EXPECT_TRUE((off.solids[b].coefs.array() == fit.solids[b].coefs.array()).all());
+}
