@@ -681,7 +681,7 @@ void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
     return d;
   };
   const double before = barrier->minimum(X);
-  GFDOptions o = gfdOptions(options, 1e-6);
+  GFDOptions o = gfdOptions(options, 1e-4); // the worst samples are up after a few dozen iterations
   o.deltaD = 0.01;
   const GFDResult r = minimizeGFD(p, X, o);
   X = r.X;
