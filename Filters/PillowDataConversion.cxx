@@ -2,6 +2,7 @@
 
 #include "Bernstein.h"
 #include "BezierExtraction.h"
+#include "KnotLines.h"
 #include "Quality.h"
 
 #include <vtkCellArray.h>
@@ -20,6 +21,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkStructuredGrid.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -194,6 +196,66 @@ vtkSmartPointer<vtkUnstructuredGrid> toBezierHexahedra(const std::vector<BSpline
   ug->GetCellData()->SetHigherOrderDegrees(degrees);
   ug->GetCellData()->AddArray(pid);
   return ug;
+}
+
+vtkSmartPointer<vtkPolyData> toKnotLines(const std::vector<BSplineSolid>& patches, int pointsPerEdge)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> pts;
+  pts->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIntArray> pid, direction;
+  pid->SetName("PatchId");
+  direction->SetName("Direction");
+  vtkNew<vtkIdTypeArray> cells;
+  cells->SetName("BezierCells");
+  cells->SetNumberOfComponents(4);
+  const int steps = pointsPerEdge - 1;
+  vtkIdType firstCell = 0; // of the patch, in toBezierHexahedra's order (element 0 fastest)
+  for (size_t p = 0; p < patches.size(); ++p)
+  {
+    std::array<int, 3> elements;
+    for (int d = 0; d < 3; ++d)
+      elements[d] = static_cast<int>(patches[p].basis[d].breaks().size()) - 1;
+    for (const KnotLine& line : knotLines(patches[p], pointsPerEdge))
+    {
+      const int d = line.direction;
+      const int a = d == 0 ? 1 : 0, b = d == 2 ? 1 : 2;
+      const vtkIdType base = pts->GetNumberOfPoints();
+      for (Eigen::Index r = 0; r < line.points.rows(); ++r)
+        pts->InsertNextPoint(line.points(r, 0), line.points(r, 1), line.points(r, 2));
+      for (int e = 0; e < elements[d]; ++e)
+      {
+        lines->InsertNextCell(pointsPerEdge);
+        for (int s = 0; s <= steps; ++s)
+          lines->InsertCellPoint(base + e * steps + s);
+        pid->InsertNextValue(static_cast<int>(p));
+        direction->InsertNextValue(d);
+        // The elements on either side of the edge in the two other directions.
+        vtkIdType adjacent[4] = { -1, -1, -1, -1 };
+        int n = 0;
+        for (int eb : { line.breaks[1] - 1, line.breaks[1] })
+          for (int ea : { line.breaks[0] - 1, line.breaks[0] })
+          {
+            if (ea < 0 || ea >= elements[a] || eb < 0 || eb >= elements[b])
+              continue;
+            std::array<int, 3> ijk;
+            ijk[d] = e;
+            ijk[a] = ea;
+            ijk[b] = eb;
+            adjacent[n++] = firstCell + ijk[0] + elements[0] * (ijk[1] + elements[1] * ijk[2]);
+          }
+        cells->InsertNextTypedTuple(adjacent);
+      }
+    }
+    firstCell += static_cast<vtkIdType>(elements[0]) * elements[1] * elements[2];
+  }
+  out->SetPoints(pts);
+  out->SetLines(lines);
+  out->GetCellData()->AddArray(pid);
+  out->GetCellData()->AddArray(direction);
+  out->GetCellData()->AddArray(cells);
+  return out;
 }
 
 namespace

@@ -3,7 +3,8 @@
 //    with field data "Degrees" (3 ints), "KnotsU", "KnotsV", "KnotsW" (doubles), "PatchId".
 //  - A set of solids: a vtkMultiBlockDataSet of such grids, blocks named "Patch <n>".
 //  - For display: the exact Bézier-hexahedron vtkUnstructuredGrid (VTK_BEZIER_HEXAHEDRON,
-//    cell data "HigherOrderDegrees" and "PatchId", optionally point data "ScaledJacobian").
+//    cell data "HigherOrderDegrees" and "PatchId", optionally point data "ScaledJacobian"),
+//    and the knot lines (element edges) as vtkPolyData lines.
 #pragma once
 
 #include "MultiPatch.h"
@@ -15,6 +16,7 @@
 
 class vtkDataObject;
 class vtkMultiBlockDataSet;
+class vtkPolyData;
 class vtkStructuredGrid;
 class vtkUnstructuredGrid;
 
@@ -37,6 +39,13 @@ bool fromDataObject(vtkDataObject* data, std::vector<BSplineSolid>& patches, std
 /// The solids as exact Bézier hexahedra, one cell per Bézier element, with cell data PatchId.
 /// Every cell has its own points (none shared), so per-node values may jump between cells.
 vtkSmartPointer<vtkUnstructuredGrid> toBezierHexahedra(const std::vector<BSplineSolid>& patches);
+
+/// The knot lines of the solids (Core/KnotLines.h), one polyline cell per element edge through
+/// pointsPerEdge points (consecutive edges of a knot line share their end point). Cell data:
+/// PatchId, Direction (0, 1, 2: u, v, w) and BezierCells, the ids of the up to four cells of
+/// toBezierHexahedra(patches) that have the edge (-1 for none): a cut-away that removes whole
+/// cells keeps the edges of the cells it keeps.
+vtkSmartPointer<vtkPolyData> toKnotLines(const std::vector<BSplineSolid>& patches, int pointsPerEdge);
 
 /// Adds point data "ScaledJacobian" (and makes it the active scalars) to a Bézier-hexahedron
 /// grid: at every node, the scaled Jacobian of its cell's map at the node's parametric

@@ -11,6 +11,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPolyData.h>
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -25,6 +26,7 @@ namespace
 // Accepted ranges of the properties (also the XML domains).
 constexpr int kMaxSubdivisionRange[2] = { 0, 12 };
 constexpr int kGaussPointsRange[2] = { 1, 10 };
+constexpr int kKnotLinePointsRange[2] = { 2, 64 };
 
 template <typename ArrayT, typename T>
 void addColumn(vtkTable* table, const char* name, T value)
@@ -51,7 +53,7 @@ void fillStatistics(vtkTable* table, const pillow::QualityReport& q)
 
 vtkScaledJacobian::vtkScaledJacobian()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 int vtkScaledJacobian::FillInputPortInformation(int, vtkInformation* info)
@@ -64,7 +66,8 @@ int vtkScaledJacobian::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkScaledJacobian::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkTable");
+  static const char* const types[3] = { "vtkUnstructuredGrid", "vtkTable", "vtkPolyData" };
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), types[port]);
   return 1;
 }
 
@@ -74,6 +77,7 @@ int vtkScaledJacobian::RequestData(
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
+  vtkPolyData* knotLines = vtkPolyData::GetData(outputVector, 2);
 
   if (this->MaxSubdivision < kMaxSubdivisionRange[0] ||
     this->MaxSubdivision > kMaxSubdivisionRange[1])
@@ -90,6 +94,14 @@ int vtkScaledJacobian::RequestData(
                                             << this->GaussPoints);
     return 1;
   }
+  if (this->KnotLinePoints < kKnotLinePointsRange[0] ||
+    this->KnotLinePoints > kKnotLinePointsRange[1])
+  {
+    vtkErrorMacro("KnotLinePoints must be in " << kKnotLinePointsRange[0] << ".."
+                                               << kKnotLinePointsRange[1] << ", got "
+                                               << this->KnotLinePoints);
+    return 1;
+  }
 
   std::vector<pillow::BSplineSolid> patches;
   std::string error;
@@ -102,6 +114,7 @@ int vtkScaledJacobian::RequestData(
 
   grid->ShallowCopy(pillow::vtk::toBezierHexahedra(patches));
   pillow::vtk::addScaledJacobian(grid);
+  knotLines->ShallowCopy(pillow::vtk::toKnotLines(patches, this->KnotLinePoints));
   this->UpdateProgress(0.2);
 
   pillow::QualityOptions options;
@@ -115,6 +128,7 @@ int vtkScaledJacobian::RequestData(
   catch (const std::exception& e)
   {
     grid->Initialize();
+    knotLines->Initialize();
     vtkErrorMacro("ScaledJacobian: quality assessment failed: " << e.what());
     return 1;
   }
@@ -132,4 +146,5 @@ void vtkScaledJacobian::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "MaxSubdivision: " << this->MaxSubdivision << "\n";
   os << indent << "GaussPoints: " << this->GaussPoints << "\n";
+  os << indent << "KnotLinePoints: " << this->KnotLinePoints << "\n";
 }

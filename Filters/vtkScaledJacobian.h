@@ -5,6 +5,8 @@
 //  output 0: the solids as exact Bézier hexahedra (cell data HigherOrderDegrees, PatchId;
 //           point data ScaledJacobian at every Bézier node) with the statistics as field data.
 //  output 1: a one-row vtkTable of the statistics (pillow::assessQuality, Core/Quality.h).
+//  output 2: the knot lines (element edges) of the solids as vtkPolyData polylines, exact at
+//           KnotLinePoints points per element edge (Core/KnotLines.h, toKnotLines).
 #ifndef vtkScaledJacobian_h
 #define vtkScaledJacobian_h
 
@@ -28,6 +30,10 @@ public:
   vtkSetMacro(GaussPoints, int);
   vtkGetMacro(GaussPoints, int);
 
+  /// Points per element edge of the knot lines, output 2 (2..64).
+  vtkSetMacro(KnotLinePoints, int);
+  vtkGetMacro(KnotLinePoints, int);
+
 protected:
   vtkScaledJacobian();
   ~vtkScaledJacobian() override = default;
@@ -38,6 +44,7 @@ protected:
 
   int MaxSubdivision = 6;
   int GaussPoints = 4;
+  int KnotLinePoints = 16;
 
 private:
   vtkScaledJacobian(const vtkScaledJacobian&) = delete;

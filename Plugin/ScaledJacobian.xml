@@ -11,7 +11,10 @@
         one-row table of MinScaledJacobian, AvgScaledJacobian (volume-weighted),
         LowSJVolumeRatio (share of volume with scaled Jacobian in (0, 0.2]), Volume,
         CertifiedPositive (det J &gt; 0 proven on every Bézier element), Elements,
-        UncertifiedElements and NegativeElements.
+        UncertifiedElements and NegativeElements. Output 2: the knot lines of the solids (the
+        edges of their Bézier elements, each once per solid) as polylines evaluated exactly at
+        KnotLinePoints points per element edge, with cell data PatchId, Direction (0, 1, 2 for
+        u, v, w) and BezierCells (the ids of the output 0 cells sharing the edge, -1 for none).
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -49,8 +52,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="KnotLinePoints" command="SetKnotLinePoints"
+        number_of_elements="1" default_values="16">
+        <IntRangeDomain name="range" min="2" max="64" />
+        <Documentation>
+          Points per element edge of the knot lines (output Knot Lines), evaluated exactly on
+          the solids: more points draw curved edges smoother.
+        </Documentation>
+      </IntVectorProperty>
+
       <OutputPort name="Bezier Hexahedra" index="0" />
       <OutputPort name="Statistics" index="1" />
+      <OutputPort name="Knot Lines" index="2" />
       <Hints>
         <ShowInMenu category="Trivariate Splines" />
         <!-- Point data ScaledJacobian is the active scalars, so ParaView colours by it on

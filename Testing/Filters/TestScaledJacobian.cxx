@@ -1,5 +1,5 @@
 // vtkScaledJacobian: statistics of known solids (pillowed unit cube, its core, a folded cube),
-// both outputs, and bad input (one error, empty outputs).
+// the outputs, the knot lines of two cells, and bad input (one error, empty outputs).
 #include "vtkScaledJacobian.h"
 
 #include "PillowDataConversion.h"
@@ -12,6 +12,7 @@
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
+#include <vtkPolyData.h>
 #include <vtkStructuredGrid.h>
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
@@ -177,6 +178,17 @@ TEST(ScaledJacobian, BadInputGivesOneErrorAndEmptyOutputs)
     << badOption.errors->messages;
   EXPECT_EQ(badOption.grid->GetNumberOfCells(), 0);
   EXPECT_EQ(badOption.table->GetNumberOfColumns(), 0);
+
+  vtkNew<vtkScaledJacobian> onePoint;
+  vtkNew<ErrorLog> errors;
+  onePoint->AddObserver(vtkCommand::ErrorEvent, errors);
+  onePoint->SetInputDataObject(pillow::vtk::toMultiBlock(pillowedUnitCube()));
+  onePoint->SetKnotLinePoints(1);
+  onePoint->Update();
+  EXPECT_EQ(errors->count, 1);
+  EXPECT_NE(errors->messages.find("KnotLinePoints must be in 2..64, got 1"), std::string::npos)
+    << errors->messages;
+  EXPECT_EQ(vtkPolyData::SafeDownCast(onePoint->GetOutputDataObject(2))->GetNumberOfPoints(), 0);
 }
 
 TEST(ScaledJacobian, DefaultsAndPrintSelf)
@@ -184,10 +196,53 @@ TEST(ScaledJacobian, DefaultsAndPrintSelf)
   vtkNew<vtkScaledJacobian> filter;
   EXPECT_EQ(filter->GetMaxSubdivision(), 6);
   EXPECT_EQ(filter->GetGaussPoints(), 4);
-  EXPECT_EQ(filter->GetNumberOfOutputPorts(), 2);
+  EXPECT_EQ(filter->GetKnotLinePoints(), 16);
+  EXPECT_EQ(filter->GetNumberOfOutputPorts(), 3);
   filter->SetMaxSubdivision(3);
   std::ostringstream os;
   filter->Print(os);
   EXPECT_NE(os.str().find("MaxSubdivision: 3"), std::string::npos);
   EXPECT_NE(os.str().find("GaussPoints: 4"), std::string::npos);
+  EXPECT_NE(os.str().find("KnotLinePoints: 16"), std::string::npos);
+}
+
+// Two unit cubes side by side in one solid (u: 2 elements): 20 element edges, 12 + 12 less the
+// 4 of the shared face, which both cells have; every point on the edges of the boxes.
+TEST(ScaledJacobian, KnotLinesOfTwoElements)
+{
+  BSplineSolid h = affineSolid({ KnotVector::uniformClamped(1, 3), KnotVector::uniformClamped(1, 2),
+                                 KnotVector::uniformClamped(1, 2) },
+    Eigen::Vector3d(2, 1, 1).asDiagonal(), Eigen::Vector3d::Zero());
+  vtkNew<vtkScaledJacobian> filter;
+  filter->SetInputDataObject(pillow::vtk::toMultiBlock({ h }));
+  filter->SetKnotLinePoints(5);
+  filter->Update();
+  auto* lines = vtkPolyData::SafeDownCast(filter->GetOutputDataObject(2));
+  ASSERT_NE(lines, nullptr);
+  ASSERT_EQ(lines->GetNumberOfLines(), 20);
+  vtkDataArray* cells = lines->GetCellData()->GetArray("BezierCells");
+  vtkDataArray* direction = lines->GetCellData()->GetArray("Direction");
+  ASSERT_NE(cells, nullptr);
+  ASSERT_NE(direction, nullptr);
+  ASSERT_NE(lines->GetCellData()->GetArray("PatchId"), nullptr);
+  int shared = 0;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c)
+  {
+    EXPECT_EQ(lines->GetCell(c)->GetNumberOfPoints(), 5);
+    const double* ids = cells->GetTuple4(c);
+    EXPECT_TRUE(ids[0] == 0 || ids[0] == 1) << "edge " << c;
+    EXPECT_EQ(ids[2], -1);
+    shared += ids[1] >= 0;
+    if (ids[1] >= 0)
+      EXPECT_NE(direction->GetComponent(c, 0), 0); // the shared face's edges run in v and w
+  }
+  EXPECT_EQ(shared, 4);
+  for (vtkIdType i = 0; i < lines->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    lines->GetPoint(i, x);
+    const int onGrid = (x[0] == 0 || x[0] == 1 || x[0] == 2) + (x[1] == 0 || x[1] == 1) +
+      (x[2] == 0 || x[2] == 1);
+    EXPECT_GE(onGrid, 2) << "point " << i;
+  }
 }

@@ -64,7 +64,9 @@ def test_scaled_jacobian_properties_and_outputs():
     sj = ScaledJacobian(Input=sample("cube"))  # noqa: F821 (defined by LoadPlugin)
     assert sj.MaxSubdivision == 6
     assert sj.GaussPoints == 4
-    assert sj.SMProxy.GetNumberOfOutputPorts() == 2
+    assert sj.KnotLinePoints == 16
+    assert sj.SMProxy.GetNumberOfOutputPorts() == 3
+    assert sj.GetDataInformation(2).GetDataSetTypeAsString() == "vtkPolyData"
 
 
 def pillowed_cube(origin):
