@@ -1,54 +1,96 @@
 """The cut-away picture of B-spline solids coloured by scaled Jacobian (paper Figs. 7–8), shared
 by Testing/Python/render_jacobian.py (regression image), Tools/demo.py and the pipeline.
 
-render_jacobian(proxy, path): proxy is a ScaledJacobian filter (its output 0, the Bézier
-hexahedra with point data ScaledJacobian). One octant (towards the camera) is removed by a
-crinkle clip, which keeps whole curved cells so the picture stays exact; the cells are drawn
-curved (NonlinearSubdivisionLevel 3) with the element edges — iso-parametric lines of the
-solids — evaluated on the Bézier cells, a colour bar, and a camera fixed by the data bounds.
+render_jacobian(proxy, path): proxy is a ScaledJacobian filter (output 0, the Bézier hexahedra
+with point data ScaledJacobian; output 2, the knot lines). One octant (towards the camera) is
+removed by a crinkle clip, which keeps whole curved cells so the picture stays exact; the cells
+are drawn curved (NonlinearSubdivisionLevel 3) with the element edges of the kept cells — the
+iso-parametric lines of the solids, evaluated exactly by the filter — a colour bar, and a camera
+fixed by the data bounds. Only the outer faces of the kept cells are drawn (outer_faces): the
+cells have points of their own, so the surface of the representation would tessellate all six
+faces of every cell, hidden ones too, which was most of the render time.
 """
 import math
 import os
 
 SIZE = (800, 600)
 VIEW_DIRECTION = (1.0, 0.75, 0.6)  # from the focal point towards the camera
-EDGE_SAMPLES = 16                  # points per element edge of the iso-parametric lines
 CUT_DEPTH = 0.12                   # how far the removed octant reaches past the centre
 
-# Local coordinates of the 12 edges of the unit cube: (fixed coordinates, running axis).
-_EDGES = [((None, b, c), 0) for b in (0, 1) for c in (0, 1)] + \
-         [((a, None, c), 1) for a in (0, 1) for c in (0, 1)] + \
-         [((a, b, None), 2) for a in (0, 1) for b in (0, 1)]
+
+def _kept_ids(cut):
+    """The output-0 ids (cell data CellIds) of the cells the crinkle clip kept."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    return vtk_to_numpy(cut.GetCellData().GetArray("CellIds"))
 
 
-def element_edges(grid, polydata, samples=EDGE_SAMPLES):
-    """Fills polydata with the 12 curved edges of every Bézier hexahedron of grid, each a
-    polyline through `samples` points evaluated exactly on the cell (VTK's Bézier basis)."""
-    from vtkmodules.vtkCommonCore import vtkPoints, reference
-    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkGenericCell, VTK_BEZIER_HEXAHEDRON
-    points, lines = vtkPoints(), vtkCellArray()
-    points.SetDataTypeToDouble()
-    cell = vtkGenericCell()
-    x = [0.0, 0.0, 0.0]
-    for c in range(grid.GetNumberOfCells()):
-        if grid.GetCellType(c) != VTK_BEZIER_HEXAHEDRON:
-            continue
-        grid.GetCell(c, cell)
-        weights = [0.0] * cell.GetNumberOfPoints()
-        for fixed, axis in _EDGES:
-            lines.InsertNextCell(samples)
-            for s in range(samples):
-                pc = [float(v) if v is not None else s / (samples - 1.0) for v in fixed]
-                cell.EvaluateLocation(reference(0), pc, x, weights)
-                lines.InsertCellPoint(points.InsertNextPoint(x))
-    polydata.SetPoints(points)
+def kept_edges(cut, knot_lines, polydata):
+    """Fills polydata with the knot lines (ScaledJacobian output 2) that are edges of cells the
+    cut kept (cell data BezierCells against the cut's CellIds): a plain clip of the lines by the
+    box would also drop the edges on the cut faces, which lie inside the box."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkCellArray
+    from vtkmodules.vtkCommonCore import vtkIdTypeArray
+    polydata.SetPoints(knot_lines.GetPoints())
+    cells = knot_lines.GetLines()
+    if cells.GetNumberOfCells() == 0:
+        return
+    adjacent = vtk_to_numpy(knot_lines.GetCellData().GetArray("BezierCells"))
+    keep = np.isin(adjacent, _kept_ids(cut)).any(axis=1)
+    # Every edge has the same number of points: the connectivity is a (cells, points) table.
+    table = vtk_to_numpy(cells.GetConnectivityArray()).reshape(len(adjacent), -1)[keep]
+    offsets, connectivity = vtkIdTypeArray(), vtkIdTypeArray()
+    for array, values in ((offsets, np.arange(len(table) + 1) * table.shape[1]), (connectivity, table.ravel())):
+        array.SetNumberOfTuples(len(values))
+        vtk_to_numpy(array)[:] = values
+    lines = vtkCellArray()
+    lines.SetData(offsets, connectivity)
     polydata.SetLines(lines)
 
 
-def _edges_script():
+# Corners (of the first 8 points of a VTK hexahedron) of its 6 faces, in GetFace order.
+_HEX_FACES = ((0, 4, 7, 3), (1, 2, 6, 5), (0, 1, 5, 4), (3, 7, 6, 2), (0, 3, 2, 1), (4, 5, 6, 7))
+
+
+def outer_faces(cut, grid):
+    """Fills grid with the outer faces of the Bézier hexahedra of cut, the faces whose corner
+    points no other cell has, as Bézier quadrilaterals on the cells' own points: ScaledJacobian
+    may jump between cells, so merging the points to find the faces would change the colours."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkIntArray
+    from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkGenericCell, VTK_BEZIER_QUADRILATERAL
+    grid.SetPoints(cut.GetPoints())
+    cells = cut.GetCells()
+    if cells.GetNumberOfCells() == 0:
+        return
+    offsets = vtk_to_numpy(cells.GetOffsetsArray())
+    corners = vtk_to_numpy(cells.GetConnectivityArray())[offsets[:-1, None] + np.arange(8)]
+    # A face's key: its four corners as ids of distinct coordinates, sorted.
+    _, point = np.unique(vtk_to_numpy(cut.GetPoints().GetData()), axis=0, return_inverse=True)
+    keys = np.sort(point.reshape(-1)[corners][:, _HEX_FACES], axis=2).reshape(-1, 4)
+    _, first, counts = np.unique(keys, axis=0, return_index=True, return_counts=True)
+    outer = first[counts == 1]
+    quads, degrees = vtkCellArray(), vtkIntArray()
+    degrees.SetName("HigherOrderDegrees")
+    degrees.SetNumberOfComponents(3)
+    cell = vtkGenericCell()
+    for c, f in zip(*np.divmod(outer, 6)):
+        cut.GetCell(int(c), cell)
+        face = cell.GetFace(int(f))
+        quads.InsertNextCell(face.GetPointIds())
+        degrees.InsertNextTuple3(face.GetOrder(0), face.GetOrder(1), 0)
+    grid.SetCells(VTK_BEZIER_QUADRILATERAL, quads)
+    grid.GetPointData().ShallowCopy(cut.GetPointData())
+    grid.GetCellData().SetHigherOrderDegrees(degrees)
+
+
+def _script(function):
+    """A ProgrammableFilter script calling function(inputs..., output) of this module."""
     return ("import sys\nsys.path.insert(0, %r)\nimport pillow_render\n"
-            "pillow_render.element_edges(self.GetInputDataObject(0, 0), self.GetOutputDataObject(0))\n"
-            % os.path.dirname(os.path.abspath(__file__)))
+            "pillow_render.%s(*[self.GetInputDataObject(0, i) for i in range(self.GetNumberOfInputConnections(0))],"
+            " self.GetOutputDataObject(0))\n" % (os.path.dirname(os.path.abspath(__file__)), function))
 
 
 def render_jacobian(proxy, path, size=SIZE):
@@ -63,13 +105,17 @@ def render_jacobian(proxy, path, size=SIZE):
 
     # The box reaches CUT_DEPTH of the size past the centre: the crinkle clip removes only the
     # cells lying wholly inside it, and cells straddling the centre planes should go too.
-    clip = pv.Clip(Input=proxy)
+    ids = pv.GenerateIds(Input=proxy, GeneratePointIds=0)  # cell data CellIds: output-0 ids, kept by the clip
+    clip = pv.Clip(Input=ids)
     clip.ClipType = "Box"
     clip.ClipType.Position = [center[i] - CUT_DEPTH * (bounds[2 * i + 1] - bounds[2 * i]) for i in range(3)]
     clip.ClipType.Length = [diag] * 3
     clip.Crinkleclip = 1
     clip.Invert = 0  # keep what lies outside the box: the octant towards the camera goes
-    edges = pv.ProgrammableFilter(Input=clip, OutputDataSetType="vtkPolyData", Script=_edges_script())
+    edges = pv.ProgrammableFilter(Input=[clip, pv.OutputPort(proxy, 2)], OutputDataSetType="vtkPolyData",
+                                  Script=_script("kept_edges"))
+    outer = pv.ProgrammableFilter(Input=clip, OutputDataSetType="vtkUnstructuredGrid",
+                                  Script=_script("outer_faces"))
 
     view = pv.CreateView("RenderView")
     view.ViewSize = list(size)
@@ -78,7 +124,7 @@ def render_jacobian(proxy, path, size=SIZE):
     view.Background = [1.0, 1.0, 1.0]
     view.EnableRenderOnInteraction = 0
 
-    solid = pv.Show(clip, view)
+    solid = pv.Show(outer, view)
     solid.Representation = "Surface"
     solid.NonlinearSubdivisionLevel = 3
     solid.Ambient, solid.Diffuse = 0.25, 0.8  # Jet's dark red (SJ near 1) stays readable
@@ -110,6 +156,6 @@ def render_jacobian(proxy, path, size=SIZE):
     view.CameraViewAngle = 30.0
     pv.Render(view)
     pv.SaveScreenshot(path, view, ImageResolution=list(size), TransparentBackground=0)
-    for p in (edges, clip):
+    for p in (outer, edges, clip, ids):
         pv.Delete(p)
     pv.Delete(view)
