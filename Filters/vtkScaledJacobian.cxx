@@ -79,29 +79,17 @@ int vtkScaledJacobian::RequestData(
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   vtkPolyData* knotLines = vtkPolyData::GetData(outputVector, 2);
 
-  if (this->MaxSubdivision < kMaxSubdivisionRange[0] ||
-    this->MaxSubdivision > kMaxSubdivisionRange[1])
+  const auto outOfRange = [this](const char* name, int value, const int(&range)[2])
   {
-    vtkErrorMacro("MaxSubdivision must be in " << kMaxSubdivisionRange[0] << ".."
-                                               << kMaxSubdivisionRange[1] << ", got "
-                                               << this->MaxSubdivision);
+    if (value >= range[0] && value <= range[1])
+      return false;
+    vtkErrorMacro(<< name << " must be in " << range[0] << ".." << range[1] << ", got " << value);
+    return true;
+  };
+  if (outOfRange("MaxSubdivision", this->MaxSubdivision, kMaxSubdivisionRange) ||
+    outOfRange("GaussPoints", this->GaussPoints, kGaussPointsRange) ||
+    outOfRange("KnotLinePoints", this->KnotLinePoints, kKnotLinePointsRange))
     return 1;
-  }
-  if (this->GaussPoints < kGaussPointsRange[0] || this->GaussPoints > kGaussPointsRange[1])
-  {
-    vtkErrorMacro("GaussPoints must be in " << kGaussPointsRange[0] << ".."
-                                            << kGaussPointsRange[1] << ", got "
-                                            << this->GaussPoints);
-    return 1;
-  }
-  if (this->KnotLinePoints < kKnotLinePointsRange[0] ||
-    this->KnotLinePoints > kKnotLinePointsRange[1])
-  {
-    vtkErrorMacro("KnotLinePoints must be in " << kKnotLinePointsRange[0] << ".."
-                                               << kKnotLinePointsRange[1] << ", got "
-                                               << this->KnotLinePoints);
-    return 1;
-  }
 
   std::vector<pillow::BSplineSolid> patches;
   std::string error;
