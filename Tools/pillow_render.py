@@ -34,7 +34,7 @@ def kept_edges(cut, knot_lines, polydata):
     from vtkmodules.vtkCommonCore import vtkIdTypeArray
     polydata.SetPoints(knot_lines.GetPoints())
     cells = knot_lines.GetLines()
-    if cells.GetNumberOfCells() == 0:
+    if cells.GetNumberOfCells() == 0 or cut.GetNumberOfCells() == 0:
         return
     adjacent = vtk_to_numpy(knot_lines.GetCellData().GetArray("BezierCells"))
     keep = np.isin(adjacent, _kept_ids(cut)).any(axis=1)
