@@ -353,12 +353,12 @@ CubeSegmentation relocateCorners(const TriMesh& surface, const SurfaceTopology& 
     return sum;
   };
   CubeSegmentation seg = segmentation;
+  std::array<CornerSectors, 8> sectors = cornerSectors(surface, topo, seg); // of seg
   for (int round = 0; round < 3; ++round)
   {
     bool moved = false;
     for (int c = 0; c < 8; ++c)
     {
-      const std::array<CornerSectors, 8> sectors = cornerSectors(surface, topo, seg);
       const std::array<double, 12> shortBy = shortfall(seg);
       const std::array<int, 3> edges = edgesAt(c);
       if (sectors[c].widest() <= maxSectorDeg &&
@@ -366,13 +366,13 @@ CubeSegmentation relocateCorners(const TriMesh& surface, const SurfaceTopology& 
         continue;
       double bestCost = cost(seg, sectors);
       std::optional<CubeSegmentation> best;
+      std::array<CornerSectors, 8> bestSectors;
       for (const int slideEdge : edges)
       {
-        // Along this curve the corner leaves the patch between the other two curves.
-        int wide = -1;
-        for (const int p : sectors[c].patch)
-          if (edgePatches(slideEdge)[0] != p && edgePatches(slideEdge)[1] != p)
-            wide = p;
+        // Along this curve the corner leaves the patch between the other two curves: the cube
+        // face through c across the curve's axis (cubeEdgeCorners lists the axes in fours).
+        const int axis = slideEdge / 4;
+        const int wide = 2 * axis + ((c >> axis) & 1);
         const std::vector<int> chain = chainFrom(seg, slideEdge, c);
         const double length = chainLength(surface, chain);
         size_t last = 0;
@@ -385,17 +385,20 @@ CubeSegmentation relocateCorners(const TriMesh& surface, const SurfaceTopology& 
           std::optional<CubeSegmentation> next = slideCorner(surface, topo, seg, c, chain[i], wide);
           if (!next)
             continue;
-          const double nextCost = cost(*next, cornerSectors(surface, topo, *next));
+          const std::array<CornerSectors, 8> nextSectors = cornerSectors(surface, topo, *next);
+          const double nextCost = cost(*next, nextSectors);
           if (nextCost < bestCost)
           {
             bestCost = nextCost;
             best = std::move(next);
+            bestSectors = nextSectors;
           }
         }
       }
       if (best)
       {
         seg = std::move(*best);
+        sectors = bestSectors;
         moved = true;
       }
     }

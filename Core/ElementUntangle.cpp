@@ -50,8 +50,7 @@ int untangleElements(const std::vector<BSplineSolid>& solids, const std::vector<
       if (descent.squaredNorm() == 0)
         continue;
       descent.normalize();
-      const double now = shortfall(m, margin, descent, 0);
-      double best = now, bestT = 0;
+      double best = shortfall(m, margin, descent, 0), bestT = 0;
       for (double t = steps[q]; t > steps[q] / 40; t /= 2)
       {
         const double f = shortfall(m, margin, descent, t);
@@ -60,13 +59,12 @@ int untangleElements(const std::vector<BSplineSolid>& solids, const std::vector<
       }
       if (bestT == 0)
         continue;
-      ControlPoints Y = X;
-      Y.row(i) += bestT * descent.transpose();
-      if (validity.trySetReference(Y))
-      {
-        X = Y;
+      const Eigen::RowVector3d from = X.row(i);
+      X.row(i) += bestT * descent.transpose();
+      if (validity.trySetReference(X))
         moved = true;
-      }
+      else
+        X.row(i) = from;
     }
     if (!moved)
       break;

@@ -661,14 +661,11 @@ void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
   auto validity = solidsConstraint(fit, options);
   const auto grids = solidGrids(fit.topology);
   StageProblem sp;
-  sp.fixed.assign(fit.topology.numGlobal, 0);
+  sp.fixed = cubeCornerMask(fit.topology); // the 8 outer cube corners stay in any case
   for (const PillowEntity& f : fit.topology.faces)
     if (f.outer && !options.jacobianMovesBoundary)
       for (int id : f.globalIds)
         sp.fixed[id] = 1;
-  for (const PillowEntity& c : fit.topology.curves) // the 8 outer cube corners stay in any case
-    if (c.outer)
-      sp.fixed[c.globalIds.front()] = sp.fixed[c.globalIds.back()] = 1;
   auto barrier = std::make_shared<ScaledJacobianBarrier>(fit.solids, grids, options.jacobianTarget);
   const double weight = 1.0 / barrier->numSamples(); // a mean, like the normalized energies
   auto curvature = std::make_shared<std::vector<Eigen::Matrix3d>>();
