@@ -6,6 +6,10 @@ import os
 import subprocess
 
 import pytest
+from vtkmodules.vtkCommonCore import vtkIntArray
+from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
+from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 
 from pillow_test_meshes import kuhn_cube_grid, write_vtu
 
@@ -41,6 +45,50 @@ def results_in(out):
 def work_folders_in(out):
     """Hidden folders a run writes into before moving its files in (left by a crashed run)."""
     return [f for f in os.listdir(out) if f.startswith(".pillow-run-")]
+
+
+def cube_patches(name, label):
+    """The boundary of small_cube_mesh() as a .vtp with cell data PatchId = label(normal)."""
+    surface = vtkGeometryFilter()
+    surface.SetInputData(kuhn_cube_grid(2))
+    normals = vtkPolyDataNormals()
+    normals.SetInputConnection(surface.GetOutputPort())
+    normals.ComputeCellNormalsOn()
+    normals.ComputePointNormalsOff()
+    normals.SplittingOff()
+    normals.ConsistencyOff()
+    normals.Update()
+    poly = normals.GetOutput()
+    ids = vtkIntArray()
+    ids.SetName("PatchId")
+    n = poly.GetCellData().GetNormals()
+    for t in range(poly.GetNumberOfCells()):
+        ids.InsertNextValue(label(n.GetTuple3(t)))
+    poly.GetCellData().AddArray(ids)
+    path = os.path.join(OUT, name)
+    w = vtkXMLPolyDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(poly)
+    assert w.Write()
+    return path
+
+
+def cube_face(normal):
+    """0..5 for -X, +X, -Y, +Y, -Z, +Z."""
+    axis = max(range(3), key=lambda a: abs(normal[a]))
+    return 2 * axis + (normal[axis] > 0)
+
+
+def test_patches_that_are_not_six_disks_give_one_line():
+    out = stale_results("bad_patches")
+    r = run(out, small_cube_mesh(), "--patches", cube_patches("one_patch.vtp", lambda n: 3))
+    assert r.returncode == 2
+    assert r.stderr.count("\n") == 1 and "patch 0 (-X) is empty" in r.stderr, r.stderr
+    assert results_in(out) == [] and work_folders_in(out) == []
+    # The same boundary labelled by its faces partitions.
+    r = run(out, small_cube_mesh(), "--patches", cube_patches("faces.vtp", cube_face), "--until", "partition")
+    assert r.returncode == 0, r.stderr
+    assert results_in(out) == ["partition", "partition.vtm", "report.json"]
 
 
 def small_cube_mesh():
