@@ -81,6 +81,48 @@ int splitDirection(const Eigen::MatrixXd& c, const std::array<int, 3>& N)
   const auto& score = *std::max_element(d2.begin(), d2.end()) > 0 ? d2 : d1;
   return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
 }
+
+// out = f ⊛ g along axis t of a tensor of sizes n (first index fastest); n[t] grows by
+// f's length − 1.
+void convolveAlong(const std::vector<double>& in, std::array<int, 3>& n, int t, const std::vector<double>& f,
+  std::vector<double>& out)
+{
+  std::array<int, 3> m = n;
+  m[t] += static_cast<int>(f.size()) - 1;
+  out.assign(static_cast<size_t>(m[0]) * m[1] * m[2], 0.0);
+  const int stride = t == 0 ? 1 : (t == 1 ? m[0] : m[0] * m[1]);
+  for (int c = 0; c < n[2]; ++c)
+    for (int b = 0; b < n[1]; ++b)
+      for (int a = 0; a < n[0]; ++a)
+      {
+        const double v = in[a + n[0] * (b + n[1] * c)];
+        double* o = out.data() + a + m[0] * (b + m[1] * c);
+        for (size_t k = 0; k < f.size(); ++k)
+          o[k * stride] += v * f[k];
+      }
+  n = m;
+}
+
+// X = F × G for vector polynomials of degrees a and b in the scaled basis (plain convolution).
+void crossConvolve(const std::array<std::vector<double>, 3>& F, const std::array<int, 3>& a,
+  const std::array<std::vector<double>, 3>& G, const std::array<int, 3>& b, double* X)
+{
+  const std::array<int, 3> m = sum(a, b);
+  const int n = count(m);
+  std::fill(X, X + 3 * n, 0.0);
+  for (int fc = 0, i = 0; fc <= a[2]; ++fc)
+    for (int fb = 0; fb <= a[1]; ++fb)
+      for (int fa = 0; fa <= a[0]; ++fa, ++i)
+        for (int gc = 0, j = 0; gc <= b[2]; ++gc)
+          for (int gb = 0; gb <= b[1]; ++gb)
+            for (int ga = 0; ga <= b[0]; ++ga, ++j)
+            {
+              const int r = flat(m, fa + ga, fb + gb, fc + gc);
+              X[r] += F[1][i] * G[2][j] - F[2][i] * G[1][j];
+              X[n + r] += F[2][i] * G[0][j] - F[0][i] * G[2][j];
+              X[2 * n + r] += F[0][i] * G[1][j] - F[1][i] * G[0][j];
+            }
+}
 } // namespace
 
 std::array<ControlPoints, 3> derivativeBernstein(const BezierElement& e)
@@ -158,6 +200,11 @@ JacobianKernel::JacobianKernel(const std::array<int, 3>& p)
       for (int a = 0; a <= N_[0]; ++a)
         divisor_.push_back(b0[a] * b1[b] * b2[c]);
   derivative_.resize(count(p));
+  for (int d = 0; d < 3; ++d)
+  {
+    crossDegree_[d] = sum(q_[(d + 1) % 3], q_[(d + 2) % 3]);
+    crossCount_[d] = count(crossDegree_[d]);
+  }
 }
 
 // Component comp of H_d times C(q,a) C(q,b) C(q,c): in this scaled basis t^a (1-t)^(q-a) a
@@ -169,7 +216,7 @@ void JacobianKernel::scaleDerivative(int d, int comp, const double* derivative)
     out[r] = derivative[r] * binomials_[d][r][0] * binomials_[d][r][1] * binomials_[d][r][2];
 }
 
-void JacobianKernel::determinant(const ControlPoints& P, const Eigen::Vector3d& width, double* out)
+void JacobianKernel::loadDerivatives(const ControlPoints& P, const Eigen::Vector3d& width)
 {
   for (int d = 0; d < 3; ++d)
   {
@@ -182,7 +229,56 @@ void JacobianKernel::determinant(const ControlPoints& P, const Eigen::Vector3d& 
       scaleDerivative(d, comp, derivative_.data());
     }
   }
+}
+
+void JacobianKernel::determinant(const ControlPoints& P, const Eigen::Vector3d& width, double* out)
+{
+  loadDerivatives(P, width);
   convolve(out);
+}
+
+void JacobianKernel::crossProducts(const ControlPoints& P, const Eigen::Vector3d& width, double* cross)
+{
+  loadDerivatives(P, width);
+  for (int d = 0; d < 3; ++d)
+  {
+    const int e = (d + 1) % 3, f = (d + 2) % 3;
+    crossConvolve(H_[e], q_[e], H_[f], q_[f], cross);
+    cross += 3 * crossCount_[d];
+  }
+}
+
+void JacobianKernel::pointChange(const double* cross, const std::array<const double*, 3>& w,
+  const Eigen::Vector3d& d, const Eigen::Vector3d& width, double* out)
+{
+  std::fill(out, out + numCoefs(), 0.0);
+  std::vector<double>& y = line_[0];
+  std::vector<double>& z = line_[1];
+  for (int dir = 0; dir < 3; ++dir)
+  {
+    // d · (the cross product of the two other derivatives), a scalar polynomial...
+    const int n = crossCount_[dir];
+    y.resize(n);
+    for (int r = 0; r < n; ++r)
+      y[r] = d[0] * cross[r] + d[1] * cross[n + r] + d[2] * cross[2 * n + r];
+    cross += 3 * n;
+    // ...times ΔH_dir / d, the product of one factor per axis (scaled basis of degree q_[dir]).
+    std::array<int, 3> size = { crossDegree_[dir][0] + 1, crossDegree_[dir][1] + 1, crossDegree_[dir][2] + 1 };
+    for (int t = 0; t < 3; ++t)
+    {
+      const int q = q_[dir][t];
+      const auto binom = binomialRow(q);
+      std::vector<double> f(q + 1);
+      for (int a = 0; a <= q; ++a)
+        f[a] = binom[a] * (t == dir ? p_[t] / width[t] * (w[t][a + 1] - w[t][a]) : w[t][a]);
+      convolveAlong(y, size, t, f, z);
+      std::swap(y, z);
+    }
+    for (int r = 0; r < numCoefs(); ++r)
+      out[r] += y[r];
+  }
+  for (int r = 0; r < numCoefs(); ++r)
+    out[r] /= divisor_[r];
 }
 
 void JacobianKernel::determinant(const std::array<ControlPoints, 3>& D, double* out)

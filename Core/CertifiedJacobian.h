@@ -48,8 +48,19 @@ public:
   void determinant(const ControlPoints& P, const Eigen::Vector3d& width, double* out);
   /// The same from the derivative nets of derivativeBernstein.
   void determinant(const std::array<ControlPoints, 3>& D, double* out);
+  /// The cross products H_v×H_w, H_w×H_u, H_u×H_v of the element (crossSize() values into
+  /// cross), the part of det J that one point's move does not change; for pointChange.
+  void crossProducts(const ControlPoints& P, const Eigen::Vector3d& width, double* cross);
+  int crossSize() const { return 3 * (crossCount_[0] + crossCount_[1] + crossCount_[2]); }
+  /// The change of the det J coefficients (into out) when the element's Bernstein points move
+  /// by w[0][a] w[1][b] w[2][c] d (one control point's share, w its extraction weights, p+1
+  /// per direction): exactly ΔH_u·(H_v×H_w) + ΔH_v·(H_w×H_u) + ΔH_w·(H_u×H_v), since the
+  /// terms with d twice vanish. O(p^4) per direction against the determinant's O(p^6).
+  void pointChange(const double* cross, const std::array<const double*, 3>& w, const Eigen::Vector3d& d,
+    const Eigen::Vector3d& width, double* out);
 
 private:
+  void loadDerivatives(const ControlPoints& P, const Eigen::Vector3d& width);
   void scaleDerivative(int d, int comp, const double* derivative);
   void convolve(double* out);
 
@@ -63,6 +74,9 @@ private:
   std::array<std::array<std::vector<double>, 3>, 3> H_; // scaled components of H_u, H_v, H_w
   std::array<std::vector<double>, 3> X_;         // H_v × H_w, scaled basis
   std::vector<double> derivative_;               // one component of one derivative net
+  std::array<std::array<int, 3>, 3> crossDegree_; // of H_v×H_w, H_w×H_u, H_u×H_v
+  std::array<int, 3> crossCount_;
+  std::array<std::vector<double>, 2> line_;       // pointChange scratch
 };
 
 enum class JacobianSign

@@ -1,5 +1,6 @@
 #include "GFD.h"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 #include <stdexcept>
@@ -32,9 +33,18 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
   double dot = -(D.array() * g.array()).sum(), nn = D.squaredNorm();
   // Beyond the paper, for speed: when moving every point by its full D_i (all τ_i = 1) is
   // feasible as a whole, those are the largest weights; the point-by-point search below runs
-  // only when it is not.
-  if (validity && cosine(dot, nn, gn) > o.deltaD && validity->accepts(X + D))
-    return cosine(dot, nn, gn);
+  // only when it is not. With ViolatingPoints the validity part of that search (the costly
+  // part: it re-tests every condition around the point) is kept for the points of the
+  // conditions the full move violates; every point still gets requirement 2).
+  std::vector<char> search(static_cast<size_t>(D.rows()), validity ? 1 : 0);
+  if (validity)
+  {
+    const ControlPoints full = X + D;
+    if (cosine(dot, nn, gn) > o.deltaD && validity->accepts(full))
+      return cosine(dot, nn, gn);
+    if (o.weightSearch == GFDWeightSearch::ViolatingPoints)
+      search = validity->pointsOfViolations(full);
+  }
   const int n = o.tauSteps;
   std::vector<double> taus; // the weights keeping requirement 2), largest first
   taus.reserve(n);
@@ -51,7 +61,7 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
         taus.push_back(tau);
     }
     int k = taus.empty() ? -1 : 0;
-    if (validity && k == 0)
+    if (search[i] && k == 0)
       k = validity->firstAcceptedWeight(static_cast<int>(i), X.row(i).transpose(), D.row(i).transpose(), taus);
     const double chosen = k >= 0 ? taus[k] : 0.0;
     if (chosen < 1)
@@ -83,6 +93,7 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
   double E = problem.energy(r.X, &g);
   r.initialEnergy = E;
   r.stopReason = "iteration limit";
+  int waitPreconditioned = 0, backoff = 1;
   for (int k = 0; k < o.maxIterations; ++k)
   {
     zeroFixed(g, fixed);
@@ -92,12 +103,14 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
       r.stopReason = "stationary";
       break;
     }
-    // Direction candidates: the preconditioned one first (if asked and available).
-    std::vector<GFDDirection> tries;
+    // Direction candidates: the preconditioned one first (if asked and available), except
+    // in the iterations after it was refused: it mostly is again (its weight search costs as
+    // much as the gradient's), so the next 1, 3, 7, then 15 iterations try the gradient first.
+    std::vector<GFDDirection> tries = { GFDDirection::Gradient };
     if (o.direction == GFDDirection::Preconditioned && problem.precondition)
-      tries.push_back(GFDDirection::Preconditioned);
-    tries.push_back(GFDDirection::Gradient);
+      tries.insert(waitPreconditioned > 0 ? tries.end() : tries.begin(), GFDDirection::Preconditioned);
     bool accepted = false;
+    GFDDirection acceptedDirection = GFDDirection::Gradient;
     ControlPoints Xt;
     double Et = E;
     for (GFDDirection dir : tries)
@@ -126,8 +139,18 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
         accepted = Et <= E + o.armijoSigma * alpha * slope && (!validity || validity->trySetReference(Xt));
       }
       if (accepted)
+      {
+        acceptedDirection = dir;
         break;
+      }
     }
+    if (tries.front() == GFDDirection::Preconditioned)
+    {
+      const bool taken = accepted && acceptedDirection == GFDDirection::Preconditioned;
+      backoff = taken ? 1 : std::min(2 * backoff, 16);
+      waitPreconditioned = taken ? 0 : backoff;
+    }
+    waitPreconditioned = std::max(0, waitPreconditioned - 1);
     if (!accepted)
     {
       r.converged = true; // no feasible descent left: a constrained stationary point

@@ -23,6 +23,15 @@ enum class GFDDirection
                  // misses the angle condition
 };
 
+enum class GFDWeightSearch
+{
+  AllPoints,      // the paper (Algorithm 1, lines 4-7): τ_i searched for every point
+  ViolatingPoints // when the whole move (all τ_i = 1) is refused, only the points of the
+                  // conditions it violates are searched; the others keep τ_i = 1. Each search
+                  // re-certifies every element around its point, so this skips almost all of
+                  // them; the Armijo step still backtracks until the combined move is valid
+};
+
 struct GFDOptions
 {
   double epsilon = 1e-5;   // ε_e of (12)
@@ -32,6 +41,7 @@ struct GFDOptions
   double armijoSigma = 1e-4, armijoBeta = 0.5;
   int maxArmijoSteps = 30;
   GFDDirection direction = GFDDirection::Preconditioned;
+  GFDWeightSearch weightSearch = GFDWeightSearch::ViolatingPoints;
   double gradientMoveFraction = 0.25;
 };
 

@@ -12,14 +12,17 @@
 #include "ScaledJacobianBarrier.h"
 #include "SmoothFair.h"
 #include "SolidFit.h"
+#include "WorkerPool.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <memory>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace pillow
 {
@@ -108,6 +111,7 @@ GFDOptions gfdOptions(const PillowFitOptions& options, double epsilon)
   GFDOptions o;
   o.epsilon = epsilon;
   o.maxIterations = options.maxIterations;
+  o.weightSearch = options.weightSearch;
   return o;
 }
 
@@ -145,14 +149,19 @@ GFDResult solve(StageProblem& sp, ControlPoints& X, ValidityConstraint* validity
   return r;
 }
 
-/// The validity constraint of the mode for moves of the global array.
+/// The validity constraint of the mode for moves of the global array: of every solid, or of
+/// solid `only` alone (its elements checked by the calling thread only).
 std::unique_ptr<ValidityConstraint> solidsConstraint(const PillowFit& fit,
-  const PillowFitOptions& options)
+  const PillowFitOptions& options, int only = -1)
 {
   SolidValiditySettings s;
   s.mode = options.validity == PillowValidity::Certified ? ValidityMode::Certified : ValidityMode::Paper;
   s.certifyDepth = kCertifyDepth;
-  return solidValidity(fit.solids, solidGrids(fit.topology), fit.topology.numGlobal, s);
+  std::vector<ControlGrid> grids = solidGrids(fit.topology);
+  if (only < 0)
+    return solidValidity(fit.solids, grids, fit.topology.numGlobal, s);
+  s.threads = 1;
+  return solidValidity({ fit.solids[only] }, { grids[only] }, fit.topology.numGlobal, s);
 }
 
 void addFitTerm(StageProblem& sp, const PillowFit& fit, const std::vector<KnotVector>& bases,
@@ -562,32 +571,66 @@ void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, c
 
 void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
 {
-  ControlPoints X = gatherGlobal(fit.topology, fit.solids);
-  auto validity = solidsConstraint(fit, options);
+  const ControlPoints X0 = gatherGlobal(fit.topology, fit.solids);
   const double lh = options.weights.lambdaH, mh = options.weights.muH;
   const auto grids = solidGrids(fit.topology);
-  int iterations = 0;
-  for (int b = 0; b < kPillowBlocks; ++b)
-  {
-    StageProblem sp = freeRows(fit, grids[b]);
-    if (anyFree(sp))
+  // The 7 problems are independent: each moves the inner points of its block only, whose
+  // energy terms and elements are the block's own. So they run side by side, each with the
+  // validity constraint of its own solid, and the result does not depend on the schedule.
+  std::vector<ControlPoints> fitted(kPillowBlocks);
+  std::vector<int> iterations(kPillowBlocks, 0);
+  std::vector<std::string> errors(kPillowBlocks);
+  std::atomic<int> done{ 0 };
+  WorkerPool pool(std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  pool.run(kPillowBlocks, [&](int worker, int b) {
+    try
     {
-      const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
-      addFitTerm(sp, fit, bases, solidData(b, partition), fit.topology.globalId[b], 1.0 - lh - mh);
-      const EdgeList e[3] = { gridEdges(grids[b], 0), gridEdges(grids[b], 1), gridEdges(grids[b], 2) };
-      for (const EdgeList& ed : e) // E^h_u, E^h_v, E^h_w (eq. 24)
-        addCone(sp, ed, lh);
-      addPerpendicular(sp, e[0], e[1], mh); // E^h_uv, E^h_vw, E^h_uw
-      addPerpendicular(sp, e[1], e[2], mh);
-      addPerpendicular(sp, e[0], e[2], mh);
-      sp.length = (meanEdgeLength(X, e[0]) + meanEdgeLength(X, e[1]) + meanEdgeLength(X, e[2])) / 3;
-      if (!sp.terms.empty())
-        iterations += solve(sp, X, validity.get(), gfdOptions(options, 1e-6)).iterations;
+      ControlPoints X = X0;
+      StageProblem sp = freeRows(fit, grids[b]);
+      if (anyFree(sp))
+      {
+        const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
+        addFitTerm(sp, fit, bases, solidData(b, partition), fit.topology.globalId[b], 1.0 - lh - mh);
+        const EdgeList e[3] = { gridEdges(grids[b], 0), gridEdges(grids[b], 1), gridEdges(grids[b], 2) };
+        for (const EdgeList& ed : e) // E^h_u, E^h_v, E^h_w (eq. 24)
+          addCone(sp, ed, lh);
+        addPerpendicular(sp, e[0], e[1], mh); // E^h_uv, E^h_vw, E^h_uw
+        addPerpendicular(sp, e[1], e[2], mh);
+        addPerpendicular(sp, e[0], e[2], mh);
+        sp.length = (meanEdgeLength(X, e[0]) + meanEdgeLength(X, e[1]) + meanEdgeLength(X, e[2])) / 3;
+        if (!sp.terms.empty())
+        {
+          auto validity = solidsConstraint(fit, options, b);
+          iterations[b] = solve(sp, X, validity.get(), gfdOptions(options, 1e-6)).iterations;
+        }
+      }
+      fitted[b] = std::move(X);
     }
-    report(options.progress, double(b + 1) / kPillowBlocks);
-  }
+    catch (const std::exception& ex)
+    {
+      errors[b] = ex.what();
+    }
+    ++done;
+    if (worker == 0) // progress observers run on the calling thread only
+      report(options.progress, double(done) / kPillowBlocks);
+  });
+  for (const std::string& e : errors)
+    if (!e.empty())
+      throw std::runtime_error(e);
+  ControlPoints X = X0;
+  for (int b = 0; b < kPillowBlocks; ++b)
+    for (int k = 1; k + 1 < grids[b].sizes[2]; ++k)
+      for (int j = 1; j + 1 < grids[b].sizes[1]; ++j)
+        for (int i = 1; i + 1 < grids[b].sizes[0]; ++i)
+        {
+          const int row = grids[b].point(i, j, k);
+          X.row(row) = fitted[b].row(row);
+        }
   scatterGlobal(fit.topology, X, fit.solids);
-  logLine(fit, "solids: 7 fitted, " + std::to_string(iterations) + " GFD iterations");
+  int total = 0;
+  for (int n : iterations)
+    total += n;
+  logLine(fit, "solids: 7 fitted, " + std::to_string(total) + " GFD iterations");
 }
 
 void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)

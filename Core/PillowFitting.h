@@ -5,6 +5,7 @@
 // and written into every solid that has them, so the solids stay conforming.
 #pragma once
 
+#include "GFD.h"
 #include "PillowPartition.h"
 #include "PillowTopology.h"
 
@@ -40,6 +41,9 @@ struct PillowFitOptions
   PillowWeights weights;
   PillowValidity validity = PillowValidity::Certified;
   int maxIterations = 300;                 // GFD iterations per problem
+  // Which points the GFD searches a weight τ_i for when the whole move is refused (GFD.h);
+  // AllPoints is the paper's Algorithm 1.
+  GFDWeightSearch weightSearch = GFDWeightSearch::ViolatingPoints;
   // Beyond the paper: eq. 25 has no fitting term, so smoothing drifts off the data. This
   // weight adds the normalized E_fit of the inner vertices to it (0 = the paper's eq. 25).
   double smoothFitWeight = 100;

@@ -11,7 +11,7 @@ std::unique_ptr<ValidityConstraint> solidValidity(const std::vector<BSplineSolid
   const std::vector<ControlGrid>& grids, int numPoints, const SolidValiditySettings& settings)
 {
   if (settings.mode == ValidityMode::Certified)
-    return std::make_unique<CertifiedValidity>(solids, grids, numPoints, settings.certifyDepth);
+    return std::make_unique<CertifiedValidity>(solids, grids, numPoints, settings.certifyDepth, settings.threads);
   ConeValidityOptions vo;
   vo.prop3 = settings.prop3;
   auto v = std::make_unique<ConeValidity>(numPoints, vo);

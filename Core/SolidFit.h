@@ -22,6 +22,7 @@ struct SolidValiditySettings
   ValidityMode mode = ValidityMode::Paper;
   Prop3Test prop3 = Prop3Test::Fast; // Paper mode
   int certifyDepth = 4;              // Certified mode: subdivision depth
+  int threads = 0;                   // Certified mode: workers over elements (0 = all cores)
 };
 
 /// The validity constraint of several solids whose control points sit at rows grids[s] of one

@@ -184,6 +184,11 @@ int ValidityConstraint::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   return -1;
 }
 
+std::vector<char> ValidityConstraint::pointsOfViolations(const ControlPoints& X)
+{
+  return std::vector<char>(static_cast<size_t>(X.rows()), 1);
+}
+
 // ----------------------------------------------------------------------------------------
 // ConeValidity
 
@@ -416,6 +421,17 @@ std::vector<char> ConeValidity::holdsAt(const ControlPoints& X)
   return holds;
 }
 
+std::vector<char> ConeValidity::pointsOfViolations(const ControlPoints& X)
+{
+  const std::vector<char> holds = holdsAt(X);
+  std::vector<char> points(static_cast<size_t>(X.rows()), 0);
+  for (size_t ci = 0; ci < conds_.size(); ++ci)
+    if (conds_[ci].enforced && !holds[ci])
+      for (int q = conds_[ci].edge[0]; q < conds_[ci].edge[3]; ++q)
+        points[edgeFrom_[edgeIds_[q]]] = points[edgeTo_[edgeIds_[q]]] = 1;
+  return points;
+}
+
 int ConeValidity::countViolations(const ControlPoints& X)
 {
   const auto h = holdsAt(X);
@@ -598,6 +614,7 @@ CertifiedValidity::CertifiedValidity(const std::vector<BSplineSolid>& solids,
     stride_ = std::max(stride_, k.numCoefs());
   det_.assign(elements_.size() * stride_, 0.0);
   fresh_.assign(elements_.size(), 0);
+  cross_.assign(elements_.size(), {});
   minDet_.assign(elements_.size(), 0.0);
   bounds_.assign(elements_.size(), Eigen::Vector3d::Zero());
   for (const SolidExtraction& ops : ops_)
@@ -810,6 +827,7 @@ void CertifiedValidity::commit(Check& c)
       std::copy_n(c.det.begin() + q * stride_, stride_, det_.begin() + static_cast<size_t>(id) * stride_);
     minDet_[id] = c.minDet[q];
     bounds_[id] = c.bounds[q];
+    std::vector<double>().swap(cross_[id]);
   }
   reference_ = std::move(c.X);
   load(reference_, solids_);
@@ -863,6 +881,27 @@ int CertifiedValidity::relaxViolated(const ControlPoints& X)
   return relaxed;
 }
 
+std::vector<char> CertifiedValidity::pointsOfViolations(const ControlPoints& X)
+{
+  const Check c = check(X, false);
+  std::vector<char> points(static_cast<size_t>(X.rows()), 0);
+  for (size_t q = 0; q < c.elements.size(); ++q)
+  {
+    if (c.positive[q] || !enforced_[c.elements[q]])
+      continue;
+    const Element& e = elements_[c.elements[q]];
+    const auto p = solids_[e.solid].degrees();
+    int first[3];
+    for (int d = 0; d < 3; ++d)
+      first[d] = ops_[e.solid][d].span[e.index[d]] - p[d];
+    for (int k = 0; k <= p[2]; ++k)
+      for (int j = 0; j <= p[1]; ++j)
+        for (int i = 0; i <= p[0]; ++i)
+          points[grids_[e.solid].point(first[0] + i, first[1] + j, first[2] + k)] = 1;
+  }
+  return points;
+}
+
 int CertifiedValidity::countViolations(const ControlPoints& X)
 {
   const auto h = holdsAt(X);
@@ -890,6 +929,50 @@ bool CertifiedValidity::moveDeterminants(int i, const Eigen::Vector3d& p, const 
   for (const auto& [s, l] : pointRefs_[i])
     solids_[s].coefs.row(l) = reference_.row(i);
   return !failed;
+}
+
+// The same as moveDeterminants(i, reference + d, ..) from the reference's coefficients (fresh
+// for ids) and the exact change of a one-point move (JacobianKernel::pointChange), with the
+// cross products of each element's reference derivatives kept until the element changes.
+void CertifiedValidity::pointMoveDeterminants(int i, const Eigen::Vector3d& d, const std::vector<int>& ids,
+  double* out)
+{
+  pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
+    const int id = ids[q];
+    const Element& e = elements_[id];
+    const BSplineSolid& h = solids_[e.solid];
+    JacobianKernel& kernel = scratch_[worker].kernels[e.solid];
+    Eigen::Vector3d width;
+    for (int dir = 0; dir < 3; ++dir)
+    {
+      const int span = ops_[e.solid][dir].span[e.index[dir]];
+      width[dir] = h.basis[dir].knots[span + 1] - h.basis[dir].knots[span];
+    }
+    if (cross_[id].empty())
+    {
+      const BezierElement el = extractElement(h, ops_[e.solid], e.index);
+      cross_[id].resize(kernel.crossSize());
+      kernel.crossProducts(el.coefs, width, cross_[id].data());
+    }
+    const auto p = h.degrees();
+    const auto n = h.sizes();
+    std::array<const double*, 3> w{};
+    for (const auto& [s, l] : pointRefs_[i])
+      if (s == e.solid)
+      {
+        const int ijk[3] = { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) };
+        for (int dir = 0; dir < 3; ++dir)
+        {
+          const KnotExtraction& x = ops_[s][dir];
+          w[dir] = x.C[e.index[dir]].col(ijk[dir] - (x.span[e.index[dir]] - p[dir])).data();
+        }
+      }
+    double* det = out + static_cast<size_t>(q) * stride_;
+    kernel.pointChange(cross_[id].data(), w, d, width, det);
+    const double* ref = det_.data() + static_cast<size_t>(id) * stride_;
+    for (int r = 0; r < kernel.numCoefs(); ++r)
+      det[r] += ref[r];
+  });
 }
 
 CertifiedValidity::PointMoveModel CertifiedValidity::pointMoveModel(int i, double step)
@@ -957,7 +1040,7 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   }
   refreshDeterminants(ids);
   lineDet_.resize(ids.size() * stride_);
-  moveDeterminants(i, from + d, ids, false, lineDet_.data());
+  pointMoveDeterminants(i, d, ids, lineDet_.data());
   auto certifiedAt = [&](int worker, int q, double w) {
     if (w < safe[q])
       return true;

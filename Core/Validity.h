@@ -83,6 +83,9 @@ public:
   /// between the weights of one line.
   virtual int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
     const std::vector<double>& weights);
+  /// Per point (row) of X: whether it is a point of an enforced condition violated at X. The
+  /// default marks every point (no condition is singled out).
+  virtual std::vector<char> pointsOfViolations(const ControlPoints& X);
   /// Number of conditions (enforced or not) violated at X.
   virtual int countViolations(const ControlPoints& X) = 0;
   virtual int numConditions() const = 0;
@@ -107,6 +110,7 @@ public:
   bool accepts(const ControlPoints& X) override;
   int relaxViolated(const ControlPoints& X) override;
   bool acceptsMove(int i, const Eigen::Vector3d& p) override;
+  std::vector<char> pointsOfViolations(const ControlPoints& X) override;
   int countViolations(const ControlPoints& X) override;
   int numConditions() const override { return static_cast<int>(conds_.size()); }
   /// Per condition whether it holds at X.
@@ -175,6 +179,7 @@ public:
   /// full move's: one determinant per element for all the weights.
   int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
     const std::vector<double>& weights) override;
+  std::vector<char> pointsOfViolations(const ControlPoints& X) override;
   int countViolations(const ControlPoints& X) override;
   int numConditions() const override;
 
@@ -222,6 +227,7 @@ private:
   std::vector<int> enforcedElementsOfPoint(int row) const;
   bool moveDeterminants(int i, const Eigen::Vector3d& p, const std::vector<int>& ids, bool certify,
     double* out);
+  void pointMoveDeterminants(int i, const Eigen::Vector3d& d, const std::vector<int>& ids, double* out);
   void elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const;
   std::vector<int> elementsMovedBy(const ControlPoints& X) const;
   Check check(const ControlPoints& X, bool stopAtFailure);
@@ -245,6 +251,7 @@ private:
   // operator, i.e. of the Bernstein coefficients of that function and of its derivative.
   std::vector<std::array<std::vector<double>, 3>> weightMax_, weightDiffMax_;
   std::vector<double> lineDet_;         // scratch of firstAcceptedWeight
+  std::vector<std::vector<double>> cross_; // per element: JacobianKernel::crossProducts at the reference, or empty
   std::vector<int> elementStart_;       // per solid, first element id
   std::vector<Element> elements_;
   std::vector<char> enforced_;

@@ -93,6 +93,8 @@ int vtkPillowFitFilter::RequestData(
     pillow::PillowFitOptions options;
     options.validity = this->Validity ? pillow::PillowValidity::Certified : pillow::PillowValidity::Paper;
     options.maxIterations = this->MaxIterations;
+    options.weightSearch =
+      this->WeightSearch ? pillow::GFDWeightSearch::ViolatingPoints : pillow::GFDWeightSearch::AllPoints;
     options.progress = [this](double f) { this->UpdateProgress(f); };
     this->ConfigureOptions(options);
 
@@ -172,4 +174,5 @@ void vtkPillowFitFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Validity: " << (this->Validity ? "certified" : "paper") << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "WeightSearch: " << (this->WeightSearch ? "violating points" : "all points") << "\n";
 }

@@ -37,6 +37,11 @@ public:
   vtkSetClampMacro(MaxIterations, int, 1, 100000);
   vtkGetMacro(MaxIterations, int);
 
+  /// Points whose GFD weight τ_i is searched when the whole move is refused: 0 = every point
+  /// (the paper's Algorithm 1), 1 = only the points of the violated conditions (default).
+  vtkSetClampMacro(WeightSearch, int, 0, 1);
+  vtkGetMacro(WeightSearch, int);
+
 protected:
   vtkPillowFitFilter();
   ~vtkPillowFitFilter() override = default;
@@ -56,6 +61,7 @@ protected:
 
   int Validity = 1;
   int MaxIterations = 300;
+  int WeightSearch = 1;
 
 private:
   vtkPillowFitFilter(const vtkPillowFitFilter&) = delete;

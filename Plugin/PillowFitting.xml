@@ -29,6 +29,13 @@
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WeightSearch" command="SetWeightSearch" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Every point (paper)"/>
+          <Entry value="1" text="Points of violated conditions"/>
+        </EnumerationDomain>
+        <Documentation>When moving every control point by its full GFD direction breaks validity, Algorithm 1 (lines 4-7) searches the largest weight τ_i of every point, re-certifying all elements around it. "Points of violated conditions" searches only the points of the elements (or sub-grids) the full move breaks and keeps τ_i = 1 elsewhere; the Armijo step still backtracks until the combined move is valid, so validity is kept either way.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Trivariate Splines"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -60,6 +67,13 @@
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="WeightSearch" command="SetWeightSearch" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Every point (paper)"/>
+          <Entry value="1" text="Points of violated conditions"/>
+        </EnumerationDomain>
+        <Documentation>When moving every control point by its full GFD direction breaks validity, Algorithm 1 (lines 4-7) searches the largest weight τ_i of every point, re-certifying all elements around it. "Points of violated conditions" searches only the points of the elements (or sub-grids) the full move breaks and keeps τ_i = 1 elsewhere; the Armijo step still backtracks until the combined move is valid, so validity is kept either way.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Trivariate Splines"/>
         <RepresentationType view="RenderView" type="Surface With Edges"/>
@@ -90,6 +104,13 @@
       <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="300">
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WeightSearch" command="SetWeightSearch" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Every point (paper)"/>
+          <Entry value="1" text="Points of violated conditions"/>
+        </EnumerationDomain>
+        <Documentation>When moving every control point by its full GFD direction breaks validity, Algorithm 1 (lines 4-7) searches the largest weight τ_i of every point, re-certifying all elements around it. "Points of violated conditions" searches only the points of the elements (or sub-grids) the full move breaks and keeps τ_i = 1 elsewhere; the Armijo step still backtracks until the combined move is valid, so validity is kept either way.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Trivariate Splines"/>
@@ -125,6 +146,13 @@
       <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="300">
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Upper bound of GFD iterations (Algorithm 1) per fitting problem; the iteration stops earlier on the relative energy change of eq. (12).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="WeightSearch" command="SetWeightSearch" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Every point (paper)"/>
+          <Entry value="1" text="Points of violated conditions"/>
+        </EnumerationDomain>
+        <Documentation>When moving every control point by its full GFD direction breaks validity, Algorithm 1 (lines 4-7) searches the largest weight τ_i of every point, re-certifying all elements around it. "Points of violated conditions" searches only the points of the elements (or sub-grids) the full move breaks and keeps τ_i = 1 elsewhere; the Armijo step still backtracks until the combined move is valid, so validity is kept either way.</Documentation>
       </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Trivariate Splines"/>

@@ -20,8 +20,7 @@ def main(argv):
     parser = argparse.ArgumentParser(prog="pillow demo")
     parser.add_argument("--out", required=True)
     opts = parser.parse_args(argv)
-    run = argparse.Namespace(mesh=SAMPLE, out=opts.out, grid=[6, 6, 6, 4], degree=3, method="pillow",
-                             patches=None, until="smooth", weights={}, validity="certified")
+    run = pp.parse_run_args([SAMPLE, "-o", opts.out, "--grid", "6,6,6,4"])
     report = pp.run_chain(run)
     q = report["quality"]
     print("pillow demo: %s, %d Bézier elements, fitting error %.2g of the diagonal, min scaled "

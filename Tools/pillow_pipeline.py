@@ -63,6 +63,7 @@ def parse_run_args(argv):
     p.add_argument("--until", choices=STAGES, default="smooth")
     p.add_argument("--weights", default=None)
     p.add_argument("--validity", choices=["paper", "certified"], default="certified")
+    p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -232,7 +233,10 @@ def _run_chain_into(opts, work):
         patches = _open(pv, opts.patches, "patches ")
         _update(patches, messages, "cannot read patches '%s'" % opts.patches)
         partition_args["Patches"] = patches
-    fit_props = {"Degree": opts.degree, "Validity": 1 if opts.validity == "certified" else 0}
+    # Every fitting stage has its own constraint settings; grid and degree are the first's.
+    stage_props = {"Validity": 1 if opts.validity == "certified" else 0,
+                   "WeightSearch": 1 if opts.weight_search == "violations" else 0}
+    fit_props = {"Degree": opts.degree}
     if opts.grid:
         fit_props["Grid"] = opts.grid
     weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
@@ -243,7 +247,7 @@ def _run_chain_into(opts, work):
              ("smooth", "SmoothFair", ("lambda_f",))]
 
     def stage_proxy(stage, proxy_name, weights, upstream):
-        props = dict(fit_props) if stage == "curves" else {}
+        props = dict(stage_props, **(fit_props if stage == "curves" else {}))
         for w in weights:
             if w in opts.weights:
                 props[weight_props[w]] = opts.weights[w]
@@ -285,6 +289,7 @@ def _run_chain_into(opts, work):
         "input_tets": int(mesh.GetDataInformation().GetNumberOfCells()),
         "degree": opts.degree,
         "validity": opts.validity,
+        "weight_search": opts.weight_search,
         "corners_relocated": bool(relocate),
     }
     if opts.until == "partition":

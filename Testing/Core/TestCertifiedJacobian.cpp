@@ -111,3 +111,45 @@ TEST(CertifiedJacobian, LocalRecheckAfterMovingOnePoint)
   EXPECT_GT(negative, 0);
   EXPECT_EQ(negative, negativeAll); // nothing outside the touched elements went wrong
 }
+
+TEST(CertifiedJacobian, OnePointChangeIsTheDeterminantsDifference)
+{
+  // det J after one control point's move = before + pointChange (affine in the move), on
+  // random solids of mixed degrees, every element around the point, any move.
+  srand(9);
+  for (const std::array<int, 3>& p : { std::array<int, 3>{ 3, 3, 3 }, { 1, 2, 3 }, { 2, 2, 1 } })
+  {
+    const BSplineSolid h = randomSolid(p);
+    const SolidExtraction ops = bezierExtractionOperators(h);
+    JacobianKernel kernel(p);
+    const std::array<int, 3> point = { 2, 1, 3 };
+    const Eigen::Vector3d d = Eigen::Vector3d::Random();
+    BSplineSolid moved = h;
+    moved.coefs.row(h.index(point[0], point[1], point[2])) += d.transpose();
+    const auto range = elementsOfControlPoint(ops, point);
+    for (int c = range[2][0]; c <= range[2][1]; ++c)
+      for (int b = range[1][0]; b <= range[1][1]; ++b)
+        for (int a = range[0][0]; a <= range[0][1]; ++a)
+        {
+          const std::array<int, 3> el = { a, b, c };
+          const BezierElement before = extractElement(h, ops, el), after = extractElement(moved, ops, el);
+          const Eigen::Vector3d width = before.hi - before.lo;
+          std::vector<double> detBefore(kernel.numCoefs()), detAfter(kernel.numCoefs()), change(kernel.numCoefs());
+          std::vector<double> cross(kernel.crossSize());
+          kernel.determinant(before.coefs, width, detBefore.data());
+          kernel.determinant(after.coefs, width, detAfter.data());
+          kernel.crossProducts(before.coefs, width, cross.data());
+          std::array<const double*, 3> w;
+          for (int dir = 0; dir < 3; ++dir)
+            w[dir] = ops[dir].C[el[dir]].col(point[dir] - (ops[dir].span[el[dir]] - p[dir])).data();
+          kernel.pointChange(cross.data(), w, d, width, change.data());
+          double scale = 0, worst = 0;
+          for (int r = 0; r < kernel.numCoefs(); ++r)
+          {
+            scale = std::max(scale, std::abs(detAfter[r]));
+            worst = std::max(worst, std::abs(detBefore[r] + change[r] - detAfter[r]));
+          }
+          EXPECT_LT(worst, 1e-12 * scale) << "degree " << p[0] << p[1] << p[2] << " element " << a << b << c;
+        }
+  }
+}

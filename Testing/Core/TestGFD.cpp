@@ -101,3 +101,99 @@ TEST(GFD, ValidityIsKeptAndRunsAreBitIdentical)
     EXPECT_EQ(a.iterations, b.iterations);
   }
 }
+
+namespace
+{
+// Forwards to a constraint and counts the per-point weight searches of Algorithm 1.
+struct CountingValidity final : ValidityConstraint
+{
+  explicit CountingValidity(ValidityConstraint& v) : inner(v) {}
+  bool trySetReference(const ControlPoints& X) override { return inner.trySetReference(X); }
+  bool accepts(const ControlPoints& X) override { return inner.accepts(X); }
+  int relaxViolated(const ControlPoints& X) override { return inner.relaxViolated(X); }
+  bool acceptsMove(int i, const Eigen::Vector3d& p) override { return inner.acceptsMove(i, p); }
+  int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
+    const std::vector<double>& weights) override
+  {
+    ++searches;
+    return inner.firstAcceptedWeight(i, from, d, weights);
+  }
+  std::vector<char> pointsOfViolations(const ControlPoints& X) override { return inner.pointsOfViolations(X); }
+  int countViolations(const ControlPoints& X) override { return inner.countViolations(X); }
+  int numConditions() const override { return inner.numConditions(); }
+  ValidityConstraint& inner;
+  int searches = 0;
+};
+} // namespace
+
+TEST(GFD, SearchingOnlyThePointsOfViolatedConditionsKeepsValidity)
+{
+  // A 41-point cubic curve pulled up by a smooth bump (a feasible move for every point) and, at
+  // point 5, back behind point 4 (a fold): the full move breaks Prop. 1 on the spans of point 5
+  // only. The paper searches τ_i for all 39 free points; the variant for the points of those
+  // spans, and the result is as valid and fits the bump at least as well.
+  const int n = 41;
+  BSplineCurve c;
+  c.basis = KnotVector::uniformClamped(3, n);
+  c.coefs.setZero(n, 3);
+  for (int i = 0; i < n; ++i)
+    c.coefs(i, 0) = i;
+  Quadratic q;
+  q.C = c.coefs;
+  for (int i = 0; i < n; ++i)
+    q.C(i, 1) = 2 * std::sin(3.14159265358979 * i / (n - 1));
+  q.C.row(5) << 3.5, 0.8, 0;
+  q.w = Eigen::VectorXd::Ones(n);
+  auto run = [&](GFDWeightSearch search, int& searches) {
+    ConeValidity v(n);
+    v.addGridConditions(gridOf(c));
+    CountingValidity counted(v);
+    GFDProblem p;
+    p.energy = q;
+    p.precondition = [](const ControlPoints& r) { return ControlPoints(0.5 * r); };
+    p.fixed.assign(n, 0);
+    p.fixed[0] = p.fixed[n - 1] = 1;
+    p.validity = &counted;
+    GFDOptions o;
+    o.weightSearch = search;
+    o.maxIterations = 1;
+    const GFDResult r = minimizeGFD(p, c.coefs, o);
+    searches = counted.searches;
+    return r;
+  };
+  int paperSearches = 0, variantSearches = 0;
+  const GFDResult paper = run(GFDWeightSearch::AllPoints, paperSearches);
+  const GFDResult variant = run(GFDWeightSearch::ViolatingPoints, variantSearches);
+  EXPECT_EQ(paperSearches, n - 2);
+  EXPECT_GE(variantSearches, 1);
+  EXPECT_LE(variantSearches, 8); // the points of the spans of point 5's fold
+  for (const GFDResult* r : { &paper, &variant })
+  {
+    BSplineCurve out = c;
+    out.coefs = r->X;
+    EXPECT_TRUE(curveSatisfiesProp1(out));
+    EXPECT_EQ(r->iterations, 1);
+    EXPECT_LT(r->energy, r->initialEnergy);
+  }
+  EXPECT_LE(variant.energy, paper.energy * (1 + 1e-12));
+}
+
+TEST(Validity, PointsOfViolationsAreThoseOfTheBrokenSpans)
+{
+  // Cubic curve, 10 points; point 5 pulled back behind point 3: the spans holding the edges
+  // (4,5) and (5,6) break Prop. 1. Their points are marked, the far end of the curve is not.
+  BSplineCurve c;
+  c.basis = KnotVector::uniformClamped(3, 10);
+  c.coefs.setZero(10, 3);
+  for (int i = 0; i < 10; ++i)
+    c.coefs(i, 0) = i;
+  ConeValidity v(10);
+  v.addGridConditions(gridOf(c));
+  ASSERT_TRUE(v.trySetReference(c.coefs));
+  ControlPoints X = c.coefs;
+  X.row(5) << 2.5, 0.2, 0;
+  const std::vector<char> marked = v.pointsOfViolations(X);
+  EXPECT_TRUE(marked[4] && marked[5] && marked[6]);
+  EXPECT_FALSE(marked[0] || marked[9]);
+  EXPECT_EQ(v.pointsOfViolations(c.coefs), std::vector<char>(10, 0));
+}

@@ -208,6 +208,31 @@ TEST(Validity, CertifiedAcceptsAffineRejectsFolded)
   EXPECT_GT(v.countViolations(X), 0);
 }
 
+TEST(Validity, CertifiedPointsOfViolationsAreThoseOfTheFoldedElements)
+{
+  // Cubic, 7^3 points, 4^3 elements; point (1,1,1) pulled through its neighbours folds only
+  // elements near that corner: the points marked are theirs, so the opposite corner's are not.
+  const BSplineSolid h = jitteredSolid(7, 0.0, 1);
+  CertifiedValidity v({ h }, { gridOf(h) }, h.numCoefs(), 4);
+  ASSERT_TRUE(v.trySetReference(h.coefs));
+  EXPECT_EQ(v.pointsOfViolations(h.coefs), std::vector<char>(h.numCoefs(), 0));
+  ControlPoints X = h.coefs;
+  X.row(h.index(1, 1, 1)) += Eigen::RowVector3d(3, 0, 0);
+  const std::vector<char> marked = v.pointsOfViolations(X);
+  EXPECT_TRUE(marked[h.index(1, 1, 1)] && marked[h.index(0, 0, 0)]);
+  int count = 0;
+  for (int k = 0; k < 7; ++k)
+    for (int j = 0; j < 7; ++j)
+      for (int i = 0; i < 7; ++i)
+        if (marked[h.index(i, j, k)])
+        {
+          ++count;
+          // An element holding point (1,1,1) has first index <= 1 per direction: points < 5.
+          EXPECT_TRUE(i < 5 && j < 5 && k < 5) << i << " " << j << " " << k;
+        }
+  EXPECT_GE(count, 64); // at least one whole element's points
+}
+
 TEST(Validity, CertifiedLineSearchMatchesPointMovesOnAnyThreadCount)
 {
   // firstAcceptedWeight interpolates det J along the line of a one-point move: it picks the

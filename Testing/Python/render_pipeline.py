@@ -3,7 +3,6 @@ run renders jacobian.png): TetGenMesh -> PillowPartition -> CurveFit -> SurfaceF
 -> SmoothFair -> ScaledJacobian, writing the contract's files. Asserts the result is certified,
 conforming (7 patches, 18 interfaces), fits the mesh, keeps its volume, and that a second run
 gives a byte-identical solids.xml."""
-import argparse
 import os
 import sys
 
@@ -20,10 +19,7 @@ SaveData(surface, proxy=Triangulate(Input=s))
 
 
 def run(name):
-    opts = argparse.Namespace(mesh=surface, out=os.path.join(out, name), grid=[5, 5, 5, 4], degree=3,
-                              method="pillow", patches=None, until="smooth", weights={},
-                              validity="certified")
-    return pp.run_chain(opts)
+    return pp.run_chain(pp.parse_run_args([surface, "-o", os.path.join(out, name), "--grid", "5,5,5,4"]))
 
 
 def check(cond, what):
