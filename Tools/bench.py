@@ -61,21 +61,25 @@ def table_md(rows):
         "in (0, 0.2]. Certified = det J > 0 proven on every Bézier element.",
         "",
         "| model | method | vertices | grid | fit err | low SJ | min SJ | mean SJ | certified "
-        "| G1 kink mean/max (°) | seconds (stages) | total s | peak MB |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| G1 kink mean/max (°) | kink mean after solids → smooth (°) | seconds (stages) | total s "
+        "| peak MB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         q = r.get("quality") or {}
         stages = r.get("stage_seconds") or {}
         stage_text = " ".join("%s %.1f" % (k, v) for k, v in stages.items() if k != "total_wall")
         grid = r.get("grid")
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s |" % (
+        kinks = r.get("g1_kink_by_stage") or {}
+        smoothing = "%s → %s" % (fmt((kinks.get("solids") or [None])[0], ".2f"),
+                                 fmt((kinks.get("smooth") or [None])[0], ".2f")) if kinks else "—"
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |" % (
             r.get("model"), r.get("method"), r.get("input_vertices", "—"),
             "×".join(map(str, grid)) if grid else "—",
             fmt(r.get("fitting_error_rms_rel"), ".2e"), fmt(q.get("low_sj_volume_ratio"), ".2%"),
             fmt(q.get("min_scaled_jacobian"), ".4f"), fmt(q.get("avg_scaled_jacobian"), ".4f"),
             "yes" if q.get("certified_positive") else ("no" if q else r.get("error", "failed")),
-            fmt(r.get("g1_kink_mean_deg"), ".2f"), fmt(r.get("g1_kink_max_deg"), ".2f"),
+            fmt(r.get("g1_kink_mean_deg"), ".2f"), fmt(r.get("g1_kink_max_deg"), ".2f"), smoothing,
             stage_text or "—", fmt(r.get("total_seconds"), ".1f"), fmt(r.get("peak_rss_mb"), ".0f")))
     lines += ["", "## The paper's numbers (Lin, Huang, Hu; Tables 1-2) for the shared models", "",
               "| model | grid | fit err | low SJ | min SJ | mean SJ | seconds | ref. [20] min / mean SJ |",

@@ -253,8 +253,12 @@ def _run_chain_into(opts, work):
                 props[weight_props[w]] = opts.weights[w]
         return ns[proxy_name](Input=upstream, **props)
 
+    kinks = {}  # stage -> [mean, max] G1 kink angle after it (the smoothing must lower them)
+
     def run_stage(stage, proxy):
         timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage))
+        solids = proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
+        kinks[stage] = [_field(solids, "G1KinkMean"), _field(solids, "G1KinkMax")]
         return proxy
 
     # Where the partition or the initial solids (the curves stage) fail with the corners as
@@ -332,6 +336,7 @@ def _run_chain_into(opts, work):
         },
         "g1_kink_mean_deg": _field(solids_block, "G1KinkMean"),
         "g1_kink_max_deg": _field(solids_block, "G1KinkMax"),
+        "g1_kink_by_stage": kinks,
         "solver_seconds": _field_json(solids_block, "StageSeconds", {}),
     })
     if report["grid"] is not None:
