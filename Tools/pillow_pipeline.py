@@ -64,6 +64,7 @@ def parse_run_args(argv):
     p.add_argument("--weights", default=None)
     p.add_argument("--validity", choices=["paper", "certified"], default="certified")
     p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
+    p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -265,7 +266,9 @@ def _run_chain_into(opts, work):
     # labelled, the automatic segmentation is tried again with corner relocation
     # (PillowPartition.RelocateCorners): it rescues some models and spoils others.
     fits_pillow = opts.method != "single" and opts.until != "partition"
-    relocations = (0,) if opts.patches else (0, 1)
+    relocations = {"auto": (0, 1), "always": (1,), "never": (0,)}[opts.relocate_corners]
+    if opts.patches:
+        relocations = (0,)
     first_error = None
     for relocate in relocations:
         partition = ns["PillowPartition"](RelocateCorners=relocate, **partition_args)
