@@ -92,6 +92,33 @@ int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask
   return splits;
 }
 
+// Splits at its centroid each inner face whose three vertices share a patch (after
+// splitConstrainedEdges its edges are boundary edges: the cross-section of an arm three
+// vertices round). The boundary map puts such a face in its cube face, where the tets on both
+// sides of it cannot both be positive. Returns how many.
+int splitConstrainedFaces(TetEdgeSplitter& splitter, std::vector<unsigned>& mask)
+{
+  const TetMesh mesh = splitter.mesh();
+  const TetFaceLabels labels = splitter.faceLabels();
+  std::vector<std::array<int, 3>> innerFaces;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (int k = 0; k < 4; ++k)
+    {
+      const std::array<int, 3> f = { mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
+        mesh.tets(t, kTetFaces[k][2]) };
+      if (labels(t, k) < 0 && (mask[f[0]] & mask[f[1]] & mask[f[2]]))
+        innerFaces.push_back(f);
+    }
+  int splits = 0;
+  for (const auto& f : innerFaces)
+    if (splitter.splitFace(f[0], f[1], f[2]) >= 0) // -1: the face's other tet split it already
+    {
+      mask.push_back(0u);
+      ++splits;
+    }
+  return splits;
+}
+
 // Tets with four boundary vertices and no inner edge (after splitConstrainedEdges) are caps:
 // three faces on the boundary. The boundary map makes them flat when all four vertices land
 // on one cube face; their inner face is split at its centroid, a free vertex. Returns how many.
@@ -333,7 +360,10 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   VolumeParameterization out;
   TetEdgeSplitter splitter(mesh, labels);
   if (options.splitConstrainedEdges)
+  {
     out.splitEdges = splitConstrainedEdges(splitter, mask);
+    out.splitInnerFaces = splitConstrainedFaces(splitter, mask);
+  }
   out.mesh = splitter.mesh();
   labels = splitter.faceLabels();
 
@@ -358,8 +388,23 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   for (int round = 0;; ++round)
   {
     labels = splitter.faceLabels();
-    const UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, untangleFreedom(mask, options.slideBoundary),
-      options.untangle, options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{});
+    const std::vector<char> freedom = untangleFreedom(mask, options.slideBoundary);
+    const std::vector<GuardTriangle> guards =
+      options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
+    UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, freedom, options.untangle, guards);
+    if (r.invertedAfter > 0 && options.foldoverFree)
+    {
+      // Kept only if it leaves fewer tets inverted and no boundary triangle folded in its face.
+      Eigen::MatrixX3d global = out.cubeCoords;
+      const FoldoverFreeReport g =
+        foldoverFreeMap(out.mesh.tets, out.mesh.vertices, global, freedom, guards, options.foldoverFreeOptions);
+      ++out.foldoverFreeRuns;
+      if (g.flippedGuards == 0 && g.invertedAfter < r.invertedAfter)
+      {
+        out.cubeCoords.swap(global);
+        r.invertedAfter = g.invertedAfter;
+      }
+    }
     const int before = round ? out.untangle.invertedBefore : r.invertedBefore;
     out.untangle = r;
     out.untangle.invertedBefore = before;

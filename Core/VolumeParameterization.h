@@ -3,7 +3,7 @@
 // p onto its cube face (axis p/2, side p%2) by the mean-value convex-combination map
 // (MeanValueMap.h), the interior by the discrete harmonic map (P1 finite-element Laplacian,
 // i.e. cotangent weights; linear precision), then untangling (Untangle.h) of the tets the
-// harmonic map inverts.
+// harmonic map inverts, globally (FoldoverFreeMap.h) where the local untangling stalls.
 //
 //   VolumeParameterization p = parameterizeVolume(mesh, boundaryOfTetMesh(mesh), segmentation);
 //   p.mesh, p.cubeCoords (one row per vertex of p.mesh), p.untangle.invertedAfter == 0 on success
@@ -11,6 +11,7 @@
 
 #include "BoundarySurface.h"
 #include "CubeSegmentation.h"
+#include "FoldoverFreeMap.h"
 #include "TetMesh.h"
 #include "Untangle.h"
 
@@ -24,8 +25,9 @@ struct VolumeParameterizationOptions
   /// Beyond the paper: split at their midpoints the edges that keep tets from adapting to the
   /// boundary map — inner edges with both ends on the boundary (in a cube face they would lie
   /// in it), boundary edges inside a patch with both ends on one edge chain (a flat triangle) —
-  /// and at its centroid the inner face of each cap tet (three boundary faces) the boundary map
-  /// makes flat. false: the mesh as given (the paper's setting; such meshes keep flat or
+  /// and at their centroids the inner faces whose three vertices share a patch (the boundary
+  /// map puts them in a cube face, with tets on both sides) and the inner face of each cap tet
+  /// (three boundary faces) the boundary map makes flat. false: the mesh as given (the paper's setting; such meshes keep flat or
   /// inverted tets).
   bool splitConstrainedEdges = true;
   /// Beyond the paper: untangling may slide boundary vertices within their cube face and
@@ -35,7 +37,12 @@ struct VolumeParameterizationOptions
   /// Beyond the paper: rounds of splitting the inner edges of the tets untangling leaves
   /// inverted, then untangling again (0: untangle once).
   int refineRounds = 8;
+  /// Beyond the paper: where the local untangling leaves tets inverted, untangle globally
+  /// (FoldoverFreeMap.h) before refining: all free coordinates at once, the physical tets as
+  /// reference shapes. false: local untangling and refinement only.
+  bool foldoverFree = true;
   UntangleOptions untangle;
+  FoldoverFreeOptions foldoverFreeOptions;
 };
 
 struct VolumeParameterization
@@ -46,11 +53,14 @@ struct VolumeParameterization
   TetBoundary boundary;             // boundary of mesh (BoundarySurface.h)
   std::vector<int> patchOfTriangle; // per triangle of boundary.surface: patch 0..5
   int splitEdges = 0;               // edges split by splitConstrainedEdges
+  int splitInnerFaces = 0;          // inner faces on one patch split by splitConstrainedEdges
   int splitFaces = 0;               // cap faces split by splitConstrainedEdges
   int invertedHarmonic = 0;         // tets with parameter volume <= 0 after the harmonic map
-  UntangleReport untangle;          // untangle.invertedAfter == 0: a bijection onto the cube
+  UntangleReport untangle;          // the last local untangling; invertedAfter after the
+                                    // global one if kept: 0 is a bijection onto the cube
   int untangleRounds = 0;           // untangling runs (1 + refinement rounds used)
   int refinedEdges = 0;             // inner edges split by the refinement rounds
+  int foldoverFreeRuns = 0;         // global untangling runs (foldoverFree), kept or not
 };
 
 /// mesh: positively oriented tets; boundary = boundaryOfTetMesh(mesh); segmentation of

@@ -183,6 +183,7 @@ int vtkPillowPartition::RequestData(
     options.splitConstrainedEdges = this->SplitConstrainedEdges;
     options.slideBoundary = this->SlideBoundary;
     options.refineRounds = this->RefineRounds;
+    options.foldoverFree = this->GlobalUntangle;
     options.untangle.maxSweeps = this->MaxUntangleSweeps;
     const pillow::VolumeParameterization param =
       pillow::parameterizeVolume(mesh, boundary, segmentation, options);
@@ -205,7 +206,9 @@ int vtkPillowPartition::RequestData(
     addField<vtkIntArray>(blocks, "UntangleSweeps", param.untangle.sweeps);
     addField<vtkIntArray>(blocks, "UntangleRounds", param.untangleRounds);
     addField<vtkIntArray>(blocks, "RefinedEdges", param.refinedEdges);
+    addField<vtkIntArray>(blocks, "SplitInnerFaces", param.splitInnerFaces);
     addField<vtkIntArray>(blocks, "SplitCapFaces", param.splitFaces);
+    addField<vtkIntArray>(blocks, "GlobalUntangleRuns", param.foldoverFreeRuns);
     addField<vtkIntArray>(blocks, "SlidBoundaryVertices", param.untangle.slidVertices);
     addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
     vtkNew<vtkIntArray> patchIds;
@@ -243,6 +246,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelocateCorners: " << this->RelocateCorners << "\n";
   os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
+  os << indent << "GlobalUntangle: " << this->GlobalUntangle << "\n";
   os << indent << "RefineRounds: " << this->RefineRounds << "\n";
   os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";
 }

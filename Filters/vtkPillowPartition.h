@@ -51,6 +51,12 @@ public:
   vtkGetMacro(SlideBoundary, bool);
   vtkBooleanMacro(SlideBoundary, bool);
 
+  /// Where local untangling leaves tets inverted, untangle all free vertices at once
+  /// (pillow::foldoverFreeMap; default on; off: local untangling and refinement only).
+  vtkSetMacro(GlobalUntangle, bool);
+  vtkGetMacro(GlobalUntangle, bool);
+  vtkBooleanMacro(GlobalUntangle, bool);
+
   /// Rounds of splitting the inner edges of tets left inverted, then untangling again.
   vtkSetClampMacro(RefineRounds, int, 0, 50);
   vtkGetMacro(RefineRounds, int);
@@ -71,6 +77,7 @@ protected:
   bool RelocateCorners = false;
   bool SplitConstrainedEdges = true;
   bool SlideBoundary = true;
+  bool GlobalUntangle = true;
   int RefineRounds = 8;
   int MaxUntangleSweeps = 200;
 

@@ -95,6 +95,17 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="GlobalUntangle" command="SetGlobalUntangle"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Where local untangling leaves tets inverted, untangle all free vertices at once
+          (foldover-free map of Garanzha et al. 2021, the physical tets as reference shapes),
+          before any refinement round. Needed where the boundary map squeezes a long arm into
+          a sliver of one cube face (the octopus). Off: local untangling and refinement only.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="RefineRounds" command="SetRefineRounds"
         number_of_elements="1" default_values="8">
         <IntRangeDomain name="range" min="0" max="50" />

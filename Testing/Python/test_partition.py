@@ -2,7 +2,8 @@
 
 On a unit-cube tet mesh built here (the blocks are the pillowed cube itself: core volume 1/27,
 each frustum 13/81) and on the shared hand and octopus tet meshes: 7 named blocks, volumes summing to
-the input's, BlockCoords in [0, 1], and the outputs writable as .vtm.
+the input's, BlockCoords in [0, 1] with volume 1 per block, 18 block interfaces with no
+triangle in three blocks, and the outputs writable as .vtm.
 """
 import os
 
@@ -37,10 +38,19 @@ def partition(source):
     return flt, sm.Fetch(flt)
 
 
-def check_blocks(blocks, input_volume):
+def boundary_triangles(points, cells):
+    """The faces used by one tet only, each as a sorted tuple of its points' coordinates."""
+    faces = np.sort(np.concatenate([cells[:, [1, 2, 3]], cells[:, [0, 2, 3]],
+                                    cells[:, [0, 1, 3]], cells[:, [0, 1, 2]]]), axis=1)
+    unique, counts = np.unique(faces, axis=0, return_counts=True)
+    return {tuple(sorted(tuple(points[v]) for v in f)) for f in unique[counts == 1]}
+
+
+def check_blocks(blocks, input_volume, block_coords_in_cube=True):
     assert blocks.GetNumberOfBlocks() == 7
     total = 0.0
     volumes = []
+    blocks_of_triangle = {}
     for b in range(7):
         assert blocks.GetMetaData(b).Get(blocks.NAME()) == NAMES[b]
         grid = blocks.GetBlock(b)
@@ -51,23 +61,42 @@ def check_blocks(blocks, input_volume):
         bc = dsa.WrapDataObject(grid).PointData["BlockCoords"]
         cube = dsa.WrapDataObject(grid).PointData["CubeCoords"]
         assert bc.shape == (grid.GetNumberOfPoints(), 3) and cube.shape == bc.shape
-        assert bc.min() >= 0.0 and bc.max() <= 1.0
+        if block_coords_in_cube:
+            assert bc.min() >= 0.0 and bc.max() <= 1.0
         # The block's parameter cube is filled exactly once (signed volumes sum to 1).
         assert tet_volumes(np.asarray(bc), cells).sum() == pytest.approx(1.0, abs=1e-9)
         total += vol.sum()
+        for tri in boundary_triangles(points, cells):
+            blocks_of_triangle.setdefault(tri, []).append(b)
     assert total == pytest.approx(input_volume, rel=1e-9)
+    # Conforming interfaces: a triangle is on the boundary of one block (the outer surface) or
+    # two (an interface); the pillowed cube's 7 blocks meet in 18 pairs (6 core faces, 12
+    # frustum edges).
+    assert max(len(bs) for bs in blocks_of_triangle.values()) == 2
+    assert len({tuple(bs) for bs in blocks_of_triangle.values() if len(bs) == 2}) == 18
     return volumes
 
 
-def partition_shared_model(name):
+def partition_shared_model(name, block_coords_in_cube=True):
     """Partitions a tet mesh of ../shared/data/models and checks its blocks."""
     path = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models", name)
     reader = simple.XMLUnstructuredGridReader(FileName=[path])
     reader.UpdatePipeline()
     points, cells = tets_of(sm.Fetch(reader))
     flt, blocks = partition(reader)
-    check_blocks(blocks, tet_volumes(points, cells).sum())
+    check_blocks(blocks, tet_volumes(points, cells).sum(), block_coords_in_cube)
     return flt, blocks
+
+
+def block_coords_folds(blocks):
+    """Per block: the tets inverted in BlockCoords."""
+    folds = []
+    for b in range(blocks.GetNumberOfBlocks()):
+        grid = blocks.GetBlock(b)
+        _, cells = tets_of(grid)
+        bc = np.asarray(dsa.WrapDataObject(grid).PointData["BlockCoords"])
+        folds.append(int((tet_volumes(bc, cells) <= 0).sum()))
+    return folds
 
 
 def write_vtm(blocks, name):
@@ -95,14 +124,30 @@ def test_unit_cube_blocks_are_the_pillowed_cube():
     write_vtm(blocks, "partition_cube.vtm")
 
 
-@pytest.mark.xfail(reason="untangling leaves hundreds of ~4200 tets inverted on the octopus: "
-                   "the harmonic map crowds each long arm into a sliver of its cube face", strict=False)
 def test_octopus():
-    flt, blocks = partition_shared_model("octopus.vtu")
+    # 452 vertices, one of them inside: the harmonic map crowds each long arm into a sliver
+    # of its cube face, local untangling leaves 142 of the 4189 tets inverted; the global
+    # untangling leaves 1 and a refinement round repairs it: a bijection onto the cube, cut
+    # into 7 conforming blocks. (Their BlockCoords are not yet sound: test below.)
+    flt, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
+    field = blocks.GetFieldData()
+    assert field.GetArray("InvertedHarmonic").GetValue(0) > 100
+    # Arm cross-sections three vertices round lie in one patch: no cube map can keep them.
+    assert field.GetArray("SplitInnerFaces").GetValue(0) > 0
+    assert field.GetArray("GlobalUntangleRuns").GetValue(0) > 0
+    assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
     # Output 2: the input's boundary with six patches, for editing the segmentation.
     patch_ids = np.asarray(dsa.WrapDataObject(sm.Fetch(flt, idx=2)).CellData["PatchId"])
     assert sorted(set(patch_ids.tolist())) == [0, 1, 2, 3, 4, 5]
     write_vtm(blocks, "partition_octopus.vtm")
+
+
+@pytest.mark.xfail(reason="the frustum block maps are not affine: large, flat octopus tets of the "
+                   "cube map fold in BlockCoords (211 after unfolding, most with a face on a "
+                   "diagonal block face, which the interior untangling cannot move)", strict=True)
+def test_octopus_block_coords_unfolded():
+    _, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
+    assert block_coords_folds(blocks) == [0] * 7
 
 
 def test_hand():

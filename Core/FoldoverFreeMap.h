@@ -1,0 +1,54 @@
+// Global untangling of a tet map, after Garanzha, Kaporin, Kudryavtseva, Protais, Ray and
+// Sokolov, "Foldover-free maps in 50 lines of code" (ACM TOG 40(4), 2021). Over all free
+// coordinates at once it minimizes
+//     Σ_t vol_t [ (1-θ) |J_t|² / χ(det J_t, ε)^{2/3} + θ (det J_t² + 1) / χ(det J_t, ε) ],
+// J_t the Jacobian of tet t's map from its reference shape (the physical tet, scaled to the
+// volume the map encloses), χ(D, ε) = (D + sqrt(ε² + D²)) / 2: finite and smooth for inverted
+// tets, a barrier as ε → 0. ε shrinks after each L-BFGS solve as the worst det J rises. The
+// boundary triangles guarded in their cube face (Untangle.h) add the same energy in 2D, so
+// sliding cannot fold a face.
+//
+// Why, next to Untangle.h: the local untangler moves one vertex at a time. Where the boundary
+// map squeezes a whole long arm into a sliver of one cube face, a valid map needs the arm's
+// inner vertices lifted off the face together, more near the body than near the tip; no single
+// vertex move lowers the local energy towards that, the global minimization reaches it.
+//
+//   FoldoverFreeReport r = foldoverFreeMap(tets, physical, x, freeAxes, guards);  // x in place
+#pragma once
+
+#include "Untangle.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace pillow
+{
+
+struct FoldoverFreeOptions
+{
+  /// Weight θ of the volume term against the shape term.
+  double theta = 0.5;
+  /// L-BFGS solves (each followed by a smaller ε) at the most.
+  int maxSolves = 20;
+  /// L-BFGS iterations per solve at the most.
+  int maxIterations = 300;
+};
+
+struct FoldoverFreeReport
+{
+  int invertedBefore = 0;  // tets with det J <= 0 on entry
+  int invertedAfter = 0;   // ... on exit (0 on success)
+  int flippedGuards = 0;   // guard triangles whose orientation in their face differs from entry
+  int solves = 0;          // L-BFGS solves run
+  double minDet = 0;       // min det J on exit, J relative to the scaled reference tets
+};
+
+/// tets: positively oriented in `physical` (rows: vertex positions, the reference shapes);
+/// x: the map (rows), coordinate k of vertex v changes only if bit k of freeAxes[v] is set;
+/// guards: boundary triangles that must keep their orientation in their axis plane.
+FoldoverFreeReport foldoverFreeMap(const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets,
+  const Eigen::MatrixX3d& physical, Eigen::MatrixX3d& x, const std::vector<char>& freeAxes,
+  const std::vector<GuardTriangle>& guards = {}, const FoldoverFreeOptions& options = {});
+
+} // namespace pillow

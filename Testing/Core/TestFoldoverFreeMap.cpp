@@ -1,0 +1,113 @@
+// Global untangling (FoldoverFreeMap.h) on the unit-cube grid: a map whose interior has
+// collapsed is made a bijection again with the boundary fixed, and with the boundary sliding
+// in its faces no face vertex leaves its plane and no boundary triangle folds.
+#include "FoldoverFreeMap.h"
+#include "TestMeshes.h"
+#include "VolumeParameterization.h"
+
+#include <gtest/gtest.h>
+
+using namespace pillow;
+
+namespace
+{
+bool onBoundary(const Eigen::RowVector3d& p) { return (p.array() == 0).any() || (p.array() == 1).any(); }
+
+double mapVolume(const TetMesh& mesh, const Eigen::MatrixX3d& x, int* inverted)
+{
+  double v = 0;
+  *inverted = 0;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+  {
+    const double vt = signedTetVolume(x, mesh.tets, t);
+    v += vt;
+    *inverted += vt <= 0;
+  }
+  return v;
+}
+
+// The 4×4×4 grid stretched to a 6×1×1 bar (the physical mesh, an arm), its map the unit cube
+// with every interior vertex squeezed towards one corner: reflected through it, most tets fold.
+struct Folded
+{
+  TetMesh physical;
+  Eigen::MatrixX3d x;
+  std::vector<char> freeAxes;
+};
+
+Folded foldedBar()
+{
+  Folded f;
+  const TetMesh cube = test::unitCubeTetMesh(4);
+  f.physical = cube;
+  f.physical.vertices.col(0) *= 6.0;
+  f.x = cube.vertices;
+  f.freeAxes.assign(static_cast<size_t>(f.x.rows()), kFixedVertex);
+  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
+    if (!onBoundary(cube.vertices.row(v)))
+    {
+      f.x.row(v) = Eigen::RowVector3d(0.3, 0.3, 0.3) - 0.5 * (cube.vertices.row(v) - Eigen::RowVector3d(0.3, 0.3, 0.3));
+      f.freeAxes[v] = kFreeVertex;
+    }
+  return f;
+}
+} // namespace
+
+TEST(FoldoverFreeMap, UnfoldsACollapsedInteriorWithTheBoundaryFixed)
+{
+  Folded f = foldedBar();
+  const Eigen::MatrixX3d entry = f.x;
+  const FoldoverFreeReport r = foldoverFreeMap(f.physical.tets, f.physical.vertices, f.x, f.freeAxes);
+  EXPECT_GT(r.invertedBefore, 50);
+  EXPECT_EQ(r.invertedAfter, 0);
+  EXPECT_GT(r.minDet, 0.0);
+  int inverted = 0;
+  EXPECT_NEAR(mapVolume(f.physical, f.x, &inverted), 1.0, 1e-12);
+  EXPECT_EQ(inverted, 0);
+  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
+    if (!f.freeAxes[v])
+      EXPECT_EQ(f.x.row(v), entry.row(v)); // exactly where they were
+}
+
+TEST(FoldoverFreeMap, SlidingFaceVerticesStayInTheirFaces)
+{
+  // The face vertices (not on a cube edge) may slide in their face, guarded by their boundary
+  // triangles: the result is a bijection, each face vertex keeps its face coordinate exactly
+  // and no boundary triangle flips.
+  Folded f = foldedBar();
+  const TetMesh cube = test::unitCubeTetMesh(4);
+  std::vector<GuardTriangle> guards;
+  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
+  {
+    const Eigen::RowVector3d p = cube.vertices.row(v);
+    const auto onFace = (p.array() == 0) || (p.array() == 1);
+    if (onFace.count() == 1)
+      for (int k = 0; k < 3; ++k)
+        if (onFace[k])
+          f.freeAxes[v] = static_cast<char>(kFreeVertex & ~(1 << k));
+  }
+  const TetBoundary boundary = boundaryOfTetMesh(cube);
+  for (Eigen::Index t = 0; t < boundary.surface.triangles.rows(); ++t)
+  {
+    GuardTriangle g;
+    for (int c = 0; c < 3; ++c)
+      g.vertices[c] = boundary.tetVertex(boundary.surface.triangles(t, c));
+    const Eigen::RowVector3d p = cube.vertices.row(g.vertices[0]);
+    for (int k = 0; k < 3; ++k)
+      if (cube.vertices(g.vertices[1], k) == p[k] && cube.vertices(g.vertices[2], k) == p[k])
+        g.axis = k;
+    guards.push_back(g);
+  }
+  const Eigen::MatrixX3d entry = f.x;
+  const FoldoverFreeReport r = foldoverFreeMap(f.physical.tets, f.physical.vertices, f.x, f.freeAxes, guards);
+  EXPECT_GT(r.invertedBefore, 50);
+  EXPECT_EQ(r.invertedAfter, 0);
+  EXPECT_EQ(r.flippedGuards, 0);
+  int inverted = 0;
+  EXPECT_NEAR(mapVolume(f.physical, f.x, &inverted), 1.0, 1e-12);
+  EXPECT_EQ(inverted, 0);
+  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
+    for (int k = 0; k < 3; ++k)
+      if (!(f.freeAxes[v] >> k & 1))
+        EXPECT_EQ(f.x(v, k), entry(v, k));
+}
