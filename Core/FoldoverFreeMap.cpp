@@ -279,16 +279,44 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
       s.weight *= w;
   }
 
+  // The region: the vertices within options.rings vertex rings of the inverted tets. Only
+  // their free coordinates are unknowns and only the simplices touching one of them enter the
+  // energy (the others' terms are constant), so a few inverted tets in a large mesh cost
+  // little.
+  std::vector<char> region(static_cast<size_t>(x.rows()), 0);
+  for (const auto& s : energy.tets)
+    if (s.det(x) <= 0)
+      for (int v : s.v)
+        region[v] = 1;
+  for (int ring = 0; ring < options.rings; ++ring)
+  {
+    std::vector<char> grown = region;
+    for (const auto& s : energy.tets)
+      if (std::any_of(s.v.begin(), s.v.end(), [&](int v) { return region[v]; }))
+        for (int v : s.v)
+          grown[v] = 1;
+    region.swap(grown);
+  }
   Unknowns unknowns;
   for (Eigen::Index v = 0; v < x.rows(); ++v)
     for (int k = 0; k < 3; ++k)
-      if (freeAxes[v] >> k & 1)
+      if (region[v] && freeAxes[v] >> k & 1)
         unknowns.coords.emplace_back(static_cast<int>(v), k);
+  const auto constant = [&](const auto& s) {
+    return std::none_of(s.v.begin(), s.v.end(), [&](int v) { return region[v] && freeAxes[v]; });
+  };
+  energy.tets.erase(std::remove_if(energy.tets.begin(), energy.tets.end(), constant), energy.tets.end());
+  energy.triangles.erase(
+    std::remove_if(energy.triangles.begin(), energy.triangles.end(), constant), energy.triangles.end());
 
   // ε after Garanzha et al.: large enough on entry to make the inverted tets' energy smooth,
   // then shrunk by how much the last solve lowered the energy, towards the worst det J.
   double minDet = energy.minDet(x);
   double eps = std::sqrt(1e-8 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
+  // The map returned is the one with the fewest inverted tets; the solves stop when that
+  // number has not dropped for options.patience solves.
+  Eigen::MatrixX3d best = x;
+  int fewest = report.invertedBefore, sinceFewest = 0;
   for (int solve = 0; solve < options.maxSolves && !unknowns.coords.empty(); ++solve)
   {
     const double before = energy(x, eps, nullptr);
@@ -296,12 +324,22 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
     const double after = energy(x, eps, nullptr);
     minDet = energy.minDet(x);
     report.solves = solve + 1;
-    if (minDet > 0 && countInverted() == 0)
+    const int inverted = countInverted();
+    if (inverted < fewest)
+    {
+      fewest = inverted;
+      best = x;
+      sinceFewest = 0;
+    }
+    else if (++sinceFewest == options.patience)
+      break;
+    if (minDet > 0 && inverted == 0)
       break;
     const double sigma = std::max(1.0 - after / before, 0.1);
     const double mu = (1.0 - sigma) * chi(minDet, eps);
     eps = minDet < mu ? 2.0 * std::sqrt(mu * (mu - minDet)) : 1e-10;
   }
+  x.swap(best);
 
   report.invertedAfter = countInverted();
   for (size_t g = 0; g < guards.size(); ++g)

@@ -29,10 +29,17 @@ struct FoldoverFreeOptions
 {
   /// Weight θ of the volume term against the shape term.
   double theta = 0.5;
-  /// L-BFGS solves (each followed by a smaller ε) at the most.
+  /// L-BFGS solves (each followed by a smaller ε) at the most. On the octopus the inverted
+  /// tets drop from 142 to a handful in the first solves and then stay at 1 to 10; the
+  /// refinement round after it splits the edges of what is left.
   int maxSolves = 20;
+  /// Solves without fewer inverted tets before giving up (venus: the one global run ends where
+  /// refinement must take over anyway; all 20 solves cost 15 s there).
+  int patience = 5;
   /// L-BFGS iterations per solve at the most.
   int maxIterations = 300;
+  /// Vertex rings around the inverted tets whose vertices may move (the rest stay).
+  int rings = 3;
 };
 
 struct FoldoverFreeReport
@@ -41,7 +48,8 @@ struct FoldoverFreeReport
   int invertedAfter = 0;   // ... on exit (0 on success)
   int flippedGuards = 0;   // guard triangles whose orientation in their face differs from entry
   int solves = 0;          // L-BFGS solves run
-  double minDet = 0;       // min det J on exit, J relative to the scaled reference tets
+  double minDet = 0;       // min det J on exit over tets and guard triangles, J relative to
+                           // the scaled reference shapes
 };
 
 /// tets: positively oriented in `physical` (rows: vertex positions, the reference shapes);

@@ -13,19 +13,6 @@ namespace
 {
 bool onBoundary(const Eigen::RowVector3d& p) { return (p.array() == 0).any() || (p.array() == 1).any(); }
 
-double mapVolume(const TetMesh& mesh, const Eigen::MatrixX3d& x, int* inverted)
-{
-  double v = 0;
-  *inverted = 0;
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-  {
-    const double vt = signedTetVolume(x, mesh.tets, t);
-    v += vt;
-    *inverted += vt <= 0;
-  }
-  return v;
-}
-
 // The 4×4×4 grid stretched to a 6×1×1 bar (the physical mesh, an arm), its map the unit cube
 // with every interior vertex squeezed towards one corner: reflected through it, most tets fold.
 struct Folded
@@ -51,6 +38,25 @@ Folded foldedBar()
     }
   return f;
 }
+
+// The folds were real and are gone: every tet positive, the volume 1, and every coordinate
+// not free exactly where it was (entry).
+void expectUnfolded(const Folded& f, const Eigen::MatrixX3d& entry, const FoldoverFreeReport& r)
+{
+  EXPECT_GT(r.invertedBefore, 50);
+  EXPECT_EQ(r.invertedAfter, 0);
+  double volume = 0;
+  for (Eigen::Index t = 0; t < f.physical.tets.rows(); ++t)
+  {
+    EXPECT_GT(signedTetVolume(f.x, f.physical.tets, t), 0.0);
+    volume += signedTetVolume(f.x, f.physical.tets, t);
+  }
+  EXPECT_NEAR(volume, 1.0, 1e-12);
+  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
+    for (int k = 0; k < 3; ++k)
+      if (!(f.freeAxes[v] >> k & 1))
+        EXPECT_EQ(f.x(v, k), entry(v, k));
+}
 } // namespace
 
 TEST(FoldoverFreeMap, UnfoldsACollapsedInteriorWithTheBoundaryFixed)
@@ -58,15 +64,8 @@ TEST(FoldoverFreeMap, UnfoldsACollapsedInteriorWithTheBoundaryFixed)
   Folded f = foldedBar();
   const Eigen::MatrixX3d entry = f.x;
   const FoldoverFreeReport r = foldoverFreeMap(f.physical.tets, f.physical.vertices, f.x, f.freeAxes);
-  EXPECT_GT(r.invertedBefore, 50);
-  EXPECT_EQ(r.invertedAfter, 0);
+  expectUnfolded(f, entry, r);
   EXPECT_GT(r.minDet, 0.0);
-  int inverted = 0;
-  EXPECT_NEAR(mapVolume(f.physical, f.x, &inverted), 1.0, 1e-12);
-  EXPECT_EQ(inverted, 0);
-  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
-    if (!f.freeAxes[v])
-      EXPECT_EQ(f.x.row(v), entry.row(v)); // exactly where they were
 }
 
 TEST(FoldoverFreeMap, SlidingFaceVerticesStayInTheirFaces)
@@ -100,14 +99,6 @@ TEST(FoldoverFreeMap, SlidingFaceVerticesStayInTheirFaces)
   }
   const Eigen::MatrixX3d entry = f.x;
   const FoldoverFreeReport r = foldoverFreeMap(f.physical.tets, f.physical.vertices, f.x, f.freeAxes, guards);
-  EXPECT_GT(r.invertedBefore, 50);
-  EXPECT_EQ(r.invertedAfter, 0);
+  expectUnfolded(f, entry, r);
   EXPECT_EQ(r.flippedGuards, 0);
-  int inverted = 0;
-  EXPECT_NEAR(mapVolume(f.physical, f.x, &inverted), 1.0, 1e-12);
-  EXPECT_EQ(inverted, 0);
-  for (Eigen::Index v = 0; v < f.x.rows(); ++v)
-    for (int k = 0; k < 3; ++k)
-      if (!(f.freeAxes[v] >> k & 1))
-        EXPECT_EQ(f.x(v, k), entry(v, k));
 }

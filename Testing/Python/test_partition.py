@@ -127,8 +127,8 @@ def test_unit_cube_blocks_are_the_pillowed_cube():
 def test_octopus():
     # 452 vertices, one of them inside: the harmonic map crowds each long arm into a sliver
     # of its cube face, local untangling leaves 142 of the 4189 tets inverted; the global
-    # untangling leaves 1 and a refinement round repairs it: a bijection onto the cube, cut
-    # into 7 conforming blocks. (Their BlockCoords are not yet sound: test below.)
+    # untangling leaves 4, a refinement round and a second global run none: a bijection onto
+    # the cube, cut into 7 conforming blocks. (Their BlockCoords are not yet sound: below.)
     flt, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
     field = blocks.GetFieldData()
     assert field.GetArray("InvertedHarmonic").GetValue(0) > 100
@@ -143,8 +143,8 @@ def test_octopus():
 
 
 @pytest.mark.xfail(reason="the frustum block maps are not affine: large, flat octopus tets of the "
-                   "cube map fold in BlockCoords (211 after unfolding, most with a face on a "
-                   "diagonal block face, which the interior untangling cannot move)", strict=True)
+                   "cube map fold in BlockCoords; 258 stay folded after the untangling of the "
+                   "block interiors (whose block faces stay fixed)", strict=True)
 def test_octopus_block_coords_unfolded():
     _, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
     assert block_coords_folds(blocks) == [0] * 7
