@@ -1,11 +1,13 @@
 #include "vtkPillowPartition.h"
 
 #include "BoundarySurface.h"
+#include "ChainStraightening.h"
 #include "CubeSegmentation.h"
 #include "MeshValidation.h"
 #include "PillowMeshConversion.h"
 #include "PillowPartition.h"
 #include "PillowPartitionData.h"
+#include "SurfaceTopology.h"
 #include "VolumeParameterization.h"
 
 #include <vtkCellData.h>
@@ -211,6 +213,12 @@ int vtkPillowPartition::RequestData(
     addField<vtkIntArray>(blocks, "GlobalUntangleRuns", param.foldoverFreeRuns);
     addField<vtkIntArray>(blocks, "SlidBoundaryVertices", param.untangle.slidVertices);
     addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
+    vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
+    widest->SetName("WidestCornerAngles");
+    for (const pillow::CornerSectors& c :
+      pillow::cornerSectors(boundary.surface, pillow::surfaceTopology(boundary.surface), segmentation))
+      widest->InsertNextValue(c.widest());
+    blocks->GetFieldData()->AddArray(widest);
     vtkNew<vtkIntArray> patchIds;
     patchIds->SetName("PatchId");
     for (int p : segmentation.patchOfTriangle)

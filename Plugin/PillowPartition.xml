@@ -69,6 +69,7 @@
           point spacing) or where two corners sit close together (a curve under 0.3 of the mean
           of its parallel curves): no valid solid starts there. Try it when CurveFit reports no
           valid initial solids; `pillow run` does so by itself. Off: the corners as labelled.
+          Field data WidestCornerAngles: per cube corner, its widest patch angle (degrees).
         </Documentation>
       </IntVectorProperty>
 

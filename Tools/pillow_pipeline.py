@@ -263,13 +263,13 @@ def _run_chain_into(opts, work):
         return proxy
 
     # Where the partition or the initial solids (the curves stage) fail with the corners as
-    # labelled, the automatic segmentation is tried again with corner relocation
+    # segmented, the segmentation is tried again with corner relocation
     # (PillowPartition.RelocateCorners): it rescues some models and spoils others.
     fits_pillow = opts.method != "single" and opts.until != "partition"
-    relocations = {"auto": (0, 1), "always": (1,), "never": (0,)}[opts.relocate_corners]
+    relocations = {"auto": [0, 1], "always": [1], "never": [0]}[opts.relocate_corners]
     if opts.patches:
-        relocations = (0,)
-    first_error = None
+        relocations = [0]
+    errors = []
     for relocate in relocations:
         partition = ns["PillowPartition"](RelocateCorners=relocate, **partition_args)
         curves = stage_proxy(*chain[0], partition) if fits_pillow else None
@@ -279,14 +279,14 @@ def _run_chain_into(opts, work):
                 run_stage("curves", curves)
             break
         except PillowError as e:
-            if relocate == relocations[-1]:
-                if first_error and str(e) != first_error:
-                    raise PillowError("%s with relocated corners (as labelled: %s)" % (e, first_error))
-                raise
-            first_error = str(e)
+            errors.append(str(e))
             for proxy in (curves, partition):
                 if proxy:
                     pv.Delete(proxy)
+    else:
+        distinct = list(dict.fromkeys(errors))
+        raise PillowError(distinct[-1] if len(distinct) == 1 else
+                          "%s with relocated corners (as labelled: %s)" % (distinct[-1], distinct[0]))
     pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
 
     report = {
