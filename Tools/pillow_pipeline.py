@@ -319,6 +319,12 @@ def _run_chain_into(opts, work):
     sj = ns["ScaledJacobian"](Input=last)
     timed("quality", lambda: _update(sj, messages, "quality analysis failed"))
 
+    # The input's volume (tets, or the surface TetGen meshed), for the solids' volume error.
+    integral = pv.IntegrateVariables(Input=mesh)
+    volume_array = sm.Fetch(integral).GetCellData().GetArray("Volume")
+    input_volume = volume_array.GetValue(0) if volume_array else None
+    pv.Delete(integral)
+
     fit_data = sm.Fetch(last)
     solids_block = fit_data.GetBlock(0) if fit_data.IsA("vtkMultiBlockDataSet") else fit_data
     stats = sm.Fetch(sj, idx=1)
@@ -337,6 +343,9 @@ def _run_chain_into(opts, work):
             "volume": quality.get("Volume"),
             "elements": int(quality.get("Elements", 0)),
         },
+        "input_volume": input_volume,
+        "volume_rel_error": (abs(quality.get("Volume") - input_volume) / input_volume
+                             if input_volume and quality.get("Volume") is not None else None),
         "g1_kink_mean_deg": _field(solids_block, "G1KinkMean"),
         "g1_kink_max_deg": _field(solids_block, "G1KinkMax"),
         "g1_kink_by_stage": kinks,

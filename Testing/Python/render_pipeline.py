@@ -36,6 +36,11 @@ check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobi
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 # The tetrahedralized surface encloses less than the smooth ellipsoid (4/3 π 1.5·1·0.8).
 check(4.6 < q["volume"] < 5.03, "volume %s" % q["volume"])
+# The input is the 96-triangle polyhedron inside the ellipsoid (4.56): the fitted surface rounds
+# its facets out, between the two.
+check(4.5 < r["input_volume"] < q["volume"], "input volume %s" % r["input_volume"])
+check(r["volume_rel_error"] == abs(q["volume"] - r["input_volume"]) / r["input_volume"],
+      "volume error %s" % r["volume_rel_error"])
 xml = open(os.path.join(out, "a", "solids.xml"), encoding="utf-8").read()
 check(xml.count('type="TensorBSpline3"') == 7, "7 patches")
 interfaces = xml.split("<interfaces>")[1].split("</interfaces>")[0].strip().splitlines()
