@@ -191,12 +191,6 @@ void minimize(const Energy& energy, const Unknowns& u, Eigen::MatrixX3d& x, doub
       return;
   }
 }
-
-double guardOrientation(const Eigen::MatrixX3d& x, const GuardTriangle& g)
-{
-  const Eigen::RowVector3d a = x.row(g.vertices[0]);
-  return (x.row(g.vertices[1]) - a).cross(x.row(g.vertices[2]) - a)[g.axis];
-}
 } // namespace
 
 FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& physical, Eigen::MatrixX3d& x,

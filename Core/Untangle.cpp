@@ -28,13 +28,6 @@ Eigen::Matrix3d cofactor(const Eigen::Matrix3d& s)
   return c;
 }
 
-// Orientation of a guard triangle in its plane: the normal's component along the axis.
-double guardOrientation(const Eigen::MatrixX3d& x, const GuardTriangle& g)
-{
-  const Eigen::RowVector3d a = x.row(g.vertices[0]);
-  return (x.row(g.vertices[1]) - a).cross(x.row(g.vertices[2]) - a)[g.axis];
-}
-
 struct Problem
 {
   const Tets& tets;
@@ -158,6 +151,12 @@ struct Problem
   }
 };
 } // namespace
+
+double guardOrientation(const Eigen::MatrixX3d& x, const GuardTriangle& g)
+{
+  const Eigen::RowVector3d a = x.row(g.vertices[0]);
+  return (x.row(g.vertices[1]) - a).cross(x.row(g.vertices[2]) - a)[g.axis];
+}
 
 UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
   const std::vector<char>& freeAxes, const UntangleOptions& options, const std::vector<GuardTriangle>& guards)

@@ -28,6 +28,10 @@ struct GuardTriangle
   int axis = 0;
 };
 
+/// Orientation of a guard triangle in its plane under the map x: the normal's component along
+/// its axis (positive, negative, or 0 when flat).
+double guardOrientation(const Eigen::MatrixX3d& x, const GuardTriangle& g);
+
 struct UntangleOptions
 {
   /// Tets are "poor" while σ (signed volume over the mean |volume| of the tets around its
