@@ -40,10 +40,16 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
   if (validity)
   {
     const ControlPoints full = X + D;
-    if (cosine(dot, nn, gn) > o.deltaD && validity->accepts(full))
-      return cosine(dot, nn, gn);
+    const bool angleHolds = cosine(dot, nn, gn) > o.deltaD;
     if (o.weightSearch == GFDWeightSearch::ViolatingPoints)
+    {
+      // One full check: it tells both whether the whole move is valid and where it is not.
       search = validity->pointsOfViolations(full);
+      if (angleHolds && std::find(search.begin(), search.end(), 1) == search.end())
+        return cosine(dot, nn, gn);
+    }
+    else if (angleHolds && validity->accepts(full))
+      return cosine(dot, nn, gn);
   }
   const int n = o.tauSteps;
   std::vector<double> taus; // the weights keeping requirement 2), largest first

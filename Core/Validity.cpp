@@ -186,7 +186,7 @@ int ValidityConstraint::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
 
 std::vector<char> ValidityConstraint::pointsOfViolations(const ControlPoints& X)
 {
-  return std::vector<char>(static_cast<size_t>(X.rows()), 1);
+  return std::vector<char>(static_cast<size_t>(X.rows()), accepts(X) ? 0 : 1);
 }
 
 // ----------------------------------------------------------------------------------------
@@ -644,6 +644,40 @@ void CertifiedValidity::elementDeterminant(int worker, const BSplineSolid& h, in
   scratch_[worker].kernels[e.solid].determinant(el.coefs, el.hi - el.lo, out);
 }
 
+bool CertifiedValidity::pointInElement(int i, int id, std::array<int, 3>& j) const
+{
+  const Element& e = elements_[id];
+  const auto p = solids_[e.solid].degrees();
+  const auto n = solids_[e.solid].sizes();
+  for (const auto& [s, l] : pointRefs_[i])
+  {
+    if (s != e.solid)
+      continue;
+    const int ijk[3] = { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) };
+    bool inside = true;
+    for (int dir = 0; dir < 3 && inside; ++dir)
+    {
+      j[dir] = ijk[dir] - (ops_[s][dir].span[e.index[dir]] - p[dir]);
+      inside = j[dir] >= 0 && j[dir] <= p[dir];
+    }
+    return inside; // a point is at most once in a solid
+  }
+  return false;
+}
+
+Eigen::Vector3d CertifiedValidity::elementWidth(int id) const
+{
+  const Element& e = elements_[id];
+  Eigen::Vector3d width;
+  for (int dir = 0; dir < 3; ++dir)
+  {
+    const std::vector<double>& knots = solids_[e.solid].basis[dir].knots;
+    const int span = ops_[e.solid][dir].span[e.index[dir]];
+    width[dir] = knots[span + 1] - knots[span];
+  }
+  return width;
+}
+
 // With point i moved by τ d, H_u of element id changes by τ a d (a: the Bernstein coefficients
 // of the u-derivative of point i's basis function), likewise H_v, H_w; the terms with d twice
 // vanish, so det J changes by τ [a d·(H_v×H_w) + b d·(H_w×H_u) + c d·(H_u×H_v)], and by the
@@ -654,36 +688,25 @@ void CertifiedValidity::elementDeterminant(int worker, const BSplineSolid& h, in
 double CertifiedValidity::safeWeight(int i, int id, const Eigen::Vector3d& d) const
 {
   const Element& e = elements_[id];
-  const BSplineSolid& h = solids_[e.solid];
-  const auto p = h.degrees();
-  const auto n = h.sizes();
+  const auto p = solids_[e.solid].degrees();
   const Eigen::Vector3d& nb = bounds_[id];
   const double room = minDet_[id] - 1e-9 * nb.prod();
   if (!(room > 0))
     return 0;
   double growth = 0;
-  for (const auto& [s, l] : pointRefs_[i])
+  std::array<int, 3> j;
+  if (pointInElement(i, id, j))
   {
-    if (s != e.solid)
-      continue;
-    const int ijk[3] = { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) };
+    const Eigen::Vector3d width = elementWidth(id);
     double value[3], slope[3];
-    bool inside = true;
-    for (int dir = 0; dir < 3 && inside; ++dir)
+    for (int dir = 0; dir < 3; ++dir)
     {
-      const int span = ops_[s][dir].span[e.index[dir]];
-      const int j = ijk[dir] - (span - p[dir]);
-      inside = j >= 0 && j <= p[dir];
-      if (!inside)
-        break;
-      const int k = e.index[dir] * (p[dir] + 1) + j;
-      const double scale = p[dir] / (h.basis[dir].knots[span + 1] - h.basis[dir].knots[span]);
-      value[dir] = weightMax_[s][dir][k];
-      slope[dir] = scale * weightDiffMax_[s][dir][k];
+      const int k = e.index[dir] * (p[dir] + 1) + j[dir];
+      value[dir] = weightMax_[e.solid][dir][k];
+      slope[dir] = p[dir] / width[dir] * weightDiffMax_[e.solid][dir][k];
     }
-    if (inside)
-      growth += slope[0] * value[1] * value[2] * nb[1] * nb[2] +
-        value[0] * slope[1] * value[2] * nb[2] * nb[0] + value[0] * value[1] * slope[2] * nb[0] * nb[1];
+    growth = slope[0] * value[1] * value[2] * nb[1] * nb[2] + value[0] * slope[1] * value[2] * nb[2] * nb[0] +
+      value[0] * value[1] * slope[2] * nb[0] * nb[1];
   }
   const double rate = growth * d.norm();
   return rate > 0 ? room / rate : std::numeric_limits<double>::infinity();
@@ -883,8 +906,13 @@ int CertifiedValidity::relaxViolated(const ControlPoints& X)
 
 std::vector<char> CertifiedValidity::pointsOfViolations(const ControlPoints& X)
 {
-  const Check c = check(X, false);
+  Check c = check(X, false);
   std::vector<char> points(static_cast<size_t>(X.rows()), 0);
+  if (c.valid)
+  {
+    pending_ = std::move(c); // as accepts(X) leaves it
+    return points;
+  }
   for (size_t q = 0; q < c.elements.size(); ++q)
   {
     if (c.positive[q] || !enforced_[c.elements[q]])
@@ -942,31 +970,18 @@ void CertifiedValidity::pointMoveDeterminants(int i, const Eigen::Vector3d& d, c
     const Element& e = elements_[id];
     const BSplineSolid& h = solids_[e.solid];
     JacobianKernel& kernel = scratch_[worker].kernels[e.solid];
-    Eigen::Vector3d width;
-    for (int dir = 0; dir < 3; ++dir)
-    {
-      const int span = ops_[e.solid][dir].span[e.index[dir]];
-      width[dir] = h.basis[dir].knots[span + 1] - h.basis[dir].knots[span];
-    }
+    const Eigen::Vector3d width = elementWidth(id);
     if (cross_[id].empty())
     {
       const BezierElement el = extractElement(h, ops_[e.solid], e.index);
       cross_[id].resize(kernel.crossSize());
       kernel.crossProducts(el.coefs, width, cross_[id].data());
     }
-    const auto p = h.degrees();
-    const auto n = h.sizes();
+    std::array<int, 3> j{};
+    pointInElement(i, id, j); // ids are elements around point i
     std::array<const double*, 3> w{};
-    for (const auto& [s, l] : pointRefs_[i])
-      if (s == e.solid)
-      {
-        const int ijk[3] = { l % n[0], (l / n[0]) % n[1], l / (n[0] * n[1]) };
-        for (int dir = 0; dir < 3; ++dir)
-        {
-          const KnotExtraction& x = ops_[s][dir];
-          w[dir] = x.C[e.index[dir]].col(ijk[dir] - (x.span[e.index[dir]] - p[dir])).data();
-        }
-      }
+    for (int dir = 0; dir < 3; ++dir)
+      w[dir] = ops_[e.solid][dir].C[e.index[dir]].col(j[dir]).data();
     double* det = out + static_cast<size_t>(q) * stride_;
     kernel.pointChange(cross_[id].data(), w, d, width, det);
     const double* ref = det_.data() + static_cast<size_t>(id) * stride_;

@@ -83,8 +83,9 @@ public:
   /// between the weights of one line.
   virtual int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
     const std::vector<double>& weights);
-  /// Per point (row) of X: whether it is a point of an enforced condition violated at X. The
-  /// default marks every point (no condition is singled out).
+  /// Per point (row) of X: whether it is a point of an enforced condition violated at X, so
+  /// none is marked exactly when accepts(X) (and a following trySetReference(X) may reuse the
+  /// work). The default marks every point when X is not accepted (no condition singled out).
   virtual std::vector<char> pointsOfViolations(const ControlPoints& X);
   /// Number of conditions (enforced or not) violated at X.
   virtual int countViolations(const ControlPoints& X) = 0;
@@ -219,6 +220,10 @@ private:
   };
 
   void elementDeterminant(int worker, const BSplineSolid& h, int id, double* out);
+  /// Per direction the index (0..p) of point i among element id's control points; false
+  /// when the element does not depend on point i.
+  bool pointInElement(int i, int id, std::array<int, 3>& j) const;
+  Eigen::Vector3d elementWidth(int id) const; // its knot span per direction
   double safeWeight(int i, int id, const Eigen::Vector3d& d) const;
   void certifyChanged(int worker, int id, Check& c, int q);
   void refreshDeterminants(const std::vector<int>& ids);
