@@ -22,7 +22,6 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 namespace pillow
 {
@@ -578,15 +577,17 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
   // energy terms and elements are the block's own. So they run side by side, each with the
   // validity constraint of its own solid, and the result does not depend on the schedule.
   std::vector<ControlPoints> fitted(kPillowBlocks);
+  std::vector<std::vector<char>> fixed(kPillowBlocks); // per block, its problem's fixed rows
   std::vector<int> iterations(kPillowBlocks, 0);
   std::vector<std::string> errors(kPillowBlocks);
   std::atomic<int> done{ 0 };
-  WorkerPool pool(std::min(2, static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  WorkerPool pool;
   pool.run(kPillowBlocks, [&](int worker, int b) {
     try
     {
       ControlPoints X = X0;
       StageProblem sp = freeRows(fit, grids[b]);
+      fixed[b] = sp.fixed;
       if (anyFree(sp))
       {
         const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
@@ -619,13 +620,9 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
       throw std::runtime_error(e);
   ControlPoints X = X0;
   for (int b = 0; b < kPillowBlocks; ++b)
-    for (int k = 1; k + 1 < grids[b].sizes[2]; ++k)
-      for (int j = 1; j + 1 < grids[b].sizes[1]; ++j)
-        for (int i = 1; i + 1 < grids[b].sizes[0]; ++i)
-        {
-          const int row = grids[b].point(i, j, k);
-          X.row(row) = fitted[b].row(row);
-        }
+    for (Eigen::Index row = 0; row < X.rows(); ++row)
+      if (!fixed[b][row])
+        X.row(row) = fitted[b].row(row);
   scatterGlobal(fit.topology, X, fit.solids);
   int total = 0;
   for (int n : iterations)
