@@ -27,8 +27,8 @@ struct VolumeParameterizationOptions
   /// in it), boundary edges inside a patch with both ends on one edge chain (a flat triangle) —
   /// and at their centroids the inner faces whose three vertices share a patch (the boundary
   /// map puts them in a cube face, with tets on both sides) and the inner face of each cap tet
-  /// (three boundary faces) the boundary map makes flat. false: the mesh as given (the paper's setting; such meshes keep flat or
-  /// inverted tets).
+  /// (three boundary faces) the boundary map makes flat. false: the mesh as given (the paper's
+  /// setting; such meshes keep flat or inverted tets).
   bool splitConstrainedEdges = true;
   /// Beyond the paper: untangling may slide boundary vertices within their cube face and
   /// edge-chain vertices along their cube edge (corners stay), keeping every boundary
