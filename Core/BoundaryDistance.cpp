@@ -1,5 +1,9 @@
 #include "BoundaryDistance.h"
 
+#include "BoundarySurface.h"
+#include "PillowLayout.h"
+#include "SurfaceDistance.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -103,6 +107,54 @@ double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eige
   return best;
 }
 
+// An input's boundary triangles with, per vertex, ‖H(u_i) − V_i‖: the distance of the vertex to
+// the point of the solids' boundary at its parameters, an upper bound of its distance to that
+// boundary (no projection: every run measures it, a Newton projection per vertex costs seconds).
+struct ParameterBoundedSurface
+{
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<double> bounds;
+  std::vector<std::array<int, 3>> triangles;
+
+  // The triangles t of `boundary` with keep(t); image(s) is the solid point of surface vertex s.
+  template <typename Keep, typename Image>
+  void add(const TetBoundary& boundary, Keep&& keep, Image&& image)
+  {
+    std::vector<int> id(static_cast<size_t>(boundary.surface.vertices.rows()), -1);
+    for (Eigen::Index t = 0; t < boundary.surface.triangles.rows(); ++t)
+    {
+      if (!keep(t))
+        continue;
+      std::array<int, 3> tri;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int s = boundary.surface.triangles(t, k);
+        if (id[s] < 0)
+        {
+          id[s] = static_cast<int>(vertices.size());
+          vertices.push_back(boundary.surface.vertices.row(s).transpose());
+          bounds.push_back((image(s) - vertices.back()).norm());
+        }
+        tri[k] = id[s];
+      }
+      triangles.push_back(tri);
+    }
+  }
+
+  TwoSidedDistance measure(const MultiPatch& mp) const
+  {
+    TriMesh surface;
+    surface.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
+    for (size_t i = 0; i < vertices.size(); ++i)
+      surface.vertices.row(static_cast<Eigen::Index>(i)) = vertices[i].transpose();
+    surface.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+    for (size_t t = 0; t < triangles.size(); ++t)
+      surface.triangles.row(static_cast<Eigen::Index>(t)) << triangles[t][0], triangles[t][1], triangles[t][2];
+    return twoSidedBoundaryDistance(mp, surface,
+      Eigen::Map<const Eigen::VectorXd>(bounds.data(), static_cast<Eigen::Index>(bounds.size())));
+  }
+};
+
 } // namespace
 
 Eigen::VectorXd distancesToBoundary(const MultiPatch& mp, const Eigen::MatrixX3d& points,
@@ -138,6 +190,76 @@ FitError boundaryFittingError(const MultiPatch& mp, const Eigen::MatrixX3d& poin
   const BoundaryDistanceOptions& options)
 {
   return relativeFitError(distancesToBoundary(mp, points, options), points);
+}
+
+Eigen::MatrixX3d boundarySamples(const MultiPatch& mp, int samplesPerElement)
+{
+  BoundaryDistanceOptions sampling;
+  sampling.samplesPerElement = samplesPerElement;
+  sampling.maxSamplesPerDirection = std::numeric_limits<int>::max(); // every face at full density
+  std::vector<Eigen::MatrixX3d> faces;
+  Eigen::Index n = 0;
+  for (const PatchSide& side : mp.boundaries)
+  {
+    faces.push_back(sampleFace(boundarySurface(mp.patches[side.patch], side.side), sampling).points);
+    n += faces.back().rows();
+  }
+  Eigen::MatrixX3d out(n, 3);
+  n = 0;
+  for (const Eigen::MatrixX3d& f : faces)
+  {
+    out.middleRows(n, f.rows()) = f;
+    n += f.rows();
+  }
+  return out;
+}
+
+TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& surface,
+  const Eigen::VectorXd& meshToSolid)
+{
+  // Both sides over the input's diagonal: relativeFitError divides by the diagonal of the
+  // points it is given, here always the surface's vertices.
+  const FitError solidSide =
+    relativeFitError(SurfaceDistance(surface).distances(boundarySamples(mp)), surface.vertices);
+  TwoSidedDistance d;
+  d.meshToSolidMax = relativeFitError(meshToSolid, surface.vertices).maxRel;
+  d.solidToMeshMax = solidSide.maxRel;
+  d.solidToMeshRms = solidSide.rmsRel;
+  return d;
+}
+
+TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition)
+{
+  ParameterBoundedSurface outer;
+  for (int b = 1; b < kPillowBlocks; ++b)
+  {
+    const PillowSubVolume& block = partition.blocks[b];
+    const TetBoundary boundary = boundaryOfTetMesh(block.mesh);
+    // Block coordinates are exactly 0 on a block face (PillowPartition.h): a boundary triangle
+    // of the block with c = 0 at its three corners lies in the frustum's outer face.
+    auto coords = [&](int s) { return block.blockCoords.row(boundary.tetVertex[s]).transpose(); };
+    outer.add(boundary,
+      [&](Eigen::Index t) {
+        for (int k = 0; k < 3; ++k)
+          if (coords(boundary.surface.triangles(t, k))[2] != 0.0)
+            return false;
+        return true;
+      },
+      [&](int s) { return evaluateSolid(mp.patches[b], coords(s), 0).x; });
+  }
+  return outer.measure(mp);
+}
+
+TwoSidedDistance singleBoundaryDistance(const MultiPatch& mp, const TetMesh& mesh,
+  const Eigen::MatrixX3d& cubeCoords)
+{
+  ParameterBoundedSurface outer;
+  const TetBoundary boundary = boundaryOfTetMesh(mesh);
+  outer.add(boundary, [](Eigen::Index) { return true; }, [&](int s) {
+    const Eigen::Vector3d u = cubeCoords.row(boundary.tetVertex[s]).transpose();
+    return evaluateSolid(mp.patches[0], u.cwiseMax(0.0).cwiseMin(1.0), 0).x;
+  });
+  return outer.measure(mp);
 }
 
 } // namespace pillow

@@ -1,10 +1,15 @@
-// Distance from points to the outer boundary surface of a set of solids (the sides listed in
-// MultiPatch::boundaries): the fitting error of `pillow check --mesh`, which knows the mesh but
-// not the parameters u_i of its vertices that the contract's ‖H(u_i) − V_i‖ needs.
+// Distance between the outer boundary surface of a set of solids (the sides listed in
+// MultiPatch::boundaries) and the input's boundary surface, both ways: from points to the
+// solids' boundary (the fitting error of `pillow check --mesh`, which knows the mesh but not
+// the parameters u_i of its vertices that the contract's ‖H(u_i) − V_i‖ needs), and from
+// samples of the solids' boundary to the input's triangles (SurfaceDistance.h).
 #pragma once
 
 #include "FitMetrics.h"
 #include "MultiPatch.h"
+#include "TetMesh.h"
+
+#include <algorithm>
 
 namespace pillow
 {
@@ -25,5 +30,35 @@ Eigen::VectorXd distancesToBoundary(const MultiPatch& mp, const Eigen::MatrixX3d
 /// RMS and max of distancesToBoundary over the points, divided by their bounding-box diagonal.
 FitError boundaryFittingError(const MultiPatch& mp, const Eigen::MatrixX3d& points,
   const BoundaryDistanceOptions& options = {});
+
+/// Points of the solids' boundary faces: per direction of a face, samplesPerElement per Bézier
+/// element and the face's last parameter (element breaks included, so corners and edges too).
+Eigen::MatrixX3d boundarySamples(const MultiPatch& mp, int samplesPerElement = 4);
+
+/// The two sides of the boundary distance, divided by the input surface's bounding-box diagonal.
+struct TwoSidedDistance
+{
+  double meshToSolidMax = 0; // over the surface's vertices, distance to the solids' boundary
+  double solidToMeshMax = 0; // over boundarySamples, distance to the surface's triangles
+  double solidToMeshRms = 0;
+  /// Estimate of the Hausdorff distance of the two surfaces (both sides sampled).
+  double max() const { return std::max(meshToSolidMax, solidToMeshMax); }
+};
+
+/// The two sides from the mesh side's distances of surface.vertices (exact, as from
+/// distancesToBoundary, or upper bounds) and the solid side measured here.
+TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& surface,
+  const Eigen::VectorXd& meshToSolid);
+
+/// The pipeline's boundary distance of the 7 pillow solids (mp, patches in block order) to the
+/// input's boundary: the partition's triangles on the outer block faces (local c = 0). The mesh
+/// side takes ‖H_b(u_i) − V_i‖ at those vertices, u_i their block coordinates: H_b(u_i) lies on
+/// the solids' boundary, so it bounds the distance from above without a projection.
+TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition);
+
+/// The same for one solid over the whole cube (the `single` method): the tet mesh's boundary,
+/// the mesh side from each boundary vertex's cube parameters (on the cube's boundary).
+TwoSidedDistance singleBoundaryDistance(const MultiPatch& mp, const TetMesh& mesh,
+  const Eigen::MatrixX3d& cubeCoords);
 
 } // namespace pillow
