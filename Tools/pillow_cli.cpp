@@ -29,7 +29,10 @@ const char* const kHelp =
   "  --mesh MESH (.vtu .vtp .vtk .stl .ply .obj; a tet mesh or a closed surface) adds\n"
   "  fitting_error_rms_rel and fitting_error_max_rel: the RMS and max distance of the\n"
   "  mesh's boundary vertices to the closest point of the solids' outer boundary faces,\n"
-  "  divided by the mesh's bounding-box diagonal, and fitting_error_points (their number).\n";
+  "  divided by the mesh's bounding-box diagonal, and fitting_error_points (their number);\n"
+  "  and boundary_distance_rel {mesh_to_solid_max (the same max), solid_to_mesh_max and\n"
+  "  solid_to_mesh_rms (samples of the solids' outer boundary to the mesh's boundary\n"
+  "  triangles), max (the two-sided estimate)}, over the same diagonal.\n";
 
 int usage(const std::string& problem)
 {
@@ -50,11 +53,20 @@ std::string withFields(std::string object, const std::string& fields)
   return object;
 }
 
-std::string fittingErrorFields(const pillow::FitError& e, Eigen::Index points)
+// Both sides against the mesh's boundary surface; the mesh side by exact projection of its
+// vertices (distancesToBoundary), which `run` replaces by a cheaper upper bound.
+std::string meshDistanceFields(const pillow::MultiPatch& mp, const pillow::TriMesh& boundary)
 {
+  const Eigen::VectorXd d = pillow::distancesToBoundary(mp, boundary.vertices);
+  const pillow::FitError e = pillow::relativeFitError(d, boundary.vertices);
+  const pillow::TwoSidedDistance two = pillow::twoSidedBoundaryDistance(mp, boundary, d);
   return "\"fitting_error_rms_rel\":" + pillow::jsonNumber(e.rmsRel) +
     ",\"fitting_error_max_rel\":" + pillow::jsonNumber(e.maxRel) +
-    ",\"fitting_error_points\":" + std::to_string(points);
+    ",\"fitting_error_points\":" + std::to_string(boundary.vertices.rows()) +
+    ",\"boundary_distance_rel\":{\"mesh_to_solid_max\":" + pillow::jsonNumber(two.meshToSolidMax) +
+    ",\"solid_to_mesh_max\":" + pillow::jsonNumber(two.solidToMeshMax) +
+    ",\"solid_to_mesh_rms\":" + pillow::jsonNumber(two.solidToMeshRms) +
+    ",\"max\":" + pillow::jsonNumber(two.max()) + "}";
 }
 
 int check(int argc, char** argv)
@@ -75,12 +87,12 @@ int check(int argc, char** argv)
     else
       return usage(std::string("check: unexpected argument '") + argv[i] + "'");
   }
-  Eigen::MatrixX3d points;
+  pillow::TriMesh boundary;
   if (!mesh.empty())
   {
 #ifdef PILLOW_CLI_MESH
     std::string error;
-    if (!pillow::readMeshBoundaryPoints(mesh, points, error))
+    if (!pillow::readMeshBoundary(mesh, boundary, error))
       return fail(mesh, error);
 #else
     return usage("check: --mesh needs the VTK readers (build with PILLOW_WITH_PARAVIEW=ON)");
@@ -91,7 +103,7 @@ int check(int argc, char** argv)
     const pillow::MultiPatch mp = pillow::readGismoXml(path);
     std::string json = pillow::qualityJson(pillow::assessQuality(mp.patches));
     if (!mesh.empty())
-      json = withFields(json, fittingErrorFields(pillow::boundaryFittingError(mp, points), points.rows()));
+      json = withFields(json, meshDistanceFields(mp, boundary));
     std::cout << json << "\n";
     return 0;
   }

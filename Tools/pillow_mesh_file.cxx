@@ -95,30 +95,21 @@ vtkSmartPointer<vtkDataSet> readDataSet(const std::string& path, std::string& er
   return nullptr;
 }
 
-Eigen::MatrixX3d rowsOf(const Eigen::MatrixX3d& vertices, const Eigen::VectorXi& ids)
+bool repairedSurface(vtkPolyData* poly, TriMesh& boundary, std::string& error)
 {
-  Eigen::MatrixX3d out(ids.size(), 3);
-  for (Eigen::Index i = 0; i < ids.size(); ++i)
-    out.row(i) = vertices.row(ids[i]);
-  return out;
-}
-
-bool surfacePoints(vtkPolyData* poly, Eigen::MatrixX3d& points, std::string& error)
-{
-  TriMesh surface, clean;
+  TriMesh surface;
   if (!vtk::fromPolyData(poly, surface, error))
     return false;
-  const ValidationResult r = repairSurface(surface, clean);
+  const ValidationResult r = repairSurface(surface, boundary);
   if (!r.ok)
   {
     error = r.message;
     return false;
   }
-  points = clean.vertices;
   return true;
 }
 
-bool tetMeshPoints(vtkDataSet* data, Eigen::MatrixX3d& points, std::string& error)
+bool tetMeshBoundary(vtkDataSet* data, TriMesh& boundary, std::string& error)
 {
   TetMesh raw, mesh;
   std::vector<int> vertexMap;
@@ -130,13 +121,13 @@ bool tetMeshPoints(vtkDataSet* data, Eigen::MatrixX3d& points, std::string& erro
     error = r.message;
     return false;
   }
-  points = rowsOf(mesh.vertices, boundaryOfTetMesh(mesh).tetVertex);
+  boundary = boundaryOfTetMesh(mesh).surface;
   return true;
 }
 
 } // namespace
 
-bool readMeshBoundaryPoints(const std::string& path, Eigen::MatrixX3d& points, std::string& error)
+bool readMeshBoundary(const std::string& path, TriMesh& boundary, std::string& error)
 {
   if (!std::ifstream(path).good())
   {
@@ -151,8 +142,8 @@ bool readMeshBoundaryPoints(const std::string& path, Eigen::MatrixX3d& points, s
     return false;
   }
   if (auto* poly = vtkPolyData::SafeDownCast(data))
-    return surfacePoints(poly, points, error);
-  return tetMeshPoints(data, points, error);
+    return repairedSurface(poly, boundary, error);
+  return tetMeshBoundary(data, boundary, error);
 }
 
 } // namespace pillow

@@ -1,9 +1,9 @@
 // The mesh of `pillow check --mesh`: read with VTK's readers by file extension, validated like
-// the pipeline's input, reduced to the points the fitting error is measured at — the vertices
-// of the boundary surface (of a tet mesh, or the repaired closed surface `run` would mesh).
+// the pipeline's input, reduced to what the boundary distance is measured on — the boundary
+// surface (of a tet mesh, or the repaired closed surface `run` would mesh).
 #pragma once
 
-#include <Eigen/Dense>
+#include "TetMesh.h"
 
 #include <string>
 
@@ -11,6 +11,6 @@ namespace pillow
 {
 
 /// false and a one-line reason when the file cannot be read or is not a valid input mesh.
-bool readMeshBoundaryPoints(const std::string& path, Eigen::MatrixX3d& points, std::string& error);
+bool readMeshBoundary(const std::string& path, TriMesh& boundary, std::string& error);
 
 } // namespace pillow

@@ -1,5 +1,6 @@
 """`pillow-cli check SOLIDS.xml --mesh MESH`: the fitting error of the solids against a mesh's
-boundary vertices (distance to the solids' boundary over the mesh's bounding-box diagonal),
+boundary vertices (distance to the solids' boundary over the mesh's bounding-box diagonal) and
+the two-sided boundary distance,
 checked on the pillowed unit cube against meshes of the cube and of a cube scaled about its
 centre (exact distances), from a tet mesh and from a closed surface; bad meshes give one line.
 Quality and fitting error do not change when solids and mesh are scaled or moved far away.
@@ -93,6 +94,25 @@ def test_fitting_error_against_a_scaled_cube(kind, scale):
     assert q["fitting_error_max_rel"] == pytest.approx(mx, abs=tol)
     if scale == 1.1:
         assert q["fitting_error_max_rel"] == pytest.approx(0.05 / 1.1, abs=tol)  # the corners
+
+
+# The solids' side of the two-sided distance (samples of the unit cube's faces to the scaled
+# cube's triangles): inside the larger cube, every sample is 0.05 from its nearest face; outside
+# the smaller one, the unit cube's corners are 0.05·√3 from its corners.
+@pytest.mark.parametrize("scale,solid_to_mesh", [(1.0, 0.0), (1.1, 0.05), (0.9, 0.05 * math.sqrt(3))])
+def test_two_sided_boundary_distance_against_a_scaled_cube(scale, solid_to_mesh):
+    r = check("--mesh", cube_tet_mesh(scale))
+    assert r.returncode == 0, r.stderr
+    q = json.loads(r.stdout)
+    b = q["boundary_distance_rel"]
+    diag = scale * math.sqrt(3)
+    assert b["mesh_to_solid_max"] == q["fitting_error_max_rel"]
+    assert b["solid_to_mesh_max"] == pytest.approx(solid_to_mesh / diag, abs=1e-12)
+    if scale >= 1:
+        assert b["solid_to_mesh_rms"] == pytest.approx(solid_to_mesh / diag, abs=1e-12)
+    else:
+        assert 0.05 / diag < b["solid_to_mesh_rms"] < b["solid_to_mesh_max"]
+    assert b["max"] == max(b["mesh_to_solid_max"], b["solid_to_mesh_max"])
 
 
 @pytest.mark.parametrize("name,problem", [
