@@ -3,10 +3,12 @@
 #include "PillowDataConversion.h"
 #include "PillowPartitionData.h"
 
+#include "BoundaryDistance.h"
 #include "FitMetrics.h"
 #include "PillowFitting.h"
 
 #include <vtkCompositeDataSet.h>
+#include <vtkDataArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -26,6 +28,12 @@ std::string fieldString(vtkDataObject* d, const char* name)
 {
   auto* a = d ? vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray(name)) : nullptr;
   return a && a->GetNumberOfValues() ? a->GetValue(0) : std::string();
+}
+
+double fieldDouble(vtkDataObject* d, const char* name)
+{
+  vtkDataArray* a = d ? d->GetFieldData()->GetArray(name) : nullptr;
+  return a && a->GetNumberOfTuples() ? a->GetTuple1(0) : 0.0;
 }
 
 void setString(vtkDataObject* d, const char* name, const std::string& value)
@@ -129,7 +137,14 @@ int vtkPillowFitFilter::RequestData(
 
     // 3. Measures of the result and the output blocks.
     const pillow::FitError fe = pillow::pillowFittingError(fit.solids, partition);
-    const pillow::KinkStats kinks = pillow::g1Kinks(pillow::computeTopology(fit.solids));
+    const pillow::MultiPatch topology = pillow::computeTopology(fit.solids);
+    const pillow::KinkStats kinks = pillow::g1Kinks(topology);
+    // The mesh side is the parametric upper bound (BoundaryDistance.h), the price of measuring
+    // it after every stage; its seconds add up over the stages for the report.
+    const auto distanceStart = std::chrono::steady_clock::now();
+    const pillow::TwoSidedDistance boundary = pillow::pillowBoundaryDistance(topology, partition);
+    const double distanceSeconds = fieldDouble(solidsData, "BoundaryDistanceSeconds") +
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - distanceStart).count();
 
     auto solids = pillow::vtk::toMultiBlock(fit.solids);
     setString(solids, "Stage", stage);
@@ -152,6 +167,10 @@ int vtkPillowFitFilter::RequestData(
     setDouble(solids, "FittingErrorMax", fe.maxRel);
     setDouble(solids, "G1KinkMean", kinks.meanDeg);
     setDouble(solids, "G1KinkMax", kinks.maxDeg);
+    setDouble(solids, "BoundaryDistanceMeshToSolid", boundary.meshToSolidMax);
+    setDouble(solids, "BoundaryDistanceSolidToMesh", boundary.solidToMeshMax);
+    setDouble(solids, "BoundaryDistanceSolidToMeshRMS", boundary.solidToMeshRms);
+    setDouble(solids, "BoundaryDistanceSeconds", distanceSeconds);
 
     output->SetNumberOfBlocks(2);
     output->SetBlock(0, solids);

@@ -6,7 +6,10 @@
  * Output: a multiblock {"Solids": the 7 control nets, "Partition": the 7 sub-volumes passed
  * on}, with field data on "Solids": Stage, Grid, Degree, Weights and StageSeconds (JSON),
  * FittingErrorRMS / FittingErrorMax (relative to the bbox diagonal), G1KinkMean / G1KinkMax
- * (degrees). Errors: vtkErrorMacro and an empty output.
+ * (degrees), BoundaryDistanceMeshToSolid / BoundaryDistanceSolidToMesh (max) /
+ * BoundaryDistanceSolidToMeshRMS (the two sides of the outer boundary's distance to the input's,
+ * relative to its bbox diagonal; pillow::pillowBoundaryDistance) and BoundaryDistanceSeconds
+ * (their cost, summed over the stages). Errors: vtkErrorMacro and an empty output.
  */
 #pragma once
 

@@ -1,7 +1,9 @@
 #include "vtkSingleSolidFit.h"
 
 #include "PillowDataConversion.h"
+#include "PillowMeshConversion.h"
 
+#include "BoundaryDistance.h"
 #include "FitMetrics.h"
 #include "LeastSquaresFit.h"
 #include "PillowFitting.h"
@@ -21,6 +23,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 vtkStandardNewMacro(vtkSingleSolidFit);
 
@@ -71,6 +75,15 @@ int vtkSingleSolidFit::RequestData(
     const pillow::BSplineSolid solid = pillow::fitSolidLeastSquares(basis, params, points);
     this->UpdateProgress(0.9);
     const pillow::FitError fe = pillow::singleFittingError(solid, points, params);
+    const auto distanceStart = std::chrono::steady_clock::now();
+    pillow::TetMesh mesh;
+    std::string error;
+    if (!pillow::vtk::fromDataSet(input, mesh, error))
+      throw std::runtime_error(error);
+    const pillow::TwoSidedDistance boundary =
+      pillow::singleBoundaryDistance(pillow::computeTopology({ solid }), mesh, params);
+    const double distanceSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - distanceStart).count();
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
     auto solids = pillow::vtk::toMultiBlock({ solid });
@@ -84,6 +97,10 @@ int vtkSingleSolidFit::RequestData(
     addDouble("FittingErrorMax", fe.maxRel);
     addDouble("G1KinkMean", 0.0);
     addDouble("G1KinkMax", 0.0);
+    addDouble("BoundaryDistanceMeshToSolid", boundary.meshToSolidMax);
+    addDouble("BoundaryDistanceSolidToMesh", boundary.solidToMeshMax);
+    addDouble("BoundaryDistanceSolidToMeshRMS", boundary.solidToMeshRms);
+    addDouble("BoundaryDistanceSeconds", distanceSeconds);
     addDouble("Degree", this->Degree);
     vtkNew<vtkIntArray> g;
     g->SetName("Grid");

@@ -58,13 +58,15 @@ def table_md(rows):
         "One row per model and method (`pillow`: 7 solids, GFD with validity constraints; "
         "`single`: one unconstrained least-squares solid, the paper's ref. [20]). Fitting error "
         "= RMS over tet vertices / bbox diagonal. Vol err = |solids' volume − input's| / input's. "
+        "Bnd dist = two-sided distance of the solids' outer boundary and the input's boundary "
+        "(max of both sides) / bbox diagonal. "
         "Low SJ = share of volume with scaled Jacobian "
         "in (0, 0.2]. Certified = det J > 0 proven on every Bézier element.",
         "",
-        "| model | method | vertices | grid | fit err | vol err | low SJ | min SJ | mean SJ | certified "
+        "| model | method | vertices | grid | fit err | vol err | bnd dist | low SJ | min SJ | mean SJ | certified "
         "| G1 kink mean/max (°) | kink mean after solids → smooth (°) | seconds (stages) | total s "
         "| peak MB |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         q = r.get("quality") or {}
@@ -74,10 +76,11 @@ def table_md(rows):
         kinks = r.get("g1_kink_by_stage") or {}
         smoothing = "%s → %s" % (fmt((kinks.get("solids") or [None])[0], ".2f"),
                                  fmt((kinks.get("smooth") or [None])[0], ".2f")) if kinks else "—"
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |" % (
             r.get("model"), r.get("method"), r.get("input_vertices", "—"),
             "×".join(map(str, grid)) if grid else "—",
             fmt(r.get("fitting_error_rms_rel"), ".2e"), fmt(r.get("volume_rel_error"), ".2%"),
+            fmt((r.get("boundary_distance_rel") or {}).get("max"), ".2%"),
             fmt(q.get("low_sj_volume_ratio"), ".2%"),
             fmt(q.get("min_scaled_jacobian"), ".4f"), fmt(q.get("avg_scaled_jacobian"), ".4f"),
             "yes" if q.get("certified_positive") else ("no" if q else r.get("error", "failed")),

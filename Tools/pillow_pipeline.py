@@ -346,6 +346,8 @@ def _run_chain_into(opts, work):
         "input_volume": input_volume,
         "volume_rel_error": (abs(quality.get("Volume") - input_volume) / input_volume
                              if input_volume and quality.get("Volume") is not None else None),
+        "boundary_distance_rel": _boundary_distance(solids_block),
+        "boundary_distance_seconds": _field(solids_block, "BoundaryDistanceSeconds"),
         "g1_kink_mean_deg": _field(solids_block, "G1KinkMean"),
         "g1_kink_max_deg": _field(solids_block, "G1KinkMax"),
         "g1_kink_by_stage": kinks,
@@ -404,6 +406,20 @@ def _table_row(table):
         col = table.GetColumn(c)
         row[col.GetName()] = col.GetVariantValue(0).ToDouble() if col.GetNumberOfTuples() else None
     return row
+
+
+def _boundary_distance(solids):
+    """The two sides of the distance between the solids' outer boundary and the input's boundary
+    triangles, over the input's bbox diagonal (the fit filters' field data). The mesh side is
+    ‖H(u_i) − V_i‖ at the boundary vertices, an upper bound of their distance to the solids'
+    boundary; `max` is the two-sided (Hausdorff) estimate."""
+    sides = {"mesh_to_solid_max": _field(solids, "BoundaryDistanceMeshToSolid"),
+             "solid_to_mesh_max": _field(solids, "BoundaryDistanceSolidToMesh"),
+             "solid_to_mesh_rms": _field(solids, "BoundaryDistanceSolidToMeshRMS")}
+    if None in sides.values():
+        return None
+    sides["max"] = max(sides["mesh_to_solid_max"], sides["solid_to_mesh_max"])
+    return sides
 
 
 def _field_json(data, name, default):

@@ -1,6 +1,7 @@
 """`./pillow demo` as users meet it: the whole chain on the bundled sample surface writes every
-contract file, certified, with the fitting error and quality of the small ellipsoid (pvbatch
-under Xvfb: it renders jacobian.png)."""
+contract file, certified, with the fitting error, boundary distance and quality of the small
+ellipsoid (pvbatch under Xvfb: it renders jacobian.png; its script namespace has numpy's max,
+hence sorted() below)."""
 import json
 import os
 import sys
@@ -27,4 +28,11 @@ check(r["grid"] == [6, 6, 6, 4] and q["elements"] == 27 + 6 * 9, "grid %s, %s el
 check(q["certified_positive"] and q["uncertified_elements"] == 0, "certified")
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
-print("demo ok:", r["fitting_error_rms_rel"], q["avg_scaled_jacobian"])
+# The two-sided boundary distance: the coarse sample polyhedron (74 vertices) against the smooth
+# solids, 2.6-2.7 % of the diagonal on both sides when this was written.
+b = r["boundary_distance_rel"]
+check(0 < b["solid_to_mesh_rms"] < b["solid_to_mesh_max"] and 0 < b["mesh_to_solid_max"]
+      and b["max"] == sorted([b["mesh_to_solid_max"], b["solid_to_mesh_max"]])[-1] < 0.05,
+      "boundary distance %s" % b)
+check(0 < r["boundary_distance_seconds"] < 5, "boundary distance seconds %s" % r["boundary_distance_seconds"])
+print("demo ok:", r["fitting_error_rms_rel"], q["avg_scaled_jacobian"], b["max"])
