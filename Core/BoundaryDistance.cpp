@@ -107,6 +107,37 @@ double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eige
   return best;
 }
 
+// The boundary faces of `mesh` (faces of one tet only) whose three corners v all have
+// onSurface(v). Only those faces are sorted to pair the shared ones, not all four of every tet
+// as boundaryOfTetMesh does: this runs after every fitting stage, on 10^5 tets and more.
+template <typename OnSurface>
+std::vector<std::array<int, 3>> boundaryFacesWhere(const TetMesh& mesh, OnSurface&& onSurface)
+{
+  std::vector<std::array<int, 3>> faces;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (const int* f : kTetFaces)
+    {
+      std::array<int, 3> face{ mesh.tets(t, f[0]), mesh.tets(t, f[1]), mesh.tets(t, f[2]) };
+      if (onSurface(face[0]) && onSurface(face[1]) && onSurface(face[2]))
+      {
+        std::sort(face.begin(), face.end());
+        faces.push_back(face);
+      }
+    }
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::array<int, 3>> once;
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j] == faces[i])
+      ++j;
+    if (j == i + 1)
+      once.push_back(faces[i]);
+    i = j;
+  }
+  return once;
+}
+
 // An input's boundary triangles with, per vertex, ‖H(u_i) − V_i‖: the distance of the vertex to
 // the point of the solids' boundary at its parameters, an upper bound of its distance to that
 // boundary (no projection: every run measures it, a Newton projection per vertex costs seconds).
@@ -116,26 +147,24 @@ struct ParameterBoundedSurface
   std::vector<double> bounds;
   std::vector<std::array<int, 3>> triangles;
 
-  // The triangles t of `boundary` with keep(t); image(s) is the solid point of surface vertex s.
-  template <typename Keep, typename Image>
-  void add(const TetBoundary& boundary, Keep&& keep, Image&& image)
+  // The triangles (vertex ids of mesh) of a mesh; image(v) is the solid point of its vertex v.
+  template <typename Image>
+  void add(const TetMesh& mesh, const std::vector<std::array<int, 3>>& meshTriangles, Image&& image)
   {
-    std::vector<int> id(static_cast<size_t>(boundary.surface.vertices.rows()), -1);
-    for (Eigen::Index t = 0; t < boundary.surface.triangles.rows(); ++t)
+    std::vector<int> id(static_cast<size_t>(mesh.vertices.rows()), -1);
+    for (const std::array<int, 3>& t : meshTriangles)
     {
-      if (!keep(t))
-        continue;
       std::array<int, 3> tri;
       for (int k = 0; k < 3; ++k)
       {
-        const int s = boundary.surface.triangles(t, k);
-        if (id[s] < 0)
+        const int v = t[k];
+        if (id[v] < 0)
         {
-          id[s] = static_cast<int>(vertices.size());
-          vertices.push_back(boundary.surface.vertices.row(s).transpose());
-          bounds.push_back((image(s) - vertices.back()).norm());
+          id[v] = static_cast<int>(vertices.size());
+          vertices.push_back(mesh.vertices.row(v).transpose());
+          bounds.push_back((image(v) - vertices.back()).norm());
         }
-        tri[k] = id[s];
+        tri[k] = id[v];
       }
       triangles.push_back(tri);
     }
@@ -233,19 +262,11 @@ TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartit
   ParameterBoundedSurface outer;
   for (int b = 1; b < kPillowBlocks; ++b)
   {
+    // Block coordinates are exactly 0 on a block face (PillowPartition.h): a boundary face of
+    // the block with c = 0 at its three corners lies in the frustum's outer face.
     const PillowSubVolume& block = partition.blocks[b];
-    const TetBoundary boundary = boundaryOfTetMesh(block.mesh);
-    // Block coordinates are exactly 0 on a block face (PillowPartition.h): a boundary triangle
-    // of the block with c = 0 at its three corners lies in the frustum's outer face.
-    auto coords = [&](int s) { return block.blockCoords.row(boundary.tetVertex[s]).transpose(); };
-    outer.add(boundary,
-      [&](Eigen::Index t) {
-        for (int k = 0; k < 3; ++k)
-          if (coords(boundary.surface.triangles(t, k))[2] != 0.0)
-            return false;
-        return true;
-      },
-      [&](int s) { return evaluateSolid(mp.patches[b], coords(s), 0).x; });
+    outer.add(block.mesh, boundaryFacesWhere(block.mesh, [&](int v) { return block.blockCoords(v, 2) == 0.0; }),
+      [&](int v) { return evaluateSolid(mp.patches[b], block.blockCoords.row(v).transpose(), 0).x; });
   }
   return outer.measure(mp);
 }
@@ -254,9 +275,8 @@ TwoSidedDistance singleBoundaryDistance(const MultiPatch& mp, const TetMesh& mes
   const Eigen::MatrixX3d& cubeCoords)
 {
   ParameterBoundedSurface outer;
-  const TetBoundary boundary = boundaryOfTetMesh(mesh);
-  outer.add(boundary, [](Eigen::Index) { return true; }, [&](int s) {
-    const Eigen::Vector3d u = cubeCoords.row(boundary.tetVertex[s]).transpose();
+  outer.add(mesh, boundaryFacesWhere(mesh, [](int) { return true; }), [&](int v) {
+    const Eigen::Vector3d u = cubeCoords.row(v).transpose();
     return evaluateSolid(mp.patches[0], u.cwiseMax(0.0).cwiseMin(1.0), 0).x;
   });
   return outer.measure(mp);
