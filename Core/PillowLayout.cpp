@@ -5,23 +5,19 @@
 namespace pillow
 {
 
-namespace
-{
-// Cube axes carrying the frustum's local a and b.
-std::array<int, 2> faceAxes(int block)
+std::array<int, 2> frustumFaceAxes(int block)
 {
   const int d = frustumAxis(block);
   return frustumSide(block) == 0 ? std::array<int, 2>{ (d + 1) % 3, (d + 2) % 3 }
                                  : std::array<int, 2>{ (d + 2) % 3, (d + 1) % 3 };
 }
-} // namespace
 
 Eigen::Vector3d blockToCube(int block, const Eigen::Vector3d& s)
 {
   if (block == 0)
     return (Eigen::Vector3d::Constant(1.0) + s) / 3.0;
   const int d = frustumAxis(block);
-  const auto ax = faceAxes(block);
+  const auto ax = frustumFaceAxes(block);
   const double outer = frustumSide(block) == 0 ? 0.0 : 1.0;
   const double inner = frustumSide(block) == 0 ? 1.0 / 3.0 : 2.0 / 3.0;
   const double c = s[2];
@@ -37,7 +33,7 @@ Eigen::Vector3d cubeToBlock(int block, const Eigen::Vector3d& x)
   if (block == 0)
     return 3.0 * x - Eigen::Vector3d::Constant(1.0);
   const int d = frustumAxis(block);
-  const auto ax = faceAxes(block);
+  const auto ax = frustumFaceAxes(block);
   const double c = frustumSide(block) == 0 ? 3.0 * x[d] : 3.0 * (1.0 - x[d]);
   // x_a = s(1 - 2c/3) + c/3  =>  s = (x_a - c/3) / (1 - 2c/3); c < 3/2 inside the cube.
   const double shrink = 1.0 - 2.0 * c / 3.0;
@@ -71,7 +67,7 @@ std::array<int, 3> blockGridSizes(int block, const std::array<int, 4>& grid)
 {
   if (block == 0)
     return { grid[0], grid[1], grid[2] };
-  const auto ax = faceAxes(block);
+  const auto ax = frustumFaceAxes(block);
   return { grid[ax[0]], grid[ax[1]], grid[3] };
 }
 

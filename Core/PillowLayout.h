@@ -21,6 +21,10 @@ constexpr int kPillowBlocks = 7;
 inline int frustumAxis(int block) { return (block - 1) / 2; }
 inline int frustumSide(int block) { return (block - 1) % 2; }
 
+/// Cube axes carrying a frustum block's local a and b (the third local axis, c, is the
+/// frustum's own axis).
+std::array<int, 2> frustumFaceAxes(int block);
+
 /// Cube parameters of the block's local coordinates.
 Eigen::Vector3d blockToCube(int block, const Eigen::Vector3d& local);
 

@@ -1,6 +1,6 @@
 #include "PillowPartition.h"
 
-#include "Untangle.h"
+#include "BlockCoordsUnfold.h"
 #include "VolumeParameterization.h"
 
 #include <algorithm>
@@ -252,42 +252,11 @@ std::vector<unsigned> snapBlockCoords(int block, const TetMesh& mesh, Eigen::Mat
   return faces;
 }
 
-int invertedTets(const Eigen::MatrixX3d& x, const TetMesh& mesh)
-{
-  int n = 0;
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-    n += signedTetVolume(x, mesh.tets, t) <= 0;
-  return n;
-}
-
-// A frustum's block map is not affine: a tet flat enough in the cube can fold in block
-// coordinates. Those are untangled there, moving block-interior vertices only (they belong to
-// this block alone; their cube coordinates follow). Returns how many stay folded: tets with a
-// face on the block boundary that the map folds within the face (the face is shared with the
-// neighbour block, whose vertices are not moved here).
-int unfoldBlock(int b, PillowSubVolume& sv, const std::vector<unsigned>& faces)
-{
-  if (invertedTets(sv.blockCoords, sv.mesh) == 0)
-    return 0;
-  std::vector<char> movable(faces.size());
-  for (size_t v = 0; v < faces.size(); ++v)
-    movable[v] = faces[v] == 0 ? kFreeVertex : kFixedVertex;
-  UntangleOptions untangle;
-  untangle.targetVolumeRatio = 1e-6; // repair only: what is valid stays where it is
-  untangle.maxSweeps = 20;
-  untangle.maxRings = 1;
-  const Eigen::MatrixX3d before = sv.blockCoords;
-  untangleTets(sv.mesh.tets, sv.blockCoords, movable, untangle);
-  for (Eigen::Index v = 0; v < sv.blockCoords.rows(); ++v)
-    if (sv.blockCoords.row(v) != before.row(v))
-      sv.cubeCoords.row(v) = blockToCube(b, sv.blockCoords.row(v).transpose()).transpose();
-  return invertedTets(sv.blockCoords, sv.mesh);
-}
-
 // The blocks of the cut mesh.
 PillowPartitionResult extractBlocks(const CutMesh& cm)
 {
   PillowPartitionResult result;
+  std::array<BlockVertexIds, kPillowBlocks> ids;
   std::vector<int> local(cm.cube.size(), -1);
   for (int b = 0; b < kPillowBlocks; ++b)
   {
@@ -316,8 +285,10 @@ PillowPartitionResult extractBlocks(const CutMesh& cm)
     for (size_t t = 0; t < tetIds.size(); ++t)
       for (int k = 0; k < 4; ++k)
         sv.mesh.tets(static_cast<Eigen::Index>(t), k) = local[cm.tets[tetIds[t]][k]];
-    sv.foldedTets = unfoldBlock(b, sv, snapBlockCoords(b, sv.mesh, sv.blockCoords));
+    ids[b].cutVertex = verts;
+    ids[b].faces = snapBlockCoords(b, sv.mesh, sv.blockCoords);
   }
+  unfoldBlockCoords(result.blocks, ids);
   return result;
 }
 

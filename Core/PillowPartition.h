@@ -20,8 +20,8 @@ struct PillowSubVolume
   Eigen::MatrixX3d blockCoords; // per vertex: local coordinates in [0,1]^3 (PillowLayout.h),
                                 // exactly 0 or 1 on the block's faces
   Eigen::MatrixX3d cubeCoords;  // per vertex: the cube parameterization
-  int foldedTets = 0;           // tets inverted in blockCoords (the non-affine frustum map can
-                                // fold tets that are flat in the cube and lie on a block face)
+  int foldedTets = 0;           // tets inverted in blockCoords after unfoldBlockCoords (the
+                                // non-affine frustum maps fold thin tets; few stay folded)
 };
 
 struct PillowPartitionResult

@@ -283,7 +283,7 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
     }
     else if (rings < options.maxRings)
       ++rings;
-    else if (++stalled >= 20)
+    else if (++stalled >= options.patience)
       break; // no progress with the widest active region: give up on the target
   }
 

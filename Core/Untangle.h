@@ -40,6 +40,8 @@ struct UntangleOptions
   int maxSweeps = 200;
   /// Vertex rings the active region may grow by around the poor tets when progress stalls.
   int maxRings = 4;
+  /// Sweeps without progress at the widest active region before giving up on the target.
+  int patience = 20;
 };
 
 struct UntangleReport

@@ -22,6 +22,14 @@ double signedTetVolume(const Eigen::MatrixX3d& x, const Tets& tets, Eigen::Index
   return (x.row(tets(t, 1)) - a).dot((x.row(tets(t, 2)) - a).cross(x.row(tets(t, 3)) - a)) / 6.0;
 }
 
+int countInvertedTets(const Eigen::MatrixX3d& x, const Tets& tets)
+{
+  int n = 0;
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    n += signedTetVolume(x, tets, t) <= 0;
+  return n;
+}
+
 namespace
 {
 Eigen::RowVector3d cubeCorner(int c) { return Eigen::RowVector3d(c & 1, (c >> 1) & 1, (c >> 2) & 1); }

@@ -72,4 +72,7 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
 /// Signed volume of tet t with vertex positions x (rows).
 double signedTetVolume(const Eigen::MatrixX3d& x, const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets, Eigen::Index t);
 
+/// Tets with signed volume <= 0 (inverted or flat) with vertex positions x.
+int countInvertedTets(const Eigen::MatrixX3d& x, const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets);
+
 } // namespace pillow

@@ -25,7 +25,7 @@ using Point = std::array<double, 3>;
 Point key(const Eigen::MatrixX3d& x, int v) { return { x(v, 0), x(v, 1), x(v, 2) }; }
 
 // Every property the partition promises, on the partition of `mesh` with cube coordinates.
-// maxFoldedShare: the share of tets the frustum maps may leave folded in block coordinates.
+// maxFoldedShare: the share of tets left folded in block coordinates (unfoldBlockCoords).
 void checkPartition(const TetMesh& mesh, const Eigen::MatrixX3d& cube, double tol, double maxFoldedShare)
 {
   const PillowPartitionResult r = partitionPillow(mesh, cube);
@@ -120,14 +120,14 @@ TEST(PillowPartition, WarpedCube)
 {
   const VolumeParameterization p = parameterizeBox(test::warpedCubeTetMesh(7), 7);
   ASSERT_EQ(p.untangle.invertedAfter, 0);
-  checkPartition(p.mesh, p.cubeCoords, 1e-12, 0.01);
+  checkPartition(p.mesh, p.cubeCoords, 1e-12, 0.0);
 }
 
 TEST(PillowPartition, Ellipsoid)
 {
   const VolumeParameterization p = parameterizeBox(test::ellipsoidTetMesh(8), 8);
   ASSERT_EQ(p.untangle.invertedAfter, 0);
-  checkPartition(p.mesh, p.cubeCoords, 1e-12, 0.01);
+  checkPartition(p.mesh, p.cubeCoords, 1e-12, 0.0);
 }
 
 TEST(PillowPartition, RejectsAFoldedParameterization)

@@ -143,8 +143,9 @@ def test_octopus():
 
 
 @pytest.mark.xfail(reason="the frustum block maps are not affine: large, flat octopus tets of the "
-                   "cube map fold in BlockCoords; 258 stay folded after the untangling of the "
-                   "block interiors (whose block faces stay fixed)", strict=True)
+                   "cube map fold in BlockCoords; of 258, some stay folded after "
+                   "unfoldBlockCoords (the cube map is strained along the arms, not just thin)",
+                   strict=True)
 def test_octopus_block_coords_unfolded():
     _, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
     assert block_coords_folds(blocks) == [0] * 7
@@ -157,6 +158,10 @@ def test_hand():
     field = blocks.GetFieldData()
     assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
     assert field.GetArray("InvertedHarmonic").GetValue(0) > 0  # there was something to repair
+    # 80 tets thin in the cube fold under the frustum maps; unfoldBlockCoords repairs them all
+    # (slides the vertices of the interfaces in both blocks glued into one chart).
+    assert block_coords_folds(blocks) == [0] * 7
+    assert field.GetArray("FoldedBlockTets").GetValue(0) == 0
 
 
 def test_corner_relocation_keeps_the_partition_sound():
@@ -170,7 +175,9 @@ def test_corner_relocation_keeps_the_partition_sound():
     part = PillowPartition(Input=mesh, RelocateCorners=1)
     curves = CurveFit(Input=part, Degree=3)
     curves.UpdatePipeline()
-    check_blocks(sm.Fetch(part), tet_volumes(points, cells).sum())
+    blocks = sm.Fetch(part)
+    check_blocks(blocks, tet_volumes(points, cells).sum())
+    assert block_coords_folds(blocks) == [0] * 7
     assert curves.GetDataInformation().GetNumberOfPoints() > 0
 
 

@@ -1,0 +1,348 @@
+#include "BlockCoordsUnfold.h"
+
+#include "Untangle.h"
+#include "VolumeParameterization.h"
+
+#include <cmath>
+#include <unordered_map>
+
+namespace pillow
+{
+
+namespace
+{
+// The face of block `block` shared with block `other`: its local axis and value. The core
+// meets frustum b on the core's side of b's axis, a frustum meets the core at c = 1, and two
+// frusta of different axes meet where the local coordinate along the other's cube axis (it
+// runs with the cube coordinate) reaches the other's side.
+struct BlockFace
+{
+  int axis;
+  int side;
+  unsigned bit() const { return 1u << (2 * axis + side); }
+};
+
+BlockFace sharedFace(int block, int other)
+{
+  if (block == 0)
+    return { frustumAxis(other), frustumSide(other) };
+  if (other == 0)
+    return { 2, 1 };
+  const auto ax = frustumFaceAxes(block);
+  return { ax[0] == frustumAxis(other) ? 0 : 1, frustumSide(other) };
+}
+
+// Axes a vertex on the block faces `faces` may move along: all inside the block, the two in
+// the face when it lies on the sliding face only, none on block edges and other faces. The
+// outer faces stay fixed: sliding there moved the boundary parameterization enough to make
+// the fitted boundary bulge (2.6% -> 10% of the diagonal off the demo's surface).
+char freeAxesOf(unsigned faces, unsigned sliding)
+{
+  if (faces == 0)
+    return kFreeVertex;
+  if ((faces & (faces - 1)) == 0 && (faces & sliding))
+  {
+    int bit = 0;
+    while (!(faces >> bit & 1u))
+      ++bit;
+    return static_cast<char>(kFreeVertex & ~(1 << (bit / 2)));
+  }
+  return kFixedVertex;
+}
+
+} // namespace
+
+InterfaceGlue interfaceGlue(int a, int b)
+{
+  const BlockFace fa = sharedFace(a, b), fb = sharedFace(b, a);
+  Eigen::Vector3d y0 = Eigen::Vector3d::Zero();
+  y0[fb.axis] = fb.side;
+  Eigen::Matrix3d dy; // columns: b's two face directions and its inward normal
+  dy.col(0) = Eigen::Vector3d::Unit((fb.axis + 1) % 3);
+  dy.col(1) = Eigen::Vector3d::Unit((fb.axis + 2) % 3);
+  dy.col(2) = Eigen::Vector3d::Unit(fb.axis) * (fb.side == 0 ? 1.0 : -1.0);
+  auto image = [&](const Eigen::Vector3d& y) { // of a corner of the face: a corner of a's face
+    return Eigen::Vector3d(cubeToBlock(a, blockToCube(b, y)).array().round());
+  };
+  const Eigen::Vector3d x0 = image(y0);
+  Eigen::Matrix3d dx;
+  dx.col(0) = image(y0 + dy.col(0)) - x0;
+  dx.col(1) = image(y0 + dy.col(1)) - x0;
+  dx.col(2) = Eigen::Vector3d::Unit(fa.axis) * (fa.side == 0 ? -1.0 : 1.0); // out of a
+  InterfaceGlue g;
+  g.M = dx * dy.transpose(); // dy is a signed permutation: its inverse is its transpose
+  g.t = x0 - g.M * y0;
+  return g;
+}
+
+namespace
+{
+using Tets = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
+
+// How hard the untangler tries: vertex rings of the region round the folds, sweeps, and
+// sweeps without progress before it gives up. Most folds go at the quick effort; the few left
+// get the thorough one, on regions that are small by then.
+struct Effort
+{
+  int rings, sweeps, patience;
+};
+constexpr Effort kQuick{ 2, 30, 3 }, kThorough{ 3, 50, 20 };
+// The thorough effort is for a handful of slivers; more (the octopus's long arms, where the
+// cube map itself is strained) are beyond a local repair and would only cost time.
+constexpr int kThoroughAtMost = 12;
+
+// Untangles the tets within a few vertex rings of the folded ones that touch a seed vertex,
+// the rest fixed: the folds are a few slivers among tens of thousands of tets. x changes only
+// if fewer stay folded.
+bool untangleNearFolds(const Tets& tets, Eigen::MatrixX3d& x, const std::vector<char>& freeAxes,
+  const std::vector<char>& seed, const Effort& effort)
+{
+  const Eigen::Index nt = tets.rows();
+  auto touches = [&](const std::vector<char>& mark, Eigen::Index t) {
+    return mark[tets(t, 0)] || mark[tets(t, 1)] || mark[tets(t, 2)] || mark[tets(t, 3)];
+  };
+  std::vector<char> near(static_cast<size_t>(x.rows()), 0);
+  for (Eigen::Index t = 0; t < nt; ++t)
+    if (signedTetVolume(x, tets, t) <= 0 && touches(seed, t))
+      for (int k = 0; k < 4; ++k)
+        near[tets(t, k)] = 1;
+  for (int ring = 0; ring < effort.rings; ++ring)
+  {
+    std::vector<char> grown = near;
+    for (Eigen::Index t = 0; t < nt; ++t)
+      if (touches(near, t))
+        for (int k = 0; k < 4; ++k)
+          grown[tets(t, k)] = 1;
+    near.swap(grown);
+  }
+  std::vector<int> local(near.size(), -1), global;
+  std::vector<std::array<int, 4>> region;
+  for (Eigen::Index t = 0; t < nt; ++t)
+    if (touches(near, t))
+    {
+      std::array<int, 4> r;
+      for (int k = 0; k < 4; ++k)
+      {
+        int& l = local[tets(t, k)];
+        if (l < 0)
+        {
+          l = static_cast<int>(global.size());
+          global.push_back(tets(t, k));
+        }
+        r[k] = l;
+      }
+      region.push_back(r);
+    }
+  Tets sub(static_cast<Eigen::Index>(region.size()), 4);
+  for (size_t t = 0; t < region.size(); ++t)
+    for (int k = 0; k < 4; ++k)
+      sub(static_cast<Eigen::Index>(t), k) = region[t][k];
+  Eigen::MatrixX3d xs(static_cast<Eigen::Index>(global.size()), 3);
+  std::vector<char> free(global.size());
+  for (size_t l = 0; l < global.size(); ++l)
+  {
+    xs.row(static_cast<Eigen::Index>(l)) = x.row(global[l]);
+    free[l] = near[global[l]] ? freeAxes[global[l]] : kFixedVertex; // the region's rim holds it
+  }
+  UntangleOptions untangle;
+  untangle.targetVolumeRatio = 1e-6; // repair only: what is valid stays where it is
+  untangle.maxSweeps = effort.sweeps;
+  untangle.maxRings = effort.rings;
+  untangle.patience = effort.patience;
+  const UntangleReport r = untangleTets(sub, xs, free, untangle);
+  if (r.invertedAfter >= r.invertedBefore)
+    return false;
+  for (size_t l = 0; l < global.size(); ++l)
+    x.row(global[l]) = xs.row(static_cast<Eigen::Index>(l));
+  return true;
+}
+
+// Block b's vertices whose local coordinates changed from `before` to x; their cube
+// coordinates follow.
+void moveVertices(int b, PillowSubVolume& sv, const Eigen::MatrixX3d& x, const Eigen::MatrixX3d& before)
+{
+  for (Eigen::Index v = 0; v < x.rows(); ++v)
+    if (x.row(v) != before.row(v))
+    {
+      sv.blockCoords.row(v) = x.row(v);
+      sv.cubeCoords.row(v) = blockToCube(b, x.row(v).transpose()).transpose();
+    }
+}
+
+// One block's folds repaired inside it: its interior vertices move.
+void unfoldAlone(int b, PillowSubVolume& sv, const BlockVertexIds& ids, const Effort& effort)
+{
+  std::vector<char> freeAxes(ids.faces.size());
+  for (size_t v = 0; v < ids.faces.size(); ++v)
+    freeAxes[v] = freeAxesOf(ids.faces[v], 0u);
+  Eigen::MatrixX3d x = sv.blockCoords;
+  if (untangleNearFolds(sv.mesh.tets, x, freeAxes, std::vector<char>(ids.faces.size(), 1), effort))
+    moveVertices(b, sv, x, sv.blockCoords);
+}
+
+// What the untangler leaves folded are near-flat slivers (volume ~1e-7 of their neighbours'):
+// one of their own vertices, moving alone, is pushed across the plane of the opposite face,
+// a step along the volume gradient kept only if every tet round the vertex stays positive
+// (each is linear in the moved vertex, so the check is exact).
+void pushSlivers(int b, PillowSubVolume& sv, const BlockVertexIds& ids)
+{
+  const Tets& tets = sv.mesh.tets;
+  std::vector<std::vector<int>> around(static_cast<size_t>(sv.blockCoords.rows()));
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    for (int k = 0; k < 4; ++k)
+      around[tets(t, k)].push_back(static_cast<int>(t));
+  Eigen::MatrixX3d& x = sv.blockCoords;
+  auto volume = [&](int t) { return signedTetVolume(x, tets, t); };
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    for (int k = 0; k < 4 && volume(static_cast<int>(t)) <= 0; ++k)
+    {
+      const int v = tets(t, k);
+      const char axes = freeAxesOf(ids.faces[v], 0u);
+      if (axes == kFixedVertex)
+        continue;
+      const Eigen::RowVector3d p = x.row(v);
+      Eigen::RowVector3d grad; // of tet t's volume in v's position, on its free axes
+      const double v0 = volume(static_cast<int>(t));
+      double scale = 0;
+      for (int i = 0; i < 3; ++i)
+      {
+        x(v, i) = p[i] + 1.0;
+        grad[i] = axes >> i & 1 ? volume(static_cast<int>(t)) - v0 : 0.0;
+        x(v, i) = p[i];
+      }
+      double shortest = HUGE_VAL; // edge at v: a push never goes further than a tenth of it
+      for (int u : around[v])
+      {
+        scale = std::max(scale, std::abs(volume(u)));
+        for (int j = 0; j < 4; ++j)
+          if (tets(u, j) != v)
+            shortest = std::min(shortest, (x.row(tets(u, j)) - p).norm());
+      }
+      if (grad.squaredNorm() == 0)
+        continue;
+      // Target volumes from a thousandth of the largest round the vertex down: the first
+      // position keeping all of them positive (and in the block) is kept.
+      for (double target = 1e-3 * scale; target > 1e-9 * scale; target *= 0.1)
+      {
+        const Eigen::RowVector3d step = (target - v0) / grad.squaredNorm() * grad;
+        if (step.norm() > 0.1 * shortest)
+          continue;
+        x.row(v) = p + step;
+        bool valid = x.row(v).minCoeff() >= 0 && x.row(v).maxCoeff() <= 1;
+        for (size_t i = 0; valid && i < around[v].size(); ++i)
+          valid = volume(around[v][i]) > 0;
+        if (valid)
+          break;
+        x.row(v) = p;
+      }
+      if (x.row(v) != p)
+        sv.cubeCoords.row(v) = blockToCube(b, x.row(v).transpose()).transpose();
+    }
+}
+
+// Blocks a and b (adjacent) untangled together in a's chart, seeded by the folded tets at
+// their interface, whose vertices slide in it.
+void unfoldPair(int a, int b, std::array<PillowSubVolume, kPillowBlocks>& blocks,
+  const std::array<BlockVertexIds, kPillowBlocks>& ids, const Effort& effort)
+{
+  PillowSubVolume& A = blocks[a];
+  PillowSubVolume& B = blocks[b];
+  const InterfaceGlue glue = interfaceGlue(a, b);
+  const BlockFace fa = sharedFace(a, b), fb = sharedFace(b, a);
+  const Eigen::Index na = A.blockCoords.rows(), nb = B.blockCoords.rows();
+
+  std::unordered_map<int, int> localInA;
+  for (Eigen::Index v = 0; v < na; ++v)
+    localInA.emplace(ids[a].cutVertex[v], static_cast<int>(v));
+  std::vector<int> chartOfB(nb);
+  std::vector<char> sharedB(nb, 0);
+  int n = static_cast<int>(na);
+  for (Eigen::Index v = 0; v < nb; ++v)
+  {
+    const auto it = localInA.find(ids[b].cutVertex[v]);
+    sharedB[v] = it != localInA.end();
+    chartOfB[v] = sharedB[v] ? it->second : n++;
+  }
+
+  Eigen::MatrixX3d x(n, 3);
+  x.topRows(na) = A.blockCoords;
+  std::vector<char> freeAxes(n, kFixedVertex);
+  for (Eigen::Index v = 0; v < na; ++v)
+    freeAxes[v] = freeAxesOf(ids[a].faces[v], fa.bit());
+  for (Eigen::Index v = 0; v < nb; ++v)
+    if (!sharedB[v])
+    {
+      x.row(chartOfB[v]) = (glue.M * B.blockCoords.row(v).transpose() + glue.t).transpose();
+      freeAxes[chartOfB[v]] = freeAxesOf(ids[b].faces[v], 0u);
+    }
+  Tets tets(A.mesh.tets.rows() + B.mesh.tets.rows(), 4);
+  tets.topRows(A.mesh.tets.rows()) = A.mesh.tets;
+  for (Eigen::Index t = 0; t < B.mesh.tets.rows(); ++t)
+    for (int k = 0; k < 4; ++k)
+      tets(A.mesh.tets.rows() + t, k) = chartOfB[B.mesh.tets(t, k)];
+
+  std::vector<char> onFace(n, 0);
+  for (Eigen::Index v = 0; v < nb; ++v)
+    onFace[chartOfB[v]] = sharedB[v];
+  const Eigen::MatrixX3d before = x;
+  if (!untangleNearFolds(tets, x, freeAxes, onFace, effort))
+    return;
+  moveVertices(a, A, x.topRows(na), before.topRows(na));
+  for (Eigen::Index v = 0; v < nb; ++v)
+  {
+    const int c = chartOfB[v];
+    if (x.row(c) == before.row(c))
+      continue;
+    Eigen::Vector3d y = glue.M.transpose() * (x.row(c).transpose() - glue.t);
+    if (sharedB[v])
+    {
+      y[fb.axis] = fb.side; // exactly on the face, as snapped
+      B.cubeCoords.row(v) = A.cubeCoords.row(c);
+    }
+    else
+      B.cubeCoords.row(v) = blockToCube(b, y).transpose();
+    B.blockCoords.row(v) = y.transpose();
+  }
+}
+} // namespace
+
+void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
+  const std::array<BlockVertexIds, kPillowBlocks>& ids)
+{
+  auto foldedIn = [&](int b) { return countInvertedTets(blocks[b].blockCoords, blocks[b].mesh.tets); };
+  auto folded = [&]() {
+    int n = 0;
+    for (int b = 0; b < kPillowBlocks; ++b)
+      n += foldedIn(b);
+    return n;
+  };
+  auto pass = [&](const Effort& effort) {
+    for (int b = 0; b < kPillowBlocks; ++b)
+      if (foldedIn(b) > 0)
+        unfoldAlone(b, blocks[b], ids[b], effort);
+    // A repair across one interface can leave a tet for the next one (a tet at a block edge
+    // touches two); rounds stop when one gains nothing.
+    for (int round = 0, total = folded(); round < 4 && total > 0; ++round)
+    {
+      for (int a = 0; a < kPillowBlocks; ++a)
+        for (int b = a + 1; b < kPillowBlocks; ++b)
+          if ((a == 0 || frustumAxis(a) != frustumAxis(b)) && foldedIn(a) + foldedIn(b) > 0)
+            unfoldPair(a, b, blocks, ids, effort);
+      const int now = folded();
+      if (now >= total)
+        break;
+      total = now;
+    }
+    for (int b = 0; b < kPillowBlocks; ++b)
+      if (foldedIn(b) > 0)
+        pushSlivers(b, blocks[b], ids[b]);
+  };
+  pass(kQuick);
+  const int left = folded();
+  if (left > 0 && left <= kThoroughAtMost)
+    pass(kThorough);
+  for (int b = 0; b < kPillowBlocks; ++b)
+    blocks[b].foldedTets = foldedIn(b);
+}
+
+} // namespace pillow
