@@ -262,11 +262,12 @@ def _run_chain_into(opts, work):
         kinks[stage] = [_field(solids, "G1KinkMean"), _field(solids, "G1KinkMax")]
         return proxy
 
-    # Where the partition or the initial solids (the curves stage) fail with the corners as
-    # segmented, the segmentation is tried again with corner relocation
-    # (PillowPartition.RelocateCorners): it rescues some models and spoils others.
+    # Corners relocated first (PillowPartition.RelocateCorners): measured on every shared model,
+    # the min scaled Jacobian rises on five (moai 0.0006 -> 0.114, mannequin 0.207 -> 0.281)
+    # and drops by at most 0.02 on three. Where the partition or the initial solids (the
+    # curves stage) fail so, the corners as segmented are tried (the octopus).
     fits_pillow = opts.method != "single" and opts.until != "partition"
-    relocations = {"auto": [0, 1], "always": [1], "never": [0]}[opts.relocate_corners]
+    relocations = {"auto": [1, 0], "always": [1], "never": [0]}[opts.relocate_corners]
     if opts.patches:
         relocations = [0]
     errors = []
@@ -286,7 +287,7 @@ def _run_chain_into(opts, work):
     else:
         distinct = list(dict.fromkeys(errors))
         raise PillowError(distinct[-1] if len(distinct) == 1 else
-                          "%s with relocated corners (as labelled: %s)" % (distinct[-1], distinct[0]))
+                          "%s as labelled (with relocated corners: %s)" % (distinct[-1], distinct[0]))
     pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
 
     report = {
