@@ -4,6 +4,7 @@
 #include "VolumeParameterization.h"
 
 #include <cmath>
+#include <functional>
 #include <unordered_map>
 
 namespace pillow
@@ -79,6 +80,34 @@ namespace
 {
 using Tets = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
 
+// The shape a tet of block b should have in block coordinates: its cube-coordinate shape
+// under the block map linearized at its centroid, fattened in its thinnest direction to at
+// least 1% of its largest extent. The harmonic map compresses whole regions on purpose; the
+// untangler's default target, the regular tet, would move vertices far (up to 0.5 in block
+// coordinates on blub) to make them isotropic, and so would a regular target for a sliver.
+Eigen::Matrix3d referenceEdges(int b, const Eigen::MatrixX3d& cube, const Tets& tets, Eigen::Index t)
+{
+  Eigen::Matrix3d e;
+  Eigen::Vector3d centroid = cube.row(tets(t, 0)).transpose() / 4.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    e.col(k) = (cube.row(tets(t, k + 1)) - cube.row(tets(t, 0))).transpose();
+    centroid += cube.row(tets(t, k + 1)).transpose() / 4.0;
+  }
+  Eigen::Matrix3d jacobian; // of the block map, by central differences
+  const double h = 1e-7;
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d d = Eigen::Vector3d::Unit(k) * h;
+    jacobian.col(k) = (cubeToBlock(b, centroid + d) - cubeToBlock(b, centroid - d)) / (2 * h);
+  }
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(jacobian * e, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Vector3d sigma = svd.singularValues().cwiseMax(1e-2 * svd.singularValues()[0]);
+  if (svd.matrixU().determinant() * svd.matrixV().determinant() < 0)
+    sigma[2] = -sigma[2]; // a flat or folded shape: the positive one nearest to it
+  return svd.matrixU() * sigma.asDiagonal() * svd.matrixV().transpose();
+}
+
 // How hard the untangler tries: vertex rings of the region round the folds, sweeps, and
 // sweeps without progress before it gives up. Most folds go at the quick effort; the few left
 // get the thorough one, on regions that are small by then.
@@ -95,7 +124,7 @@ constexpr int kThoroughAtMost = 12;
 // the rest fixed: the folds are a few slivers among tens of thousands of tets. x changes only
 // if fewer stay folded.
 bool untangleNearFolds(const Tets& tets, Eigen::MatrixX3d& x, const std::vector<char>& freeAxes,
-  const std::vector<char>& seed, const Effort& effort)
+  const std::vector<char>& seed, const Effort& effort, const std::function<Eigen::Matrix3d(Eigen::Index)>& reference)
 {
   const Eigen::Index nt = tets.rows();
   auto touches = [&](const std::vector<char>& mark, Eigen::Index t) {
@@ -117,9 +146,11 @@ bool untangleNearFolds(const Tets& tets, Eigen::MatrixX3d& x, const std::vector<
   }
   std::vector<int> local(near.size(), -1), global;
   std::vector<std::array<int, 4>> region;
+  UntangleOptions untangle;
   for (Eigen::Index t = 0; t < nt; ++t)
     if (touches(near, t))
     {
+      untangle.referenceEdges.push_back(reference(t));
       std::array<int, 4> r;
       for (int k = 0; k < 4; ++k)
       {
@@ -144,7 +175,6 @@ bool untangleNearFolds(const Tets& tets, Eigen::MatrixX3d& x, const std::vector<
     xs.row(static_cast<Eigen::Index>(l)) = x.row(global[l]);
     free[l] = near[global[l]] ? freeAxes[global[l]] : kFixedVertex; // the region's rim holds it
   }
-  UntangleOptions untangle;
   untangle.targetVolumeRatio = 1e-6; // repair only: what is valid stays where it is
   untangle.maxSweeps = effort.sweeps;
   untangle.maxRings = effort.rings;
@@ -176,7 +206,8 @@ void unfoldAlone(int b, PillowSubVolume& sv, const BlockVertexIds& ids, const Ef
   for (size_t v = 0; v < ids.faces.size(); ++v)
     freeAxes[v] = freeAxesOf(ids.faces[v], 0u);
   Eigen::MatrixX3d x = sv.blockCoords;
-  if (untangleNearFolds(sv.mesh.tets, x, freeAxes, std::vector<char>(ids.faces.size(), 1), effort))
+  auto reference = [&](Eigen::Index t) { return referenceEdges(b, sv.cubeCoords, sv.mesh.tets, t); };
+  if (untangleNearFolds(sv.mesh.tets, x, freeAxes, std::vector<char>(ids.faces.size(), 1), effort, reference))
     moveVertices(b, sv, x, sv.blockCoords);
 }
 
@@ -285,7 +316,12 @@ void unfoldPair(int a, int b, std::array<PillowSubVolume, kPillowBlocks>& blocks
   for (Eigen::Index v = 0; v < nb; ++v)
     onFace[chartOfB[v]] = sharedB[v];
   const Eigen::MatrixX3d before = x;
-  if (!untangleNearFolds(tets, x, freeAxes, onFace, effort))
+  const Eigen::Index ta = A.mesh.tets.rows();
+  auto reference = [&](Eigen::Index t) -> Eigen::Matrix3d {
+    return t < ta ? referenceEdges(a, A.cubeCoords, A.mesh.tets, t)
+                  : glue.M * referenceEdges(b, B.cubeCoords, B.mesh.tets, t - ta);
+  };
+  if (!untangleNearFolds(tets, x, freeAxes, onFace, effort, reference))
     return;
   moveVertices(a, A, x.topRows(na), before.topRows(na));
   for (Eigen::Index v = 0; v < nb; ++v)

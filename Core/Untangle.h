@@ -42,6 +42,11 @@ struct UntangleOptions
   int maxRings = 4;
   /// Sweeps without progress at the widest active region before giving up on the target.
   int patience = 20;
+  /// Per tet, the edge matrix (columns x1 - x0, x2 - x0, x3 - x0) of the shape it should take,
+  /// det > 0; empty: the regular tet of the local size. A map that is anisotropic on purpose
+  /// (block coordinates of a compressed region) keeps its shapes this way, where regular
+  /// targets would move vertices far to make the tets isotropic.
+  std::vector<Eigen::Matrix3d> referenceEdges;
 };
 
 struct UntangleReport
