@@ -228,17 +228,16 @@ void pushSlivers(int b, PillowSubVolume& sv, const BlockVertexIds& ids)
     for (int k = 0; k < 4 && volume(static_cast<int>(t)) <= 0; ++k)
     {
       const int v = tets(t, k);
-      const char axes = freeAxesOf(ids.faces[v], 0u);
-      if (axes == kFixedVertex)
-        continue;
+      if (ids.faces[v] != 0)
+        continue; // on a block face: shared with a neighbour, or on the outer boundary
       const Eigen::RowVector3d p = x.row(v);
-      Eigen::RowVector3d grad; // of tet t's volume in v's position, on its free axes
+      Eigen::RowVector3d grad; // of tet t's volume in v's position
       const double v0 = volume(static_cast<int>(t));
       double scale = 0;
       for (int i = 0; i < 3; ++i)
       {
         x(v, i) = p[i] + 1.0;
-        grad[i] = axes >> i & 1 ? volume(static_cast<int>(t)) - v0 : 0.0;
+        grad[i] = volume(static_cast<int>(t)) - v0;
         x(v, i) = p[i];
       }
       double shortest = HUGE_VAL; // edge at v: a push never goes further than a tenth of it

@@ -53,15 +53,10 @@ int vtkSingleSolidFit::RequestData(
   }
   const auto start = std::chrono::steady_clock::now();
   const vtkIdType n = input->GetNumberOfPoints();
-  Eigen::MatrixX3d points(n, 3), params(n, 3);
+  Eigen::MatrixX3d params(n, 3);
   for (vtkIdType i = 0; i < n; ++i)
-  {
-    double x[3];
-    input->GetPoint(i, x);
-    points.row(i) = Eigen::RowVector3d(x[0], x[1], x[2]);
     for (int c = 0; c < 3; ++c)
       params(i, c) = std::clamp(cube->GetComponent(i, c), 0.0, 1.0);
-  }
   std::array<int, 4> grid{ this->Grid[0], this->Grid[1], this->Grid[2], this->Grid[3] };
   if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
     grid = pillow::defaultPillowGrid(n, this->Degree);
@@ -71,15 +66,17 @@ int vtkSingleSolidFit::RequestData(
     const std::array<pillow::KnotVector, 3> basis = { pillow::KnotVector::uniformClamped(this->Degree, sizes[0]),
       pillow::KnotVector::uniformClamped(this->Degree, sizes[1]),
       pillow::KnotVector::uniformClamped(this->Degree, sizes[2]) };
+    // The tets for the boundary distance, their vertices the points to fit.
+    pillow::TetMesh mesh;
+    std::string error;
+    if (!pillow::vtk::fromDataSet(input, mesh, error))
+      throw std::runtime_error(error);
+    const Eigen::MatrixX3d& points = mesh.vertices;
     this->UpdateProgress(0.1);
     const pillow::BSplineSolid solid = pillow::fitSolidLeastSquares(basis, params, points);
     this->UpdateProgress(0.9);
     const pillow::FitError fe = pillow::singleFittingError(solid, points, params);
     const auto distanceStart = std::chrono::steady_clock::now();
-    pillow::TetMesh mesh;
-    std::string error;
-    if (!pillow::vtk::fromDataSet(input, mesh, error))
-      throw std::runtime_error(error);
     const pillow::TwoSidedDistance boundary =
       pillow::singleBoundaryDistance(pillow::computeTopology({ solid }), mesh, params);
     const double distanceSeconds =
