@@ -33,23 +33,24 @@ BlockFace sharedFace(int block, int other)
   return { ax[0] == frustumAxis(other) ? 0 : 1, frustumSide(other) };
 }
 
-// Axes a vertex on the block faces `faces` may move along: all inside the block, the two in
-// the face when it lies on the sliding face only, none on block edges and other faces. The
-// outer faces stay fixed: sliding there moved the boundary parameterization enough to make
-// the fitted boundary bulge (2.6% -> 10% of the diagonal off the demo's surface).
+// Axes a vertex on the block faces `faces` may move along: all inside the block; on faces
+// that are all `sliding`, the axes in all of them (two in a face, one along an edge); none on
+// any other face. The outer face slides only at the vertices of folded tets: sliding it
+// everywhere near the folds moved the boundary parameterization enough to make the fitted
+// boundary bulge (2.6% -> 10% of the diagonal off the demo's surface).
 char freeAxesOf(unsigned faces, unsigned sliding)
 {
-  if (faces == 0)
-    return kFreeVertex;
-  if ((faces & (faces - 1)) == 0 && (faces & sliding))
-  {
-    int bit = 0;
-    while (!(faces >> bit & 1u))
-      ++bit;
-    return static_cast<char>(kFreeVertex & ~(1 << (bit / 2)));
-  }
-  return kFixedVertex;
+  if (faces & ~sliding)
+    return kFixedVertex;
+  char axes = kFreeVertex;
+  for (int bit = 0; bit < 6; ++bit)
+    if (faces >> bit & 1u)
+      axes = static_cast<char>(axes & ~(1 << (bit / 2)));
+  return axes;
 }
+
+// The face bit of a frustum's outer face (c = 0); the core has none.
+unsigned outerFaceBit(int block) { return block == 0 ? 0u : BlockFace{ 2, 0 }.bit(); }
 
 } // namespace
 
@@ -108,14 +109,18 @@ Eigen::Matrix3d referenceEdges(int b, const Eigen::MatrixX3d& cube, const Tets& 
   return svd.matrixU() * sigma.asDiagonal() * svd.matrixV().transpose();
 }
 
-// How hard the untangler tries: vertex rings of the region round the folds, sweeps, and
-// sweeps without progress before it gives up. Most folds go at the quick effort; the few left
-// get the thorough one, on regions that are small by then.
+// How hard the untangler tries: vertex rings of the region round the folds, sweeps, sweeps
+// without progress before it gives up, and whether the outer-face vertices of folded tets
+// slide. Most folds go at the quick effort; the few left get the thorough one, on regions
+// that are small by then; what is still left, at outer faces and block edges, may slide
+// there. Sliding from the start is no better: the repairs take other paths (moai: 17 left
+// instead of 0).
 struct Effort
 {
   int rings, sweeps, patience;
+  bool slideOuter;
 };
-constexpr Effort kQuick{ 2, 30, 3 }, kThorough{ 3, 50, 20 };
+constexpr Effort kQuick{ 2, 30, 3, false }, kThorough{ 3, 50, 20, false }, kSliding{ 3, 50, 20, true };
 // The thorough effort is for a handful of slivers; more (the octopus's long arms, where the
 // cube map itself is strained) are beyond a local repair and would only cost time.
 constexpr int kThoroughAtMost = 12;
@@ -187,6 +192,17 @@ bool untangleNearFolds(const Tets& tets, Eigen::MatrixX3d& x, const std::vector<
   return true;
 }
 
+// Per vertex: 1 if it belongs to a folded tet.
+std::vector<char> verticesOfFolds(const Tets& tets, const Eigen::MatrixX3d& x)
+{
+  std::vector<char> at(static_cast<size_t>(x.rows()), 0);
+  for (Eigen::Index t = 0; t < tets.rows(); ++t)
+    if (signedTetVolume(x, tets, t) <= 0)
+      for (int k = 0; k < 4; ++k)
+        at[tets(t, k)] = 1;
+  return at;
+}
+
 // Block b's vertices whose local coordinates changed from `before` to x; their cube
 // coordinates follow.
 void moveVertices(int b, PillowSubVolume& sv, const Eigen::MatrixX3d& x, const Eigen::MatrixX3d& before)
@@ -202,9 +218,10 @@ void moveVertices(int b, PillowSubVolume& sv, const Eigen::MatrixX3d& x, const E
 // One block's folds repaired inside it: its interior vertices move.
 void unfoldAlone(int b, PillowSubVolume& sv, const BlockVertexIds& ids, const Effort& effort)
 {
+  const std::vector<char> atFold = verticesOfFolds(sv.mesh.tets, sv.blockCoords);
   std::vector<char> freeAxes(ids.faces.size());
   for (size_t v = 0; v < ids.faces.size(); ++v)
-    freeAxes[v] = freeAxesOf(ids.faces[v], 0u);
+    freeAxes[v] = freeAxesOf(ids.faces[v], effort.slideOuter && atFold[v] ? outerFaceBit(b) : 0u);
   Eigen::MatrixX3d x = sv.blockCoords;
   auto reference = [&](Eigen::Index t) { return referenceEdges(b, sv.cubeCoords, sv.mesh.tets, t); };
   if (untangleNearFolds(sv.mesh.tets, x, freeAxes, std::vector<char>(ids.faces.size(), 1), effort, reference))
@@ -297,13 +314,22 @@ void unfoldPair(int a, int b, std::array<PillowSubVolume, kPillowBlocks>& blocks
   Eigen::MatrixX3d x(n, 3);
   x.topRows(na) = A.blockCoords;
   std::vector<char> freeAxes(n, kFixedVertex);
+  const std::vector<char> atFoldA = verticesOfFolds(A.mesh.tets, A.blockCoords);
+  const std::vector<char> atFoldB = verticesOfFolds(B.mesh.tets, B.blockCoords);
   for (Eigen::Index v = 0; v < na; ++v)
-    freeAxes[v] = freeAxesOf(ids[a].faces[v], fa.bit());
+    freeAxes[v] = freeAxesOf(ids[a].faces[v], fa.bit() | (effort.slideOuter && atFoldA[v] ? outerFaceBit(a) : 0u));
   for (Eigen::Index v = 0; v < nb; ++v)
     if (!sharedB[v])
     {
       x.row(chartOfB[v]) = (glue.M * B.blockCoords.row(v).transpose() + glue.t).transpose();
-      freeAxes[chartOfB[v]] = freeAxesOf(ids[b].faces[v], 0u);
+      const char inB = freeAxesOf(ids[b].faces[v], effort.slideOuter && atFoldB[v] ? outerFaceBit(b) : 0u);
+      char inA = 0; // the same axes in a's chart: M permutes them
+      for (int k = 0; k < 3; ++k)
+        if (inB >> k & 1)
+          for (int j = 0; j < 3; ++j)
+            if (glue.M(j, k) != 0)
+              inA = static_cast<char>(inA | (1 << j));
+      freeAxes[chartOfB[v]] = inA;
     }
   Tets tets(A.mesh.tets.rows() + B.mesh.tets.rows(), 4);
   tets.topRows(A.mesh.tets.rows()) = A.mesh.tets;
@@ -373,9 +399,10 @@ void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
         pushSlivers(b, blocks[b], ids[b]);
   };
   pass(kQuick);
-  const int left = folded();
-  if (left > 0 && left <= kThoroughAtMost)
+  if (folded() > 0 && folded() <= kThoroughAtMost)
     pass(kThorough);
+  if (folded() > 0)
+    pass(kSliding);
   for (int b = 0; b < kPillowBlocks; ++b)
     blocks[b].foldedTets = foldedIn(b);
 }

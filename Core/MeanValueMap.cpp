@@ -9,7 +9,7 @@ namespace pillow
 {
 
 void meanValueMap(const Eigen::MatrixX3d& x, const std::vector<std::array<int, 3>>& triangles,
-  const std::vector<char>& fixed, Eigen::MatrixX3d& u)
+  const std::vector<char>& fixed, Eigen::MatrixX3d& u, const std::vector<double>* pull)
 {
   std::vector<int> unknown(static_cast<size_t>(x.rows()), -1);
   int n = 0;
@@ -36,7 +36,7 @@ void meanValueMap(const Eigen::MatrixX3d& x, const std::vector<std::array<int, 3
       for (int s = 1; s <= 2; ++s)
       {
         const int j = tri[(c + s) % 3];
-        const double w = tanHalf / (s == 1 ? la : lb);
+        const double w = tanHalf / (s == 1 ? la : lb) / (pull ? (*pull)[j] : 1.0);
         entries.emplace_back(unknown[i], unknown[i], w);
         if (unknown[j] >= 0)
           entries.emplace_back(unknown[i], unknown[j], -w);

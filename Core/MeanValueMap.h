@@ -15,7 +15,9 @@ namespace pillow
 
 /// x: positions of all vertices; triangles: the patch (ids into x); fixed[v] != 0 marks the
 /// vertices whose value u.row(v) is given. Sets u.row(v) of every free vertex of the patch.
+/// pull, when given (one per row of x), divides each weight w_ij by pull[j] > 0: still a
+/// convex combination, so still bijective (StretchMinimizingMap.h reweights this way).
 void meanValueMap(const Eigen::MatrixX3d& x, const std::vector<std::array<int, 3>>& triangles,
-  const std::vector<char>& fixed, Eigen::MatrixX3d& u);
+  const std::vector<char>& fixed, Eigen::MatrixX3d& u, const std::vector<double>* pull = nullptr);
 
 } // namespace pillow

@@ -1,6 +1,6 @@
 #include "VolumeParameterization.h"
 
-#include "MeanValueMap.h"
+#include "StretchMinimizingMap.h"
 #include "TetEdgeSplit.h"
 
 #include <Eigen/Sparse>
@@ -187,9 +187,12 @@ int splitEdgesOfInvertedTets(TetEdgeSplitter& splitter, std::vector<unsigned>& m
   return splits;
 }
 
-// Corners, edge chains (chord length) and patches (mean-value map) onto the cube's boundary.
-void mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels, const std::array<int, 8>& corner,
-  const std::array<std::vector<int>, 12>& chain, const std::vector<unsigned>& mask, Eigen::MatrixX3d& u)
+// Corners, edge chains (chord length) and patches (mean-value map, stretch-minimized in
+// stretchRounds rounds) onto the cube's boundary. Returns the patches' summed L2 stretch
+// before and after the reweighting.
+std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels,
+  const std::array<int, 8>& corner, const std::array<std::vector<int>, 12>& chain,
+  const std::vector<unsigned>& mask, int stretchRounds, Eigen::MatrixX3d& u)
 {
   const int nv = static_cast<int>(mesh.vertices.rows());
   std::vector<char> placed(nv, 0);
@@ -224,6 +227,7 @@ void mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels, const std::ar
         " touches two patches but lies on no edge chain");
 
   std::vector<char> fixed(placed);
+  std::array<double, 2> stretch = { 0, 0 };
   for (int p = 0; p < 6; ++p)
   {
     std::vector<std::array<int, 3>> tris;
@@ -232,11 +236,14 @@ void mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels, const std::ar
         if (labels(t, k) == p)
           tris.push_back({ mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
             mesh.tets(t, kTetFaces[k][2]) });
-    meanValueMap(mesh.vertices, tris, fixed, u);
+    const StretchMinimizingReport r = stretchMinimizingMap(mesh.vertices, tris, fixed, p / 2, stretchRounds, u);
+    stretch[0] += r.stretchBefore / 6;
+    stretch[1] += r.stretchAfter / 6;
     for (const auto& tri : tris)
       for (int v : tri)
         u(v, p / 2) = p % 2; // exactly on the face
   }
+  return stretch;
 }
 
 // Discrete harmonic map of the inner vertices with the boundary fixed: the P1 finite-element
@@ -336,7 +343,9 @@ std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabe
 }
 } // namespace
 
-VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
+namespace
+{
+VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
 {
   const auto nf = boundary.surface.triangles.rows();
@@ -376,7 +385,9 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   labels = splitter.faceLabels();
 
   out.cubeCoords = Eigen::MatrixX3d::Zero(out.mesh.vertices.rows(), 3);
-  mapBoundary(out.mesh, labels, corner, chain, mask, out.cubeCoords);
+  const auto stretch = mapBoundary(out.mesh, labels, corner, chain, mask, options.stretchRounds, out.cubeCoords);
+  out.faceStretchMeanValue = stretch[0];
+  out.faceStretch = stretch[1];
 
   if (options.splitConstrainedEdges)
     out.splitFaces = splitFlatCaps(splitter, mask, out.cubeCoords);
@@ -434,6 +445,25 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   for (Eigen::Index f = 0; f < out.boundary.surface.triangles.rows(); ++f)
     out.patchOfTriangle[f] = labels(out.boundary.faceTet(f), oppositeLocal(out.mesh, out.boundary, f));
   return out;
+}
+} // namespace
+
+VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
+{
+  VolumeParameterization out = parameterizeWith(mesh, boundary, segmentation, options);
+  if (out.untangle.invertedAfter == 0 || options.stretchRounds == 0)
+    return out;
+  // A spread boundary map asks more of the harmonic interior, and untangling can fail where it
+  // succeeds with the mean-value map (ref. [20]), which is then kept.
+  VolumeParameterizationOptions meanValue = options;
+  meanValue.stretchRounds = 0;
+  VolumeParameterization fallback = parameterizeWith(mesh, boundary, segmentation, meanValue);
+  if (fallback.untangle.invertedAfter >= out.untangle.invertedAfter)
+    return out;
+  fallback.faceStretch = fallback.faceStretchMeanValue;
+  fallback.meanValueFallback = true;
+  return fallback;
 }
 
 } // namespace pillow

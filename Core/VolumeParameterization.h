@@ -41,6 +41,11 @@ struct VolumeParameterizationOptions
   /// (FoldoverFreeMap.h) before refining: all free coordinates at once, the physical tets as
   /// reference shapes. false: local untangling and refinement only.
   bool foldoverFree = true;
+  /// Beyond ref. [20]: rounds of stretch-minimizing reweighting of each patch's mean-value map
+  /// (StretchMinimizingMap.h), which spreads protrusions the mean-value map crowds into a
+  /// corner of the face. 0: the mean-value map (ref. [20]). Where the untangling then leaves
+  /// tets inverted, the mean-value map is tried and kept if it leaves fewer.
+  int stretchRounds = 0;
   UntangleOptions untangle;
   FoldoverFreeOptions foldoverFreeOptions;
 };
@@ -55,6 +60,10 @@ struct VolumeParameterization
   int splitEdges = 0;               // edges split by splitConstrainedEdges
   int splitInnerFaces = 0;          // inner faces on one patch split by splitConstrainedEdges
   int splitFaces = 0;               // cap faces split by splitConstrainedEdges
+  double faceStretchMeanValue = 0;  // mean over the patches of the L2 stretch of the
+  double faceStretch = 0;           // mean-value map, and of the map kept (1: isometric)
+  bool meanValueFallback = false;   // stretchRounds > 0 left tets inverted, the mean-value
+                                    // map did better and is kept
   int invertedHarmonic = 0;         // tets with parameter volume <= 0 after the harmonic map
   UntangleReport untangle;          // the last local untangling; invertedAfter after the
                                     // global one if kept: 0 is a bijection onto the cube

@@ -187,8 +187,11 @@ int vtkPillowPartition::RequestData(
     options.refineRounds = this->RefineRounds;
     options.foldoverFree = this->GlobalUntangle;
     options.untangle.maxSweeps = this->MaxUntangleSweeps;
+    options.stretchRounds = this->StretchRounds;
     const pillow::VolumeParameterization param =
       pillow::parameterizeVolume(mesh, boundary, segmentation, options);
+    if (param.meanValueFallback)
+      vtkLogF(INFO, "PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map");
     if (param.untangle.invertedAfter > 0)
       throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
         " tets stay inverted after untangling and " + std::to_string(param.refinedEdges) + " edge splits (" + std::to_string(param.untangle.frozenInverted) +
@@ -213,6 +216,9 @@ int vtkPillowPartition::RequestData(
     addField<vtkIntArray>(blocks, "GlobalUntangleRuns", param.foldoverFreeRuns);
     addField<vtkIntArray>(blocks, "SlidBoundaryVertices", param.untangle.slidVertices);
     addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
+    addField<vtkDoubleArray>(blocks, "FaceStretchMeanValue", param.faceStretchMeanValue);
+    addField<vtkDoubleArray>(blocks, "FaceStretch", param.faceStretch);
+    addField<vtkIntArray>(blocks, "MeanValueFallback", param.meanValueFallback);
     vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
     widest->SetName("WidestCornerAngles");
     for (const pillow::CornerSectors& c :
@@ -254,6 +260,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RelocateCorners: " << this->RelocateCorners << "\n";
   os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
+  os << indent << "StretchRounds: " << this->StretchRounds << "\n";
   os << indent << "GlobalUntangle: " << this->GlobalUntangle << "\n";
   os << indent << "RefineRounds: " << this->RefineRounds << "\n";
   os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";

@@ -61,6 +61,11 @@ public:
   vtkSetClampMacro(RefineRounds, int, 0, 50);
   vtkGetMacro(RefineRounds, int);
 
+  /// Rounds of stretch-minimizing reweighting of each patch's mean-value map onto its cube
+  /// face (pillow::stretchMinimizingMap; e.g. 10; default 0: the mean-value map of ref. [20]).
+  vtkSetClampMacro(StretchRounds, int, 0, 100);
+  vtkGetMacro(StretchRounds, int);
+
   /// Gauss–Seidel sweeps the untangler may spend on the tets the harmonic map inverts.
   vtkSetClampMacro(MaxUntangleSweeps, int, 0, 10000);
   vtkGetMacro(MaxUntangleSweeps, int);
@@ -78,6 +83,7 @@ protected:
   bool SplitConstrainedEdges = true;
   bool SlideBoundary = true;
   bool GlobalUntangle = true;
+  int StretchRounds = 0;
   int RefineRounds = 8;
   int MaxUntangleSweeps = 200;
 

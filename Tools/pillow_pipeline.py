@@ -65,10 +65,13 @@ def parse_run_args(argv):
     p.add_argument("--validity", choices=["paper", "certified"], default="certified")
     p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
     p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
+    p.add_argument("--stretch-rounds", type=int, default=0)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
         raise PillowError("bad arguments: " + " ".join(argv))
+    if not 0 <= opts.stretch_rounds <= 100:
+        raise PillowError("--stretch-rounds must be in 0..100, got %d" % opts.stretch_rounds)
     if not 1 <= opts.degree <= 5:
         raise PillowError("--degree must be in 1..5, got %d" % opts.degree)
     if opts.grid is not None:
@@ -229,7 +232,7 @@ def _run_chain_into(opts, work):
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
         mesh = ns["TetGenMesh"](Input=reader)
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
-    partition_args = {"Input": mesh}
+    partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds}
     if opts.patches:
         patches = _open(pv, opts.patches, "patches ")
         _update(patches, messages, "cannot read patches '%s'" % opts.patches)
