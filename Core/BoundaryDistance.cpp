@@ -70,9 +70,11 @@ FaceSamples sampleFace(BSplineSurface surface, const BoundaryDistanceOptions& op
 
 // Distance from p to the face, from the start parameters st: Gauss–Newton on |S(st) - p|^2
 // clamped to the parameter box; a step is kept only when it brings S closer to p, so the
-// result never exceeds the start's distance.
-double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eigen::Vector2d st,
-  int steps)
+// result never exceeds the start's distance. st ends as the parameters of the point reached.
+// It stops once a step would shorten the distance d by less than about tolerance·d (the
+// linearization's |J step|^2 / 2d; 0: only when no step shortens it).
+double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eigen::Vector2d& st,
+  int steps, double tolerance)
 {
   const Eigen::Vector2d lo(s.basis[0].front(), s.basis[1].front());
   const Eigen::Vector2d hi(s.basis[0].back(), s.basis[1].back());
@@ -87,10 +89,14 @@ double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eige
     if (!(std::abs(A.determinant()) > 0))
       break;
     Eigen::Vector2d step = A.inverse() * (-J.transpose() * r);
+    if ((J * step).squaredNorm() <= 2 * tolerance * best * best)
+      break;
     bool improved = false;
     for (int halving = 0; halving < 20 && !improved; ++halving, step *= 0.5)
     {
       const Eigen::Vector2d trial = (st + step).cwiseMax(lo).cwiseMin(hi);
+      if (trial == st) // clamped back to where it is (at the border, the step leading out)
+        break;
       const Eigen::Matrix3d et = evaluateSurface(s, trial[0], trial[1]);
       const double d = (et.row(0).transpose() - p).norm();
       if (d < best)
@@ -106,6 +112,42 @@ double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eige
   }
   return best;
 }
+
+// Gauss–Newton steps of the per-stage bound (CubeFaces::bound), from the vertex's own
+// parameters, near the foot point, and the relative shortening not worth a step. On venus
+// (54k outer-face vertices) that is 3.9 surface evaluations a vertex, the maximum as after 30
+// steps; without the tolerance, 5 steps took 11, their last, failing, steps halving 20 times.
+constexpr int kBoundSteps = 10;
+constexpr double kBoundTolerance = 1e-9;
+
+// The solids' outer boundary as the six faces of the parameter cube, face f = 2·axis + side
+// (side 1: the face at 1): its surface and the cube axes its two parameters run along.
+struct CubeFaces
+{
+  std::array<BSplineSurface, 6> surface;
+  std::array<std::array<int, 2>, 6> axes;
+
+  // An upper bound of the distance of x to the solids' boundary from the point of face f at the
+  // cube point p (on f): the distance to the foot point projectedDistance reaches from there,
+  // never farther than the start. Should the foot end on f's border, the faces through that
+  // border point are searched from it too, as the closest point may lie across the edge (the
+  // cube's corners, whose parameters sit on three faces' corners, would be stuck there).
+  double bound(const Eigen::Vector3d& x, const Eigen::Vector3d& p, int f) const
+  {
+    Eigen::Vector2d st(p[axes[f][0]], p[axes[f][1]]);
+    double d = projectedDistance(surface[f], x, st, kBoundSteps, kBoundTolerance);
+    Eigen::Vector3d q = p;
+    q[axes[f][0]] = st[0];
+    q[axes[f][1]] = st[1];
+    for (int g = 0; g < 6; ++g)
+      if (g != f && q[g / 2] == g % 2)
+      {
+        Eigen::Vector2d sg(q[axes[g][0]], q[axes[g][1]]);
+        d = std::min(d, projectedDistance(surface[g], x, sg, kBoundSteps, kBoundTolerance));
+      }
+    return d;
+  }
+};
 
 // The boundary faces of `mesh` (faces of one tet only) whose three corners v all have
 // onSurface(v). Only those faces are sorted to pair the shared ones, not all four of every tet
@@ -138,18 +180,21 @@ std::vector<std::array<int, 3>> boundaryFacesWhere(const TetMesh& mesh, OnSurfac
   return once;
 }
 
-// An input's boundary triangles with, per vertex, ‖H(u_i) − V_i‖: the distance of the vertex to
-// the point of the solids' boundary at its parameters, an upper bound of its distance to that
-// boundary (no projection: every run measures it, a Newton projection per vertex costs seconds).
+// An input's boundary triangles with, per vertex, an upper bound of its distance to the solids'
+// boundary (CubeFaces::bound): from the point at the vertex's own parameters, H(u_i), a few
+// steps suffice where the fitted boundary has slid tangentially against the parameters, which
+// is what makes ‖H(u_i) − V_i‖ loose. Only the faces u_i lies on are searched, not all of them
+// from their nearest samples as distancesToBoundary does (seconds per stage on 10^5 vertices).
 struct ParameterBoundedSurface
 {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<double> bounds;
   std::vector<std::array<int, 3>> triangles;
 
-  // The triangles (vertex ids of mesh) of a mesh; image(v) is the solid point of its vertex v.
-  template <typename Image>
-  void add(const TetMesh& mesh, const std::vector<std::array<int, 3>>& meshTriangles, Image&& image)
+  // The triangles (vertex ids of mesh) of a mesh; bound(v, x) is the upper bound of its vertex v
+  // at position x.
+  template <typename Bound>
+  void add(const TetMesh& mesh, const std::vector<std::array<int, 3>>& meshTriangles, Bound&& bound)
   {
     std::vector<int> id(static_cast<size_t>(mesh.vertices.rows()), -1);
     for (const std::array<int, 3>& t : meshTriangles)
@@ -162,7 +207,7 @@ struct ParameterBoundedSurface
         {
           id[v] = static_cast<int>(vertices.size());
           vertices.push_back(mesh.vertices.row(v).transpose());
-          bounds.push_back((image(v) - vertices.back()).norm());
+          bounds.push_back(bound(v, vertices.back()));
         }
         tri[k] = id[v];
       }
@@ -209,8 +254,10 @@ Eigen::VectorXd distancesToBoundary(const MultiPatch& mp, const Eigen::MatrixX3d
     // closest point.
     for (size_t f = 0; f < faces.size(); ++f)
       if (sampleDistance[f] - 2 * faces[f].spacing <= closest)
-        out[i] = std::min(out[i], projectedDistance(faces[f].surface, p.transpose(),
-          faces[f].params.row(nearest[f]).transpose(), options.newtonSteps));
+      {
+        Eigen::Vector2d st = faces[f].params.row(nearest[f]).transpose();
+        out[i] = std::min(out[i], projectedDistance(faces[f].surface, p.transpose(), st, options.newtonSteps, 0));
+      }
   }
   return out;
 }
@@ -259,6 +306,14 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
 
 TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition)
 {
+  // Frustum b's outer face is the solid's side w = 0 (front, 5) on cube face b - 1, its (a, b)
+  // the cube's coordinates along frustumFaceAxes (PillowLayout.h).
+  CubeFaces faces;
+  for (int b = 1; b < kPillowBlocks; ++b)
+  {
+    faces.surface[b - 1] = boundarySurface(mp.patches[b], 5);
+    faces.axes[b - 1] = frustumFaceAxes(b);
+  }
   ParameterBoundedSurface outer;
   for (int b = 1; b < kPillowBlocks; ++b)
   {
@@ -266,7 +321,9 @@ TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartit
     // the block with c = 0 at its three corners lies in the frustum's outer face.
     const PillowSubVolume& block = partition.blocks[b];
     outer.add(block.mesh, boundaryFacesWhere(block.mesh, [&](int v) { return block.blockCoords(v, 2) == 0.0; }),
-      [&](int v) { return evaluateSolid(mp.patches[b], block.blockCoords.row(v).transpose(), 0).x; });
+      [&](int v, const Eigen::Vector3d& x) {
+        return faces.bound(x, blockToCube(b, block.blockCoords.row(v).transpose()), b - 1);
+      });
   }
   return outer.measure(mp);
 }
@@ -274,10 +331,22 @@ TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartit
 TwoSidedDistance singleBoundaryDistance(const MultiPatch& mp, const TetMesh& mesh,
   const Eigen::MatrixX3d& cubeCoords)
 {
+  // Cube face f is the solid's side f + 1, parameterized by the two other axes in order.
+  CubeFaces faces;
+  for (int f = 0; f < 6; ++f)
+  {
+    faces.surface[f] = boundarySurface(mp.patches[0], f + 1);
+    faces.axes[f] = f / 2 == 0 ? std::array<int, 2>{ 1, 2 } : f / 2 == 1 ? std::array<int, 2>{ 0, 2 } : std::array<int, 2>{ 0, 1 };
+  }
   ParameterBoundedSurface outer;
-  outer.add(mesh, boundaryFacesWhere(mesh, [](int) { return true; }), [&](int v) {
-    const Eigen::Vector3d u = cubeCoords.row(v).transpose();
-    return evaluateSolid(mp.patches[0], u.cwiseMax(0.0).cwiseMin(1.0), 0).x;
+  outer.add(mesh, boundaryFacesWhere(mesh, [](int) { return true; }), [&](int v, const Eigen::Vector3d& x) {
+    // The cube face the vertex's parameters lie on (the nearest, should they miss the boundary).
+    Eigen::Vector3d p = cubeCoords.row(v).transpose().cwiseMax(0.0).cwiseMin(1.0);
+    Eigen::Index axis;
+    (p.array() - 0.5).abs().maxCoeff(&axis);
+    const int side = p[axis] > 0.5 ? 1 : 0;
+    p[axis] = side;
+    return faces.bound(x, p, 2 * static_cast<int>(axis) + side);
   });
   return outer.measure(mp);
 }

@@ -52,12 +52,16 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
 
 /// The pipeline's boundary distance of the 7 pillow solids (mp, patches in block order) to the
 /// input's boundary: the partition's triangles on the outer block faces (local c = 0). The mesh
-/// side takes ‖H_b(u_i) − V_i‖ at those vertices, u_i their block coordinates: H_b(u_i) lies on
-/// the solids' boundary, so it bounds the distance from above without a projection.
+/// side is an upper bound per vertex V_i, cheaper than distancesToBoundary: from its block
+/// coordinates u_i (H_b(u_i) lies on the solids' boundary) a few projected Gauss–Newton steps
+/// towards V_i on block b's outer face, each kept only if it brings the face point closer, and
+/// where that stops on the face's border, the same on the faces across it. Never above
+/// ‖H_b(u_i) − V_i‖, never below the distance, and equal to it where the closest point is the
+/// nearest local one on those faces (the steps stop at rounding level when they converge).
 TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition);
 
 /// The same for one solid over the whole cube (the `single` method): the tet mesh's boundary,
-/// the mesh side from each boundary vertex's cube parameters (on the cube's boundary).
+/// the mesh side from each boundary vertex's cube parameters on the cube face they lie on.
 TwoSidedDistance singleBoundaryDistance(const MultiPatch& mp, const TetMesh& mesh,
   const Eigen::MatrixX3d& cubeCoords);
 

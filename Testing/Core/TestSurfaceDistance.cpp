@@ -2,8 +2,10 @@
 // (BoundaryDistance.h): point–triangle distances in every Voronoi region of a known triangle,
 // the tree against brute force, and the pillowed unit cube against the unit cube's surface,
 // as it is and scaled by 1.01 about its centre (every point of the unit cube's boundary is
-// then 0.005 inside the larger cube's, whose corners are 0.005·√3 from the unit cube).
+// then 0.005 inside the larger cube's, whose corners are 0.005·√3 from the unit cube), and the
+// pipeline's bound from block coordinates slid along the outer faces (planar and warped).
 #include "BoundaryDistance.h"
+#include "GismoXml.h"
 #include "PillowLayout.h"
 #include "PillowPartition.h"
 #include "SurfaceDistance.h"
@@ -40,6 +42,56 @@ Eigen::MatrixX3d scaledAboutCentre(Eigen::MatrixX3d x, double factor)
 }
 
 const double kOffset = 0.005; // half of the 1 % growth of the unit cube
+
+// The outer-face vertices of a partition (block coordinate c = 0 of blocks 1..6), as f(block,
+// vertex) in block order.
+template <typename F>
+void forOuterVertices(const PillowPartitionResult& p, F&& f)
+{
+  for (int b = 1; b < kPillowBlocks; ++b)
+    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
+      if (p.blocks[b].blockCoords(v, 2) == 0.0)
+        f(b, v);
+}
+
+// A parameter slid along [0, 1], a ↦ a + ε sin(πa): monotone for ε < 1/π, 0 and 1 kept, so
+// faces, edges and corners stay on themselves. The fitted boundary's tangential slip against the
+// parameters, which ‖H(u_i) − V_i‖ counts as distance.
+double slid(double a, double eps)
+{
+  return a + eps * std::sin(M_PI * a);
+}
+
+// Slides the outer-face vertices' block coordinates a and b along the face.
+void slideOuterParameters(PillowPartitionResult& p, double eps)
+{
+  forOuterVertices(p, [&](int b, Eigen::Index v) {
+    for (int d = 0; d < 2; ++d)
+      p.blocks[b].blockCoords(v, d) = slid(p.blocks[b].blockCoords(v, d), eps);
+  });
+}
+
+// The bound without projection: max ‖H_b(u_i) − V_i‖ over the outer-face vertices.
+double parameterBound(const MultiPatch& mp, const PillowPartitionResult& p)
+{
+  double out = 0;
+  forOuterVertices(p, [&](int b, Eigen::Index v) {
+    const Eigen::Vector3d h = evaluateSolid(mp.patches[b], p.blocks[b].blockCoords.row(v).transpose(), 0).x;
+    out = std::max(out, (h - p.blocks[b].mesh.vertices.row(v).transpose()).norm());
+  });
+  return out;
+}
+
+// Bounding-box diagonal of the outer-face vertices, the scale of meshToSolidMax.
+double outerDiagonal(const PillowPartitionResult& p)
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  forOuterVertices(p, [&](int b, Eigen::Index v) {
+    lo = lo.cwiseMin(p.blocks[b].mesh.vertices.row(v).transpose());
+    hi = hi.cwiseMax(p.blocks[b].mesh.vertices.row(v).transpose());
+  });
+  return (hi - lo).norm();
+}
 } // namespace
 
 TEST(SurfaceDistance, PointTriangleInEveryRegion)
@@ -130,4 +182,74 @@ TEST(SurfaceDistance, PillowPartitionOfTheGrownCube)
   const TwoSidedDistance single = singleBoundaryDistance(computeTopology({ identity }), grown, cube.vertices);
   EXPECT_NEAR(single.meshToSolidMax, kOffset * std::sqrt(3.0) / diag, 1e-12);
   EXPECT_NEAR(single.solidToMeshMax, kOffset / diag, 1e-12);
+}
+
+// The unit cube stretched to height 1 + lift (the top's vertices lift off the pillowed unit cube
+// by `lift`, the sides' by less), block coordinates slid by up to 0.2 along the faces: projected
+// back onto the planar faces, the bound is the exact distance, lift, where ‖H_b(u_i) − V_i‖ is
+// at least the top centre's √(2·0.2² + lift²). The same for one solid over the cube (its
+// trilinear identity map) with slid cube parameters.
+TEST(SurfaceDistance, PillowBoundWithSlidParametersOnPlanarFaces)
+{
+  const MultiPatch mp = computeTopology(pillowedUnitCube());
+  const double lift = 0.01;
+  PillowPartitionResult p = test::syntheticPillowPartition(4,
+    [&](const Eigen::Vector3d& c) { return Eigen::Vector3d(c[0], c[1], (1 + lift) * c[2]); });
+  slideOuterParameters(p, 0.2);
+  const double diag = std::sqrt(2.0 + (1 + lift) * (1 + lift));
+  ASSERT_NEAR(outerDiagonal(p), diag, 1e-15);
+  const TwoSidedDistance d = pillowBoundaryDistance(mp, p);
+  EXPECT_NEAR(d.meshToSolidMax, lift / diag, 1e-12);
+  EXPECT_GE(parameterBound(mp, p), std::sqrt(2 * 0.2 * 0.2 + lift * lift) - 1e-12);
+
+  TetMesh box = test::unitCubeTetMesh(4);
+  const Eigen::MatrixX3d cube = box.vertices;
+  box.vertices.col(2) *= 1 + lift;
+  const Eigen::MatrixX3d params = cube.unaryExpr([](double a) { return slid(a, 0.2); });
+  const BSplineSolid identity = affineSolid(mp.patches[0].basis, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
+  const TwoSidedDistance single = singleBoundaryDistance(computeTopology({ identity }), box, params);
+  EXPECT_NEAR(single.meshToSolidMax, lift / diag, 1e-12);
+}
+
+// The warped sample solids' outer faces, vertices `offset` off the face along its normal at
+// their block coordinates (on the face's edges, on the face: there the neighbouring face may be
+// closer than the offset), then slid: Gauss–Newton on the curved face finds the foot point back,
+// the distance `offset`, to 1e-9 of the diagonal.
+TEST(SurfaceDistance, PillowBoundWithSlidParametersOnWarpedFaces)
+{
+  const MultiPatch mp = readGismoXml(std::string(PILLOW_SOURCE_DIR) + "/Data/sample_solids.xml");
+  ASSERT_EQ(mp.patches.size(), static_cast<size_t>(kPillowBlocks));
+  const double offset = 0.003;
+  PillowPartitionResult p = test::syntheticPillowPartition(4, [](const Eigen::Vector3d& c) { return c; });
+  forOuterVertices(p, [&](int b, Eigen::Index v) {
+    const double a = p.blocks[b].blockCoords(v, 0), c = p.blocks[b].blockCoords(v, 1);
+    const Eigen::Matrix3d e = evaluateSurface(boundarySurface(mp.patches[b], 5), a, c);
+    const bool inside = a > 0 && a < 1 && c > 0 && c < 1;
+    p.blocks[b].mesh.vertices.row(v) = e.row(0) + (inside ? offset : 0.0) * e.row(1).cross(e.row(2)).normalized();
+  });
+  slideOuterParameters(p, 0.2);
+  const double diag = outerDiagonal(p);
+  const TwoSidedDistance d = pillowBoundaryDistance(mp, p);
+  EXPECT_NEAR(d.meshToSolidMax, offset / diag, 1e-9);
+  EXPECT_GT(parameterBound(mp, p) / diag, 10 * d.meshToSolidMax);
+}
+
+// The pillowed cube's corner (1, 1, 1) moved to (0.8, 0.8, 1.01), its parameters left at the
+// corner (in the three frusta meeting there), every other vertex on the cube: the closest point
+// (0.8, 0.8, 1) lies inside the top face, which the projection on the face x = 1 only reaches
+// across its edge z = 1 (there it stops at (1, 0.8, 1), 0.2 away). The bound is the distance
+// 0.01, ‖H_b(u_i) − V_i‖ = |(0.2, 0.2, 0.01)|.
+TEST(SurfaceDistance, PillowBoundAcrossAFaceEdge)
+{
+  const MultiPatch mp = computeTopology(pillowedUnitCube());
+  PillowPartitionResult p = test::syntheticPillowPartition(4, [](const Eigen::Vector3d& c) { return c; });
+  const Eigen::Vector3d moved(0.8, 0.8, 1.01);
+  forOuterVertices(p, [&](int b, Eigen::Index v) {
+    if (p.blocks[b].mesh.vertices.row(v) == Eigen::RowVector3d(1, 1, 1))
+      p.blocks[b].mesh.vertices.row(v) = moved.transpose();
+  });
+  const double diag = std::sqrt(2.0 + 1.01 * 1.01);
+  ASSERT_NEAR(outerDiagonal(p), diag, 1e-15);
+  EXPECT_NEAR(pillowBoundaryDistance(mp, p).meshToSolidMax, 0.01 / diag, 1e-12);
+  EXPECT_NEAR(parameterBound(mp, p), std::sqrt(0.2 * 0.2 + 0.2 * 0.2 + 0.01 * 0.01), 1e-12);
 }
