@@ -76,7 +76,11 @@ Eigen::MatrixXd applyAlongDirection(const Eigen::MatrixXd& in, std::array<int, 3
         for (int q = 0; q < m; ++q)
           for (int i = 0; i < n; ++i)
           {
+            // B-spline tables are banded (p + 1 non-zeros a row: ScaledJacobianBarrier's
+            // lattice): a zero adds nothing, and skipping it saves most of such a pass.
             const double t = T(q, i);
+            if (t == 0)
+              continue;
             for (int l = 0; l < lower; ++l)
               y[q * lower + l] += t * x[i * lower + l];
           }

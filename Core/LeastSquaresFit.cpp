@@ -1,9 +1,30 @@
 #include "LeastSquaresFit.h"
 
+#include "UnionFind.h"
+
+#include <algorithm>
 #include <stdexcept>
 
 namespace pillow
 {
+
+namespace
+{
+// Unknowns of the largest set of rows coupled (directly or through others) by non-zeros of M.
+int largestCoupledSet(const SparseMatrix& M)
+{
+  UnionFind sets(static_cast<int>(M.rows()));
+  for (int c = 0; c < M.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(M, c); it; ++it)
+      sets.unite(static_cast<int>(it.row()), c);
+  int count = 0;
+  const std::vector<int> label = sets.labels(count);
+  std::vector<int> size(count, 0);
+  for (int l : label)
+    ++size[l];
+  return size.empty() ? 0 : *std::max_element(size.begin(), size.end());
+}
+} // namespace
 
 FreePointSolver::FreePointSolver(const SparseMatrix& M, const std::vector<char>& fixed,
   int directLimit, double cgTolerance, int cgMaxIterations)
@@ -35,7 +56,7 @@ FreePointSolver::FreePointSolver(const SparseMatrix& M, const std::vector<char>&
     ok_ = true;
     return;
   }
-  if (nf <= directLimit)
+  if (largestCoupledSet(Mff) <= directLimit)
   {
     ldlt_ = std::make_shared<Eigen::SimplicialLDLT<SparseMatrix>>(Mff);
     ok_ = ldlt_->info() == Eigen::Success && (ldlt_->vectorD().array() > 0).all();

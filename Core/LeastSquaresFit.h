@@ -16,9 +16,11 @@ namespace pillow
 {
 
 /// Solves M_ff y_f = r_f for a symmetric positive definite M restricted to the free points
-/// (fixed[i] != 0 marks a fixed point); y is 0 on fixed rows. Up to directLimit unknowns by
-/// SimplicialLDLT; beyond, the fill of a 3-D tensor grid's factor grows like n^{5/3} and
-/// conjugate gradients (Jacobi preconditioned, relative residual cgTolerance) are used.
+/// (fixed[i] != 0 marks a fixed point); y is 0 on fixed rows. Up to directLimit unknowns in the
+/// largest set of free points coupled through M_ff by SimplicialLDLT; beyond, the fill of a 3-D
+/// tensor grid's factor grows like n^{5/3} and conjugate gradients (Jacobi preconditioned,
+/// relative residual cgTolerance) are used. The fill stays inside each coupled set, so
+/// independent sets (eq. 25: the inner points of the 7 solids) count one by one.
 class FreePointSolver
 {
 public:

@@ -48,8 +48,9 @@ void latticeTables(const KnotVector& kv, int gaussPoints, Eigen::MatrixXd& value
 } // namespace
 
 ScaledJacobianBarrier::ScaledJacobianBarrier(const std::vector<BSplineSolid>& solids,
-  const std::vector<ControlGrid>& grids, double target, int gaussPoints)
+  const std::vector<ControlGrid>& grids, double target, int gaussPoints, int threads)
   : target_(target)
+  , pool_(std::make_unique<WorkerPool>(threads))
 {
   if (solids.size() != grids.size())
     throw std::invalid_argument("ScaledJacobianBarrier: one grid per solid needed");
@@ -75,7 +76,12 @@ int ScaledJacobianBarrier::numSamples() const
   return n;
 }
 
-std::array<Eigen::MatrixXd, 3> ScaledJacobianBarrier::jacobians(const Solid& s, const ControlPoints& X) const
+// The first two directions by sum factorization on the grid; the third, the widest pass (it
+// takes the lattice from n2 to m2 layers), per sample from the p + 1 layers its row of the table
+// has, in the order of applyAlongDirection (so the same values). The samples' H are then never
+// stored: that pass over the whole lattice, bound by memory, was most of the barrier's time.
+template <class F>
+void ScaledJacobianBarrier::forEachSample(const Solid& s, const ControlPoints& X, F&& f) const
 {
   const ControlGrid& g = s.grid;
   Eigen::MatrixXd P(g.numPoints(), 3);
@@ -83,79 +89,138 @@ std::array<Eigen::MatrixXd, 3> ScaledJacobianBarrier::jacobians(const Solid& s, 
     for (int j = 0; j < g.sizes[1]; ++j)
       for (int i = 0; i < g.sizes[0]; ++i)
         P.row(g.local(i, j, k)) = X.row(g.point(i, j, k));
-  std::array<Eigen::MatrixXd, 3> H;
+  std::array<Eigen::MatrixXd, 3> G; // H_d before the third direction: m0 × m1 × n2 rows
   for (int d = 0; d < 3; ++d)
   {
     std::array<int, 3> sizes = g.sizes;
-    H[d] = P;
-    for (int dir = 0; dir < 3; ++dir)
-      H[d] = applyAlongDirection(H[d], sizes, dir, dir == d ? s.derivatives[dir] : s.values[dir]);
+    G[d] = P;
+    for (int dir = 0; dir < 2; ++dir)
+      G[d] = applyAlongDirection(G[d], sizes, dir, dir == d ? s.derivatives[dir] : s.values[dir]);
   }
-  return H;
+  const int m0 = static_cast<int>(s.values[0].rows()), m1 = static_cast<int>(s.values[1].rows());
+  const int m2 = static_cast<int>(s.values[2].rows()), p2 = g.degrees[2];
+  const Eigen::Index layer = static_cast<Eigen::Index>(m0) * m1;
+  std::array<Eigen::Vector3d, 3> H;
+  for (int t2 = 0; t2 < m2; ++t2)
+  {
+    const int k0 = s.first[2][t2];
+    for (int t1 = 0; t1 < m1; ++t1)
+      for (int t0 = 0; t0 < m0; ++t0)
+      {
+        for (Eigen::Vector3d& h : H)
+          h.setZero();
+        for (int k = k0; k <= k0 + p2; ++k)
+        {
+          const double v = s.values[2](t2, k), dv = s.derivatives[2](t2, k);
+          const Eigen::Index row = t0 + m0 * t1 + layer * k;
+          for (int c = 0; c < 3; ++c)
+          {
+            H[0](c) += v * G[0](row, c);
+            H[1](c) += v * G[1](row, c);
+            H[2](c) += dv * G[2](row, c);
+          }
+        }
+        if (!f(std::array<int, 3>{ t0, t1, t2 }, H))
+          return;
+      }
+  }
+}
+
+void ScaledJacobianBarrier::share(const Solid& s, const ControlPoints& X, double weight, bool grad,
+  bool curvature, Share& out) const
+{
+  if (grad)
+    out.grad = ControlPoints::Zero(s.grid.numPoints(), 3);
+  if (curvature)
+    out.curvature.assign(s.grid.numPoints(), Eigen::Matrix3d::Zero());
+  const std::array<int, 3> p = s.grid.degrees;
+  forEachSample(s, X, [&](const std::array<int, 3>& t, const std::array<Eigen::Vector3d, 3>& H) {
+    const Eigen::Vector3d &a = H[0], &b = H[1], &c = H[2];
+    const Eigen::Vector3d bc = b.cross(c);
+    const double det = a.dot(bc);
+    // Most samples are far above the target. det² >= t² |a|² |b|² |c|² (with a margin far beyond
+    // rounding, so the exact test below would decide alike) tells so without square roots.
+    if (det > 0 && det * det >= (1 + 1e-12) * target_ * target_ * a.squaredNorm() * b.squaredNorm() * c.squaredNorm())
+      return true;
+    const double na = a.norm(), nb = b.norm(), nc = c.norm(), n = na * nb * nc;
+    const double sj = n > 0 ? det / n : 0.0;
+    if (!(sj > 0))
+    {
+      out.energy = std::numeric_limits<double>::infinity();
+      return false;
+    }
+    const double r = sj / target_;
+    if (r >= 1)
+      return true;
+    out.energy += r - 1 - std::log(r);
+    if (!grad && !curvature)
+      return true;
+    const double d1 = weight * (1 - 1 / r) / target_, d2 = weight / (sj * sj); // φ', φ'' in SJ
+    const std::array<Eigen::Vector3d, 3> dH = { bc / n - sj * a / (na * na),
+      c.cross(a) / n - sj * b / (nb * nb), a.cross(b) / n - sj * c / (nc * nc) };
+    // The sample's (p+1)^3 control points: dSJ/dP = Σ_d (∂_d of P's basis function) dSJ/dH_d.
+    for (int k = s.first[2][t[2]]; k <= s.first[2][t[2]] + p[2]; ++k)
+      for (int j = s.first[1][t[1]]; j <= s.first[1][t[1]] + p[1]; ++j)
+        for (int i = s.first[0][t[0]]; i <= s.first[0][t[0]] + p[0]; ++i)
+        {
+          const double v0 = s.values[0](t[0], i), v1 = s.values[1](t[1], j), v2 = s.values[2](t[2], k);
+          const Eigen::Vector3d dS = s.derivatives[0](t[0], i) * v1 * v2 * dH[0] +
+            v0 * s.derivatives[1](t[1], j) * v2 * dH[1] + v0 * v1 * s.derivatives[2](t[2], k) * dH[2];
+          const int l = s.grid.local(i, j, k);
+          if (grad)
+            out.grad.row(l) += d1 * dS.transpose();
+          if (curvature)
+            out.curvature[l] += d2 * dS * dS.transpose();
+        }
+    return true;
+  });
 }
 
 double ScaledJacobianBarrier::value(const ControlPoints& X, double weight, ControlPoints* grad,
   std::vector<Eigen::Matrix3d>* curvature) const
 {
+  std::vector<Share> shares(solids_.size());
+  pool_->run(static_cast<int>(solids_.size()), [&](int, int s) {
+    share(solids_[s], X, weight, grad != nullptr, curvature != nullptr, shares[s]);
+  });
+  double E = 0;
+  for (const Share& sh : shares)
+    E += sh.energy;
   if (curvature)
     curvature->assign(X.rows(), Eigen::Matrix3d::Zero());
-  double E = 0;
-  for (const Solid& s : solids_)
+  if (!std::isfinite(E))
+    return std::numeric_limits<double>::infinity();
+  for (size_t s = 0; s < solids_.size(); ++s)
   {
-    const std::array<Eigen::MatrixXd, 3> H = jacobians(s, X);
-    const int m0 = static_cast<int>(s.values[0].rows()), m1 = static_cast<int>(s.values[1].rows());
-    const std::array<int, 3> p = s.grid.degrees;
-    for (Eigen::Index q = 0; q < H[0].rows(); ++q)
-    {
-      const Eigen::Vector3d a = H[0].row(q), b = H[1].row(q), c = H[2].row(q);
-      const double na = a.norm(), nb = b.norm(), nc = c.norm(), n = na * nb * nc;
-      const Eigen::Vector3d bc = b.cross(c);
-      const double sj = n > 0 ? a.dot(bc) / n : 0.0;
-      if (!(sj > 0))
-        return std::numeric_limits<double>::infinity();
-      const double r = sj / target_;
-      if (r >= 1)
-        continue;
-      E += r - 1 - std::log(r);
-      if (!grad && !curvature)
-        continue;
-      const double d1 = weight * (1 - 1 / r) / target_, d2 = weight / (sj * sj); // φ', φ'' in SJ
-      const std::array<Eigen::Vector3d, 3> dH = { bc / n - sj * a / (na * na),
-        c.cross(a) / n - sj * b / (nb * nb), a.cross(b) / n - sj * c / (nc * nc) };
-      // The sample's (p+1)^3 control points: dSJ/dP = Σ_d (∂_d of P's basis function) dSJ/dH_d.
-      const int t[3] = { static_cast<int>(q % m0), static_cast<int>((q / m0) % m1), static_cast<int>(q / (m0 * m1)) };
-      for (int k = s.first[2][t[2]]; k <= s.first[2][t[2]] + p[2]; ++k)
-        for (int j = s.first[1][t[1]]; j <= s.first[1][t[1]] + p[1]; ++j)
-          for (int i = s.first[0][t[0]]; i <= s.first[0][t[0]] + p[0]; ++i)
-          {
-            const double v0 = s.values[0](t[0], i), v1 = s.values[1](t[1], j), v2 = s.values[2](t[2], k);
-            const Eigen::Vector3d dS = s.derivatives[0](t[0], i) * v1 * v2 * dH[0] +
-              v0 * s.derivatives[1](t[1], j) * v2 * dH[1] + v0 * v1 * s.derivatives[2](t[2], k) * dH[2];
-            const int row = s.grid.point(i, j, k);
-            if (grad)
-              grad->row(row) += d1 * dS.transpose();
-            if (curvature)
-              (*curvature)[row] += d2 * dS * dS.transpose();
-          }
-    }
+    const ControlGrid& g = solids_[s].grid;
+    for (int k = 0; k < g.sizes[2]; ++k)
+      for (int j = 0; j < g.sizes[1]; ++j)
+        for (int i = 0; i < g.sizes[0]; ++i)
+        {
+          const int l = g.local(i, j, k), row = g.point(i, j, k);
+          if (grad)
+            grad->row(row) += shares[s].grad.row(l);
+          if (curvature)
+            (*curvature)[row] += shares[s].curvature[l];
+        }
   }
   return weight * E;
 }
 
 double ScaledJacobianBarrier::minimum(const ControlPoints& X) const
 {
-  double m = std::numeric_limits<double>::infinity();
-  for (const Solid& s : solids_)
-  {
-    const std::array<Eigen::MatrixXd, 3> H = jacobians(s, X);
-    for (Eigen::Index q = 0; q < H[0].rows(); ++q)
-    {
+  std::vector<double> least(solids_.size(), std::numeric_limits<double>::infinity());
+  pool_->run(static_cast<int>(solids_.size()), [&](int, int s) {
+    forEachSample(solids_[s], X, [&](const std::array<int, 3>&, const std::array<Eigen::Vector3d, 3>& H) {
       Eigen::Matrix3d J;
-      for (int d = 0; d < 3; ++d)
-        J.col(d) = H[d].row(q).transpose();
-      m = std::min(m, scaledJacobian(J));
-    }
-  }
+      J << H[0], H[1], H[2];
+      least[s] = std::min(least[s], scaledJacobian(J));
+      return true;
+    });
+  });
+  double m = std::numeric_limits<double>::infinity();
+  for (double v : least)
+    m = std::min(m, v);
   return m;
 }
 

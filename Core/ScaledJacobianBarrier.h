@@ -10,11 +10,15 @@
 // samples below the target, dSJ/dH_u = (H_v × H_w) / (|H_u||H_v||H_w|) − SJ H_u / |H_u|², etc.,
 // and the Gauss–Newton curvature φ'' ∇SJ ∇SJᵀ (φ'' = 1/SJ²) per control point: a 3×3 block
 // whose inverse turns the gradient into a Newton step on the worst samples (SJ roughly doubles).
+// The solids are evaluated side by side (WorkerPool), each into its own share, and the shares
+// summed in solid order: the result does not depend on the schedule or the number of threads.
 #pragma once
 
 #include "BSpline.h"
 #include "ControlGrid.h"
+#include "WorkerPool.h"
 
+#include <memory>
 #include <vector>
 
 namespace pillow
@@ -25,8 +29,9 @@ class ScaledJacobianBarrier
 public:
   /// solids give the knot vectors; solid s has local point l at row grids[s].point(...) of the
   /// point array. target in (0, 1]; gaussPoints >= 1 (the report's QualityOptions::gaussPoints).
+  /// threads: workers over the solids (WorkerPool; the results do not depend on it).
   ScaledJacobianBarrier(const std::vector<BSplineSolid>& solids, const std::vector<ControlGrid>& grids,
-    double target, int gaussPoints = 4);
+    double target, int gaussPoints = 4, int threads = 0);
 
   /// weight · E_SJ(X); adds weight · ∇E_SJ to *grad when given, and sets *curvature (one per
   /// row of X) to weight times the Gauss–Newton diagonal blocks (+∞ if a sample has SJ <= 0).
@@ -43,11 +48,23 @@ private:
     std::array<Eigen::MatrixXd, 3> values, derivatives; // samples × control points, per direction
     std::array<std::vector<int>, 3> first;              // per sample: its first non-zero column
   };
-  // H_u, H_v, H_w of solid s at its samples (rows: first abscissa fastest).
-  std::array<Eigen::MatrixXd, 3> jacobians(const Solid& s, const ControlPoints& X) const;
+  // One solid's part of value(): gradient and curvature on its own points (local index).
+  struct Share
+  {
+    double energy = 0; // E_SJ without the weight; +∞ if a sample has SJ <= 0
+    ControlPoints grad;
+    std::vector<Eigen::Matrix3d> curvature;
+  };
+  // f(t, {H_u, H_v, H_w}) at every sample t of solid s (lattice indices, first fastest) until f
+  // returns false.
+  template <class F>
+  void forEachSample(const Solid& s, const ControlPoints& X, F&& f) const;
+  void share(const Solid& s, const ControlPoints& X, double weight, bool grad, bool curvature,
+    Share& out) const;
 
   std::vector<Solid> solids_;
   double target_;
+  std::unique_ptr<WorkerPool> pool_;
 };
 
 } // namespace pillow

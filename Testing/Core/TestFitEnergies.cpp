@@ -149,3 +149,48 @@ TEST(FitEnergies, FairnessKnownIntegralsAndGradient)
   const BSplineSolid h = affineSolid({ kv, kv, kv }, A, Eigen::Vector3d(1, 2, 3));
   EXPECT_NEAR(FairnessOperator({ kv, kv, kv }).value(h.coefs, 1.0, nullptr), 0, 1e-10); // rounding only
 }
+
+TEST(FitEnergies, FreePointSolverFactorsIndependentSetsDirectly)
+{
+  // Two chains of 30 unknowns (tridiagonal, SPD), row 0 fixed: 59 free unknowns against a
+  // direct limit of 40. Uncoupled, each chain is a set of its own and fits the limit: solved
+  // exactly. One entry coupling them makes one set of 59: conjugate gradients, here stopped
+  // after 2 iterations, far from the solution.
+  auto chains = [](bool coupled) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int r = 0; r < 60; ++r)
+    {
+      t.emplace_back(r, r, 2.5);
+      if (r % 30 != 29)
+      {
+        t.emplace_back(r, r + 1, -1.0);
+        t.emplace_back(r + 1, r, -1.0);
+      }
+    }
+    if (coupled)
+    {
+      t.emplace_back(29, 30, -0.5);
+      t.emplace_back(30, 29, -0.5);
+    }
+    SparseMatrix M(60, 60);
+    M.setFromTriplets(t.begin(), t.end());
+    return M;
+  };
+  std::vector<char> fixed(60, 0);
+  fixed[0] = 1;
+  Eigen::MatrixX3d rhs(60, 3);
+  for (int r = 0; r < 60; ++r)
+    rhs.row(r) << 1.0, std::sin(r), r % 7;
+  auto residual = [&](bool coupled) {
+    const SparseMatrix M = chains(coupled);
+    const FreePointSolver solver(M, fixed, 40, 1e-3, 2);
+    EXPECT_TRUE(solver.ok());
+    const Eigen::MatrixX3d y = solver.solve(rhs);
+    EXPECT_EQ(y.row(0).norm(), 0.0); // the fixed row
+    Eigen::MatrixX3d r = M * y - rhs;
+    r.row(0).setZero();
+    return r.cwiseAbs().maxCoeff();
+  };
+  EXPECT_LT(residual(false), 1e-12);
+  EXPECT_GT(residual(true), 1e-2);
+}

@@ -1,7 +1,8 @@
-// The scaled-Jacobian barrier (beyond the paper): its gradient against finite differences, and
-// the quality pass of the pillow chain on solids with a pinched outer cube corner: min SJ rises
-// back above the target, the result stays certified, the outer boundary (or, when it may move,
-// the 8 cube corners) stays bit for bit, the same input gives the same output.
+// The scaled-Jacobian barrier (beyond the paper): its gradient against finite differences, the
+// solids' shares summed alike on any number of threads, and the quality pass of the pillow chain
+// on solids with a pinched outer cube corner: min SJ rises back above the target, the result
+// stays certified, the outer boundary (or, when it may move, the 8 cube corners) stays bit for
+// bit, the same input gives the same output.
 #include "InitialSolids.h"
 #include "PillowFitting.h"
 #include "Quality.h"
@@ -64,6 +65,38 @@ TEST(ScaledJacobianBarrier, GradientMatchesFiniteDifferences)
   ControlPoints flat = h.coefs;
   flat.col(2).setZero();
   EXPECT_TRUE(std::isinf(barrier.value(flat, 1.0, nullptr)));
+}
+
+TEST(ScaledJacobianBarrier, SolidsSideBySideSumInSolidOrder)
+{
+  // Two copies of one solid on disjoint rows of one array: each solid's share is the single
+  // solid's value bit for bit, on one thread or two.
+  const KnotVector kv = KnotVector::uniformClamped(3, 5);
+  BSplineSolid h = affineSolid({ kv, kv, kv }, Eigen::Vector3d(1, 0.5, 2).asDiagonal(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < h.numCoefs(); ++i)
+    h.coefs.row(i) += 0.02 * Eigen::RowVector3d(std::sin(2.0 * i), std::cos(3.0 * i), std::sin(5.0 * i));
+  ASSERT_TRUE(assessQuality({ h }).certifiedPositive);
+  const int n = h.numCoefs();
+  ControlGrid second = gridOfSolid(h);
+  second.offset = n;
+  ControlPoints X(2 * n, 3);
+  X << h.coefs, h.coefs;
+  const ScaledJacobianBarrier one({ h }, { gridOfSolid(h) }, 0.9, 4, 1);
+  ControlPoints g1 = ControlPoints::Zero(n, 3);
+  std::vector<Eigen::Matrix3d> c1;
+  const double E1 = one.value(h.coefs, 0.5, &g1, &c1);
+  ASSERT_GT(E1, 0);
+  for (int threads : { 1, 2 })
+  {
+    const ScaledJacobianBarrier both({ h, h }, { gridOfSolid(h), second }, 0.9, 4, threads);
+    ControlPoints g2 = ControlPoints::Zero(2 * n, 3);
+    std::vector<Eigen::Matrix3d> c2;
+    EXPECT_EQ(both.value(X, 0.5, &g2, &c2), 2 * E1) << threads << " threads";
+    EXPECT_TRUE((g2.topRows(n).array() == g1.array()).all() && (g2.bottomRows(n).array() == g1.array()).all());
+    for (int i = 0; i < n; ++i)
+      EXPECT_TRUE((c2[i].array() == c1[i].array()).all() && (c2[n + i].array() == c1[i].array()).all());
+    EXPECT_EQ(both.minimum(X), one.minimum(h.coefs));
+  }
 }
 
 TEST(ScaledJacobianBarrier, RaisePassLiftsAPinchedPillowEdgeAndKeepsTheBoundary)
