@@ -411,7 +411,11 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     const std::vector<GuardTriangle> guards =
       options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
     UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, freedom, options.untangle, guards);
-    if (r.invertedAfter > 0 && options.foldoverFree)
+    // A handful of inverted tets the refinement below removes more cheaply than a global run
+    // (venus: 3 left, 5 global solves gain nothing in 4.5 s, 18 edge splits and 0.5 s of local
+    // untangling then leave none); in the last round the global run is tried in any case.
+    const bool handful = r.invertedAfter <= options.foldoverFreeAbove && round < options.refineRounds;
+    if (r.invertedAfter > 0 && options.foldoverFree && !handful)
     {
       // Kept only if it leaves fewer tets inverted and no boundary triangle folded in its face.
       Eigen::MatrixX3d global = out.cubeCoords;

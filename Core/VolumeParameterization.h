@@ -41,6 +41,9 @@ struct VolumeParameterizationOptions
   /// (FoldoverFreeMap.h) before refining: all free coordinates at once, the physical tets as
   /// reference shapes. false: local untangling and refinement only.
   bool foldoverFree = true;
+  /// ... only when the local untangling leaves more than this many tets inverted, except in
+  /// the last refinement round: a handful are refined away (0: whenever any are left).
+  int foldoverFreeAbove = 5;
   /// Beyond ref. [20]: rounds of stretch-minimizing reweighting of each patch's mean-value map
   /// (StretchMinimizingMap.h), which spreads protrusions the mean-value map crowds into a
   /// corner of the face. 0: the mean-value map (ref. [20]). Where the untangling then leaves

@@ -51,8 +51,9 @@ public:
   vtkGetMacro(SlideBoundary, bool);
   vtkBooleanMacro(SlideBoundary, bool);
 
-  /// Where local untangling leaves tets inverted, untangle all free vertices at once
-  /// (pillow::foldoverFreeMap; default on; off: local untangling and refinement only).
+  /// Where local untangling leaves more than a handful of tets inverted, untangle all free
+  /// vertices at once (pillow::foldoverFreeMap; default on; off: local untangling and
+  /// refinement only).
   vtkSetMacro(GlobalUntangle, bool);
   vtkGetMacro(GlobalUntangle, bool);
   vtkBooleanMacro(GlobalUntangle, bool);
