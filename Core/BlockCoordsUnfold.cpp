@@ -49,9 +49,6 @@ char freeAxesOf(unsigned faces, unsigned sliding)
   return axes;
 }
 
-// The face bit of a frustum's outer face (c = 0); the core has none.
-unsigned outerFaceBit(int block) { return block == 0 ? 0u : BlockFace{ 2, 0 }.bit(); }
-
 } // namespace
 
 InterfaceGlue interfaceGlue(int a, int b)
@@ -192,15 +189,18 @@ bool untangleNearFolds(const Tets& tets, Eigen::MatrixX3d& x, const std::vector<
   return true;
 }
 
-// Per vertex: 1 if it belongs to a folded tet.
-std::vector<char> verticesOfFolds(const Tets& tets, const Eigen::MatrixX3d& x)
+// Per vertex of block b, the faces it may slide in besides an interface: with the effort's
+// slideOuter, the outer face (c = 0) at the vertices of folded tets; otherwise none.
+std::vector<unsigned> outerSliding(int b, const PillowSubVolume& sv, const Effort& effort)
 {
-  std::vector<char> at(static_cast<size_t>(x.rows()), 0);
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
-    if (signedTetVolume(x, tets, t) <= 0)
+  std::vector<unsigned> sliding(static_cast<size_t>(sv.blockCoords.rows()), 0u);
+  if (!effort.slideOuter || b == 0)
+    return sliding;
+  for (Eigen::Index t = 0; t < sv.mesh.tets.rows(); ++t)
+    if (signedTetVolume(sv.blockCoords, sv.mesh.tets, t) <= 0)
       for (int k = 0; k < 4; ++k)
-        at[tets(t, k)] = 1;
-  return at;
+        sliding[sv.mesh.tets(t, k)] = BlockFace{ 2, 0 }.bit();
+  return sliding;
 }
 
 // Block b's vertices whose local coordinates changed from `before` to x; their cube
@@ -218,10 +218,10 @@ void moveVertices(int b, PillowSubVolume& sv, const Eigen::MatrixX3d& x, const E
 // One block's folds repaired inside it: its interior vertices move.
 void unfoldAlone(int b, PillowSubVolume& sv, const BlockVertexIds& ids, const Effort& effort)
 {
-  const std::vector<char> atFold = verticesOfFolds(sv.mesh.tets, sv.blockCoords);
+  const std::vector<unsigned> sliding = outerSliding(b, sv, effort);
   std::vector<char> freeAxes(ids.faces.size());
   for (size_t v = 0; v < ids.faces.size(); ++v)
-    freeAxes[v] = freeAxesOf(ids.faces[v], effort.slideOuter && atFold[v] ? outerFaceBit(b) : 0u);
+    freeAxes[v] = freeAxesOf(ids.faces[v], sliding[v]);
   Eigen::MatrixX3d x = sv.blockCoords;
   auto reference = [&](Eigen::Index t) { return referenceEdges(b, sv.cubeCoords, sv.mesh.tets, t); };
   if (untangleNearFolds(sv.mesh.tets, x, freeAxes, std::vector<char>(ids.faces.size(), 1), effort, reference))
@@ -314,15 +314,14 @@ void unfoldPair(int a, int b, std::array<PillowSubVolume, kPillowBlocks>& blocks
   Eigen::MatrixX3d x(n, 3);
   x.topRows(na) = A.blockCoords;
   std::vector<char> freeAxes(n, kFixedVertex);
-  const std::vector<char> atFoldA = verticesOfFolds(A.mesh.tets, A.blockCoords);
-  const std::vector<char> atFoldB = verticesOfFolds(B.mesh.tets, B.blockCoords);
+  const std::vector<unsigned> slidingA = outerSliding(a, A, effort), slidingB = outerSliding(b, B, effort);
   for (Eigen::Index v = 0; v < na; ++v)
-    freeAxes[v] = freeAxesOf(ids[a].faces[v], fa.bit() | (effort.slideOuter && atFoldA[v] ? outerFaceBit(a) : 0u));
+    freeAxes[v] = freeAxesOf(ids[a].faces[v], fa.bit() | slidingA[v]);
   for (Eigen::Index v = 0; v < nb; ++v)
     if (!sharedB[v])
     {
       x.row(chartOfB[v]) = (glue.M * B.blockCoords.row(v).transpose() + glue.t).transpose();
-      const char inB = freeAxesOf(ids[b].faces[v], effort.slideOuter && atFoldB[v] ? outerFaceBit(b) : 0u);
+      const char inB = freeAxesOf(ids[b].faces[v], slidingB[v]);
       char inA = 0; // the same axes in a's chart: M permutes them
       for (int k = 0; k < 3; ++k)
         if (inB >> k & 1)

@@ -184,15 +184,16 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
   regular << 1, 0.5, 0.5, 0, std::sqrt(3.0) / 2, std::sqrt(3.0) / 6, 0, 0, std::sqrt(2.0 / 3.0);
   regular /= std::cbrt(regular.determinant()); // det 1
   std::vector<Eigen::Matrix3d> inverseReference(nt);
-  for (int t = 0; t < nt && !options.referenceEdges.empty(); ++t)
-    inverseReference[t] = options.referenceEdges[t].inverse();
-  for (int t = 0; t < nt && options.referenceEdges.empty(); ++t)
-  {
-    double size = 0;
-    for (int k = 0; k < 4; ++k)
-      size += vertexSize[tets(t, k)] / vertexCount[tets(t, k)] / 4.0;
-    inverseReference[t] = (std::cbrt(std::max(size, 1e-300)) * regular).inverse();
-  }
+  for (int t = 0; t < nt; ++t)
+    if (!options.referenceEdges.empty())
+      inverseReference[t] = options.referenceEdges[t].inverse();
+    else
+    {
+      double size = 0;
+      for (int k = 0; k < 4; ++k)
+        size += vertexSize[tets(t, k)] / vertexCount[tets(t, k)] / 4.0;
+      inverseReference[t] = (std::cbrt(std::max(size, 1e-300)) * regular).inverse();
+    }
 
   Problem pb{ tets, inverseReference, x, guards, std::vector<double>(guards.size()),
     std::vector<std::vector<int>>(nv), std::vector<std::vector<int>>(nv), 0.0 };

@@ -188,7 +188,7 @@ int splitEdgesOfInvertedTets(TetEdgeSplitter& splitter, std::vector<unsigned>& m
 }
 
 // Corners, edge chains (chord length) and patches (mean-value map, stretch-minimized in
-// stretchRounds rounds) onto the cube's boundary. Returns the patches' summed L2 stretch
+// stretchRounds rounds) onto the cube's boundary. Returns the patches' mean L2 stretch
 // before and after the reweighting.
 std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels,
   const std::array<int, 8>& corner, const std::array<std::vector<int>, 12>& chain,
@@ -398,8 +398,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
   for (int v = 0; v < nv; ++v)
     onBoundary[v] = mask[v] != 0;
   harmonicInterior(out.mesh, onBoundary, out.cubeCoords);
-  for (Eigen::Index t = 0; t < out.mesh.tets.rows(); ++t)
-    out.invertedHarmonic += signedTetVolume(out.cubeCoords, out.mesh.tets, t) <= 0;
+  out.invertedHarmonic = countInvertedTets(out.cubeCoords, out.mesh.tets);
 
   // Untangling, and where it stalls, more freedom: the inner edges of the tets left inverted
   // are split (the midpoints are free) and untangling resumes, a few rounds at most.
@@ -465,7 +464,6 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   VolumeParameterization fallback = parameterizeWith(mesh, boundary, segmentation, meanValue);
   if (fallback.untangle.invertedAfter >= out.untangle.invertedAfter)
     return out;
-  fallback.faceStretch = fallback.faceStretchMeanValue;
   fallback.meanValueFallback = true;
   return fallback;
 }
