@@ -31,9 +31,10 @@ struct InterfaceGlue
 InterfaceGlue interfaceGlue(int a, int b);
 
 /// Untangles the tets folded in blockCoords, block by block and then across the 18 interfaces;
-/// moved vertices get their cubeCoords from the new blockCoords. Sets each block's foldedTets
-/// to what stays folded.
+/// moved vertices get their cubeCoords from the new blockCoords. What no untangling repairs
+/// has its inner edges split: blocks (and ids) may gain vertices and tets, never on a block
+/// face. Sets each block's foldedTets to what stays folded.
 void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
-  const std::array<BlockVertexIds, kPillowBlocks>& ids);
+  std::array<BlockVertexIds, kPillowBlocks>& ids);
 
 } // namespace pillow

@@ -1,7 +1,7 @@
 // The glue between adjacent pillow blocks (BlockCoordsUnfold.h): on every one of the 18
 // interfaces it takes the neighbour's local coordinates to the same cube point, a rotation
-// (det +1) putting the neighbour's cube on the far side of the face. And a fold in a
-// frustum's outer face, which only a vertex sliding within that face can repair.
+// (det +1) putting the neighbour's cube on the far side of the face. And folds only a vertex
+// sliding can repair: within a frustum's outer face, and along an edge three blocks share.
 #include "BlockCoordsUnfold.h"
 #include "TestMeshes.h"
 #include "VolumeParameterization.h"
@@ -12,6 +12,44 @@
 #include <map>
 
 using namespace pillow;
+
+namespace
+{
+// The ids of a synthetic partition's vertices: one per cube point, faces from the exact 0/1
+// block coordinates.
+std::array<BlockVertexIds, kPillowBlocks> vertexIds(const PillowPartitionResult& p)
+{
+  std::array<BlockVertexIds, kPillowBlocks> ids;
+  std::map<std::array<long long, 3>, int> global;
+  for (int b = 0; b < kPillowBlocks; ++b)
+    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
+    {
+      const Eigen::RowVector3d c = p.blocks[b].cubeCoords.row(v);
+      const std::array<long long, 3> key = { std::llround(c[0] * 1e9), std::llround(c[1] * 1e9),
+        std::llround(c[2] * 1e9) };
+      ids[b].cutVertex.push_back(global.emplace(key, static_cast<int>(global.size())).first->second);
+      unsigned faces = 0;
+      for (int axis = 0; axis < 3; ++axis)
+        for (int side = 0; side < 2; ++side)
+          if (p.blocks[b].blockCoords(v, axis) == side)
+            faces |= 1u << (2 * axis + side);
+      ids[b].faces.push_back(faces);
+    }
+  return ids;
+}
+
+void expectUnfoldedAndConsistent(const PillowPartitionResult& p)
+{
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    EXPECT_EQ(p.blocks[b].foldedTets, 0) << b;
+    EXPECT_EQ(countInvertedTets(p.blocks[b].blockCoords, p.blocks[b].mesh.tets), 0) << b;
+    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
+      EXPECT_NEAR((p.blocks[b].cubeCoords.row(v).transpose() -
+        blockToCube(b, p.blocks[b].blockCoords.row(v).transpose())).norm(), 0.0, 1e-15);
+  }
+}
+} // namespace
 
 TEST(BlockCoordsUnfold, GlueIsTheIdentityOnEveryInterface)
 {
@@ -55,22 +93,7 @@ TEST(BlockCoordsUnfold, SlidesAnOuterFaceVertexBackWithinItsFace)
   // outer-face vertex (1/2, 1/2, 0) is moved past its neighbour (3/4, 1/2, 0) within the face.
   // Inner vertices alone cannot repair a triangle folded in the face; the vertex must slide.
   PillowPartitionResult p = test::syntheticPillowPartition(4, [](const Eigen::Vector3d& x) { return x; });
-  std::array<BlockVertexIds, kPillowBlocks> ids;
-  std::map<std::array<long long, 3>, int> global;
-  for (int b = 0; b < kPillowBlocks; ++b)
-    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
-    {
-      const Eigen::RowVector3d c = p.blocks[b].cubeCoords.row(v);
-      const std::array<long long, 3> key = { std::llround(c[0] * 1e9), std::llround(c[1] * 1e9),
-        std::llround(c[2] * 1e9) };
-      ids[b].cutVertex.push_back(global.emplace(key, static_cast<int>(global.size())).first->second);
-      unsigned faces = 0;
-      for (int axis = 0; axis < 3; ++axis)
-        for (int side = 0; side < 2; ++side)
-          if (p.blocks[b].blockCoords(v, axis) == side)
-            faces |= 1u << (2 * axis + side);
-      ids[b].faces.push_back(faces);
-    }
+  std::array<BlockVertexIds, kPillowBlocks> ids = vertexIds(p);
   PillowSubVolume& f = p.blocks[1];
   Eigen::Index moved = -1;
   for (Eigen::Index v = 0; v < f.blockCoords.rows(); ++v)
@@ -88,14 +111,7 @@ TEST(BlockCoordsUnfold, SlidesAnOuterFaceVertexBackWithinItsFace)
         atFold[f.mesh.tets(t, k)] = 1;
 
   unfoldBlockCoords(p.blocks, ids);
-  for (int b = 0; b < kPillowBlocks; ++b)
-  {
-    EXPECT_EQ(p.blocks[b].foldedTets, 0) << b;
-    EXPECT_EQ(countInvertedTets(p.blocks[b].blockCoords, p.blocks[b].mesh.tets), 0) << b;
-    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
-      EXPECT_NEAR((p.blocks[b].cubeCoords.row(v).transpose() -
-        blockToCube(b, p.blocks[b].blockCoords.row(v).transpose())).norm(), 0.0, 1e-15);
-  }
+  expectUnfoldedAndConsistent(p);
   EXPECT_EQ(f.blockCoords(moved, 2), 0.0); // still exactly on the outer face
   EXPECT_GT(f.blockCoords(moved, 0), 0.25);
   EXPECT_LT(f.blockCoords(moved, 0), 0.75); // back between its neighbours
@@ -111,4 +127,48 @@ TEST(BlockCoordsUnfold, SlidesAnOuterFaceVertexBackWithinItsFace)
         EXPECT_EQ(f.blockCoords.row(v), before.row(v)) << v;
     }
   EXPECT_LE(slid, 8); // the moved vertex's ring at most
+}
+
+TEST(BlockCoordsUnfold, SlidesAnInnerEdgeVertexBackAlongItsEdgeInAllThreeBlocks)
+{
+  // In the synthetic partition the vertex at depth 1/2 of a frustum edge from the cube corner
+  // to the core corner (three frusta share it) is moved, in all three, past its neighbour at
+  // depth 3/4. The triangles at the edge in both faces fold; no vertex off the edge can repair
+  // them, and untangling keeps edge vertices fixed: it has to slide back along the edge.
+  PillowPartitionResult p = test::syntheticPillowPartition(4, [](const Eigen::Vector3d& x) { return x; });
+  std::array<BlockVertexIds, kPillowBlocks> ids = vertexIds(p);
+  const Eigen::Vector3d from = blockToCube(1, Eigen::Vector3d(0, 0, 0.5));
+  const Eigen::Vector3d to = blockToCube(1, Eigen::Vector3d(0, 0, 0.8));
+  std::vector<std::pair<int, Eigen::Index>> moved;
+  for (int b = 0; b < kPillowBlocks; ++b)
+    for (Eigen::Index v = 0; v < p.blocks[b].cubeCoords.rows(); ++v)
+      if ((p.blocks[b].cubeCoords.row(v).transpose() - from).norm() < 1e-12)
+      {
+        moved.emplace_back(b, v);
+        p.blocks[b].cubeCoords.row(v) = to.transpose();
+        p.blocks[b].blockCoords.row(v) = cubeToBlock(b, to).array().round().transpose(); // on its edge ...
+        for (int axis = 0; axis < 3; ++axis)
+          if (!(ids[b].faces[v] >> (2 * axis) & 3u)) // ... but along it
+            p.blocks[b].blockCoords(v, axis) = cubeToBlock(b, to)[axis];
+        EXPECT_GT(countInvertedTets(p.blocks[b].blockCoords, p.blocks[b].mesh.tets), 0) << b;
+      }
+  ASSERT_EQ(moved.size(), 3u);
+
+  unfoldBlockCoords(p.blocks, ids);
+  expectUnfoldedAndConsistent(p);
+  const auto [b0, v0] = moved[0];
+  const Eigen::RowVector3d cube = p.blocks[b0].cubeCoords.row(v0);
+  const Eigen::Vector3d local = cubeToBlock(1, cube.transpose());
+  EXPECT_NEAR(local[0], 0.0, 1e-15); // on the edge
+  EXPECT_NEAR(local[1], 0.0, 1e-15);
+  EXPECT_GT(local[2], 0.25); // back between its neighbours
+  EXPECT_LT(local[2], 0.75);
+  for (const auto& [b, v] : moved)
+  {
+    EXPECT_EQ(p.blocks[b].cubeCoords.row(v), cube) << b; // the same point in all three blocks
+    int onFaces = 0; // exactly on two faces of each block: still on the edge
+    for (int axis = 0; axis < 3; ++axis)
+      onFaces += p.blocks[b].blockCoords(v, axis) == 0 || p.blocks[b].blockCoords(v, axis) == 1;
+    EXPECT_EQ(onFaces, 2) << b;
+  }
 }

@@ -128,7 +128,7 @@ def test_octopus():
     # 452 vertices, one of them inside: the harmonic map crowds each long arm into a sliver
     # of its cube face, local untangling leaves 142 of the 4189 tets inverted; the global
     # untangling leaves 4, a refinement round and a second global run none: a bijection onto
-    # the cube, cut into 7 conforming blocks. (Their BlockCoords are not yet sound: below.)
+    # the cube, cut into 7 conforming blocks.
     flt, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
     field = blocks.GetFieldData()
     assert field.GetArray("InvertedHarmonic").GetValue(0) > 100
@@ -142,13 +142,14 @@ def test_octopus():
     write_vtm(blocks, "partition_octopus.vtm")
 
 
-@pytest.mark.xfail(reason="the frustum block maps are not affine: large, flat octopus tets of the "
-                   "cube map fold in BlockCoords; of 258, some stay folded after "
-                   "unfoldBlockCoords (the cube map is strained along the arms, not just thin)",
-                   strict=True)
 def test_octopus_block_coords_unfolded():
+    # The frustum block maps are not affine: 258 large, flat octopus tets of the cube map fold
+    # in BlockCoords. Untangling repairs most; of the last five, four need a vertex slid along
+    # an edge three blocks share and one, a needle across the arm, its longest inner edge split
+    # (so a block has more tets than the cube map's share, conforming still: check_blocks).
     _, blocks = partition_shared_model("octopus.vtu", block_coords_in_cube=False)
     assert block_coords_folds(blocks) == [0] * 7
+    assert blocks.GetFieldData().GetArray("FoldedBlockTets").GetValue(0) == 0
 
 
 def test_hand():
