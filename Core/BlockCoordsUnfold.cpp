@@ -316,8 +316,9 @@ double signedShape(const Eigen::MatrixX3d& x, const Tets& tets, int t)
 // the fewest of the tets round it in all its blocks are folded and, of those, the worst shape
 // is best. It repairs what no other vertex can: a triangle folded in a face that ends at the
 // edge, folding the tets on both sides of the face; where it only improves the worst shape,
-// the sliding pass after it can finish the repair (octopus: 5 -> 1 folded).
-void slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
+// the sliding pass after it can finish the repair (octopus: 5 -> 1 folded). Returns how many
+// vertices moved.
+int slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
   const std::array<BlockVertexIds, kPillowBlocks>& ids)
 {
   struct Occurrence
@@ -334,6 +335,7 @@ void slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
       if (onEdge(ids[b].faces[v]))
         occurrences[ids[b].cutVertex[v]].push_back({ b, static_cast<int>(v) });
   }
+  int moved = 0;
   auto freeAxis = [](unsigned faces) {
     int axis = 0;
     while (faces >> (2 * axis) & 3u)
@@ -411,7 +413,10 @@ void slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
           }
         }
         if (best != now)
+        {
           place(bestS);
+          ++moved;
+        }
         else
           for (size_t i = 0; i < at.size(); ++i)
           {
@@ -420,6 +425,7 @@ void slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
           }
       }
   }
+  return moved;
 }
 
 // The last resort for a tet still folded: a long tet over which the frustum map bends, e.g.
@@ -593,16 +599,27 @@ void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
     pass(kSliding);
   if (folded() > 0)
   {
-    slideEdgeVertices(blocks, ids);
-    if (folded() > 0)
+    if (slideEdgeVertices(blocks, ids) > 0 && folded() > 0)
       pass(kSliding);
   }
-  for (int round = 0; round < kRefineRounds && folded() > 0; ++round)
+  // A split round's pieces can fold anew, and the pass after it may not repair them all (an
+  // elongated ellipsoid: 22 -> 17 -> 31): a round that leaves no fewer is undone, and ends it.
+  for (int round = 0, total = folded(); round < kRefineRounds && total > 0; ++round)
   {
+    const auto keptBlocks = blocks;
+    const auto keptIds = ids;
     for (int b = 0; b < kPillowBlocks; ++b)
       if (foldedIn(b) > 0)
         splitFoldedTets(b, blocks[b], ids[b]);
     pass(kSliding);
+    const int now = folded();
+    if (now >= total)
+    {
+      blocks = keptBlocks;
+      ids = keptIds;
+      break;
+    }
+    total = now;
   }
   for (int b = 0; b < kPillowBlocks; ++b)
     blocks[b].foldedTets = foldedIn(b);
