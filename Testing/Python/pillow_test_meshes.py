@@ -1,5 +1,12 @@
-"""Tet meshes the pvpython tests build: the unit cube in Kuhn-split cells, and a .vtu writer."""
+"""Meshes the pvpython tests build: the unit cube in Kuhn-split cells, a .vtu writer, and
+closed surfaces of implicit solids (the level set f = 0, written as binary STL)."""
 import itertools
+
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkFlyingEdges3D
+from vtkmodules.vtkIOGeometry import vtkSTLWriter
 
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
@@ -33,3 +40,28 @@ def write_vtu(grid, path):
     w.SetInputData(grid)
     assert w.Write()
     return path
+
+
+def implicit_surface(f, bounds, n, path):
+    """Writes to path (STL) the surface f(x, y, z) = 0 (f < 0 inside) sampled on an n^3 lattice
+    over bounds (xmin, xmax, ymin, ymax, zmin, zmax); returns its number of vertices."""
+    lo, hi = np.array(bounds[0::2], float), np.array(bounds[1::2], float)
+    image = vtkImageData()
+    image.SetDimensions(n, n, n)
+    image.SetOrigin(*lo)
+    image.SetSpacing(*((hi - lo) / (n - 1)))
+    axes = [np.linspace(lo[i], hi[i], n) for i in range(3)]
+    z, y, x = np.meshgrid(axes[2], axes[1], axes[0], indexing="ij")  # x runs fastest, as VTK's
+    image.GetPointData().SetScalars(numpy_to_vtk(f(x, y, z).ravel().astype(np.float64), deep=1))
+    contour = vtkFlyingEdges3D()
+    contour.SetInputData(image)
+    contour.SetValue(0, 0.0)
+    contour.ComputeNormalsOff()
+    clean = vtkCleanPolyData()
+    clean.SetInputConnection(contour.GetOutputPort())
+    writer = vtkSTLWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(clean.GetOutputPort())
+    writer.SetFileTypeToBinary()
+    assert writer.Write()
+    return clean.GetOutput().GetNumberOfPoints()

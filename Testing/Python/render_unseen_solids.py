@@ -1,0 +1,79 @@
+"""The whole chain (pvbatch under Xvfb: run renders jacobian.png) on solids the project was never
+tuned on, built here as level sets of implicit functions: a dumbbell (two balls joined by a
+neck), an elongated ellipsoid (4 : 1.2 : 1) and a bumpy blob, about 2.5k to 3.7k surface
+vertices each, automatic segmentation, grid 8,8,8,5. Each must come out certified, with no tet
+folded in BlockCoords, and meet the fitting chain's targets: fitting error and volume error
+within 1%, two-sided boundary distance within 2% of the bounding-box diagonal.
+
+Not here, measured instead (README): at 8k surface vertices the bent capsule's cube map keeps
+13 tets inverted and the elongated ellipsoid keeps 17 folded in BlockCoords; at 3.7k the bent
+capsule runs, certified, but at volume error 1.8% and boundary distance 2.6%."""
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Tools"))
+import pillow_pipeline as pp  # noqa: E402
+from pillow_test_meshes import implicit_surface  # noqa: E402
+from paraview import servermanager as sm  # noqa: E402
+from paraview.simple import XMLMultiBlockDataReader  # noqa: E402
+
+out = os.path.join(os.environ["PILLOW_TEST_OUT"], "unseen")
+os.makedirs(out, exist_ok=True)
+
+
+def ball(x, y, z, cx, r):
+    return np.sqrt((x - cx) ** 2 + y ** 2 + z ** 2) - r
+
+
+def smooth_min(a, b, k):
+    h = np.clip(0.5 + 0.5 * (b - a) / k, 0, 1)
+    return b * (1 - h) + a * h - k * h * (1 - h)
+
+
+def dumbbell(x, y, z):
+    neck = np.maximum(np.sqrt(y ** 2 + z ** 2) - 0.35, np.abs(x) - 1)
+    return smooth_min(smooth_min(ball(x, y, z, -1, 0.7), ball(x, y, z, 1, 0.7), 0.1), neck, 0.25)
+
+
+def ellipsoid(x, y, z):
+    return np.sqrt((x / 2) ** 2 + (y / 0.6) ** 2 + (z / 0.5) ** 2) - 1
+
+
+def blob(x, y, z):
+    r = np.sqrt(x ** 2 + y ** 2 + z ** 2) + 1e-12
+    theta, phi = np.arccos(z / r), np.arctan2(y, x)
+    return r - (1 + 0.18 * np.sin(3 * phi) * np.sin(2 * theta) + 0.12 * np.cos(4 * theta))
+
+
+SOLIDS = {
+    "dumbbell": (dumbbell, (-1.9, 1.9, -0.9, 0.9, -0.9, 0.9), 32),
+    "elongated": (ellipsoid, (-2.1, 2.1, -0.7, 0.7, -0.6, 0.6), 32),
+    "blob": (blob, (-1.4, 1.4, -1.4, 1.4, -1.4, 1.4), 30),
+}
+
+failures = []
+for name, (f, bounds, n) in SOLIDS.items():
+    surface = os.path.join(out, name + ".stl")
+    vertices = implicit_surface(f, bounds, n, surface)
+    r = pp.run_chain(pp.parse_run_args([surface, "-o", os.path.join(out, name), "--grid", "8,8,8,5"]))
+    q = r["quality"]
+    reader = XMLMultiBlockDataReader(FileName=os.path.join(out, name, "partition.vtm"))
+    reader.UpdatePipeline()
+    folded = sm.Fetch(reader).GetFieldData().GetArray("FoldedBlockTets").GetValue(0)
+    checks = {
+        "certified": r["status"] == "ok" and q["certified_positive"] and q["uncertified_elements"] == 0,
+        "no folded BlockCoords": folded == 0,
+        "fit <= 1%": r["fitting_error_rms_rel"] <= 0.01,
+        "volume <= 1%": r["volume_rel_error"] <= 0.01,
+        "boundary <= 2%": r["boundary_distance_rel"]["max"] <= 0.02,
+    }
+    print("%s (%d surface vertices): min SJ %.3f mean %.3f fit %.2f%% vol %.2f%% bnd %.2f%% folded %d"
+          % (name, vertices, q["min_scaled_jacobian"], q["avg_scaled_jacobian"], 100 * r["fitting_error_rms_rel"],
+             100 * r["volume_rel_error"], 100 * r["boundary_distance_rel"]["max"], folded))
+    failures += ["%s: %s" % (name, what) for what, ok in checks.items() if not ok]
+if failures:
+    print("FAILED:", "; ".join(failures))
+    sys.exit(1)
+print("unseen solids ok")
