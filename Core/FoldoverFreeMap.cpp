@@ -273,13 +273,13 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
       s.weight *= w;
   }
 
-  // The region: the vertices within options.rings vertex rings of the inverted tets. Only
+  // The region: the vertices within options.rings vertex rings of the seed tets. Only
   // their free coordinates are unknowns and only the simplices touching one of them enter the
   // energy (the others' terms are constant), so a few inverted tets in a large mesh cost
   // little.
   std::vector<char> region(static_cast<size_t>(x.rows()), 0);
   for (const auto& s : energy.tets)
-    if (s.det(x) <= 0)
+    if (s.det(x) <= options.seedDet)
       for (int v : s.v)
         region[v] = 1;
   for (int ring = 0; ring < options.rings; ++ring)
@@ -304,11 +304,14 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
     std::remove_if(energy.triangles.begin(), energy.triangles.end(), constant), energy.triangles.end());
 
   // ε after Garanzha et al.: large enough on entry to make the inverted tets' energy smooth,
-  // then shrunk by how much the last solve lowered the energy, towards the worst det J.
+  // then shrunk by how much the last solve lowered the energy, towards the worst det J. On a
+  // valid map, options.validEps (0: a barrier, χ = 0 at det J <= 0, the energy infinite).
   double minDet = energy.minDet(x);
-  double eps = std::sqrt(1e-8 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
+  const bool valid = report.invertedBefore == 0 && minDet > 0;
+  double eps = valid ? options.validEps : std::sqrt(1e-8 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
   // The map returned is the one with the fewest inverted tets; the solves stop when that
-  // number has not dropped for options.patience solves.
+  // number has not dropped for options.patience solves. From a valid map, the last valid one
+  // (the entry map if none is).
   Eigen::MatrixX3d best = x;
   int fewest = report.invertedBefore, sinceFewest = 0;
   for (int solve = 0; solve < options.maxSolves && !unknowns.coords.empty(); ++solve)
@@ -319,7 +322,7 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
     minDet = energy.minDet(x);
     report.solves = solve + 1;
     const int inverted = countInverted();
-    if (inverted < fewest)
+    if (inverted < fewest || (valid && minDet > 0)) // valid again and of lower energy
     {
       fewest = inverted;
       best = x;

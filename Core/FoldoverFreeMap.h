@@ -38,8 +38,18 @@ struct FoldoverFreeOptions
   int patience = 5;
   /// L-BFGS iterations per solve at the most.
   int maxIterations = 300;
-  /// Vertex rings around the inverted tets whose vertices may move (the rest stay).
+  /// Vertex rings around the seed tets whose vertices may move (the rest stay).
   int rings = 3;
+  /// Seed tets of the region: those with det J at most this (J relative to the scaled
+  /// reference shape, so det J is the tet's volume ratio to its share). 0: the inverted tets
+  /// (untangling); above 0 on a valid map: the compressed tets, whose distortion the solves
+  /// lower (HUGE_VAL: every tet).
+  double seedDet = 0;
+  /// ε of the first solve on a map valid on entry. 0 would be a barrier (χ = 0 at det J <= 0),
+  /// but from the harmonic map of the hand (tets at 1e-17 of their volume share) no step of
+  /// it is accepted; ε regularizes the compressed tets so they can move, and the solves then
+  /// shrink it as after an untangling until the map is valid again (9 solves there).
+  double validEps = 1e-3;
 };
 
 struct FoldoverFreeReport
@@ -55,6 +65,8 @@ struct FoldoverFreeReport
 /// tets: positively oriented in `physical` (rows: vertex positions, the reference shapes);
 /// x: the map (rows), coordinate k of vertex v changes only if bit k of freeAxes[v] is set;
 /// guards: boundary triangles that must keep their orientation in their axis plane.
+/// A map valid on entry (no tet inverted, no guard flat) starts at ε = options.validEps; the
+/// map returned is the last valid one the solves reach, of lower energy (or the entry map).
 FoldoverFreeReport foldoverFreeMap(const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets,
   const Eigen::MatrixX3d& physical, Eigen::MatrixX3d& x, const std::vector<char>& freeAxes,
   const std::vector<GuardTriangle>& guards = {}, const FoldoverFreeOptions& options = {});

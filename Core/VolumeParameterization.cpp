@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <bitset>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -330,6 +331,17 @@ std::vector<char> untangleFreedom(const std::vector<unsigned>& mask, bool slide)
   return freedom;
 }
 
+// Min over the tets of the parameter volume over the tet's share of the cube's volume 1.
+double minVolumeRatio(const TetMesh& mesh, const Eigen::MatrixX3d& u)
+{
+  double total = 0, ratio = HUGE_VAL;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    total += signedTetVolume(mesh.vertices, mesh.tets, t);
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    ratio = std::min(ratio, signedTetVolume(u, mesh.tets, t) / (signedTetVolume(mesh.vertices, mesh.tets, t) / total));
+  return ratio;
+}
+
 // The boundary triangles, each in the plane of its cube face.
 std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabels& labels)
 {
@@ -443,6 +455,27 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     out.mesh = splitter.mesh();
   }
   labels = splitter.faceLabels();
+  out.minVolumeRatioBefore = out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords);
+  if (options.distortionIterations > 0 && out.untangle.invertedAfter == 0)
+  {
+    // From the valid map: the seeds are the compressed tets, and there is no count of inverted
+    // tets to improve on, so the solves run until the map is valid again (or maxSolves).
+    FoldoverFreeOptions distortion = options.foldoverFreeOptions;
+    distortion.seedDet = options.distortionBelow;
+    distortion.maxIterations = options.distortionIterations;
+    distortion.patience = distortion.maxSolves;
+    const std::vector<GuardTriangle> guards =
+      options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
+    Eigen::MatrixX3d lowered = out.cubeCoords;
+    const FoldoverFreeReport d = foldoverFreeMap(out.mesh.tets, out.mesh.vertices, lowered,
+      untangleFreedom(mask, options.slideBoundary), guards, distortion);
+    if (d.invertedAfter == 0 && d.flippedGuards == 0 && d.minDet > 0)
+    {
+      out.cubeCoords.swap(lowered);
+      out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords);
+      out.distortionLowered = true;
+    }
+  }
   out.boundary = boundaryOfTetMesh(out.mesh);
   out.patchOfTriangle.resize(static_cast<size_t>(out.boundary.surface.triangles.rows()));
   for (Eigen::Index f = 0; f < out.boundary.surface.triangles.rows(); ++f)

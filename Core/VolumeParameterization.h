@@ -49,6 +49,18 @@ struct VolumeParameterizationOptions
   /// corner of the face. 0: the mean-value map (ref. [20]). Where the untangling then leaves
   /// tets inverted, the mean-value map is tried and kept if it leaves fewer.
   int stretchRounds = 0;
+  /// Beyond ref. [20]: L-BFGS iterations per solve lowering the distortion of the untangled
+  /// map (FoldoverFreeMap.h's shape + volume energy against the physical tets, started from
+  /// the valid map, kept only if valid again), the boundary sliding as in untangling. Why: a
+  /// harmonic function decays exponentially into a protrusion whose sides all lie on one cube
+  /// face, so the fingers' and wings' interiors get a parameter volume far below their share
+  /// (hand: 1e-17 of it) and their faces specks; the volume term gives each tet its share back,
+  /// the guard triangles' term the boundary. 0: the harmonic map as untangled (ref. [20]).
+  int distortionIterations = 0;
+  /// ... over the vertices within foldoverFreeOptions.rings of the tets whose parameter volume
+  /// is below this share of their physical one: on the hand that is nearly all, on mannequin a
+  /// third of the vertices (its run 2.6 s instead of 12 s over all, HUGE_VAL).
+  double distortionBelow = 0.1;
   UntangleOptions untangle;
   FoldoverFreeOptions foldoverFreeOptions;
 };
@@ -73,6 +85,10 @@ struct VolumeParameterization
   int untangleRounds = 0;           // untangling runs (1 + refinement rounds used)
   int refinedEdges = 0;             // inner edges split by the refinement rounds
   int foldoverFreeRuns = 0;         // global untangling runs (foldoverFree), kept or not
+  double minVolumeRatioBefore = 0;  // min over the tets of parameter volume / physical share
+  double minVolumeRatio = 0;        // (the cube's volume 1 spread like the physical volume)
+                                    // before and after distortionIterations
+  bool distortionLowered = false;   // the distortion-lowered map is valid and kept
 };
 
 /// mesh: positively oriented tets; boundary = boundaryOfTetMesh(mesh); segmentation of

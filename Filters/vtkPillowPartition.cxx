@@ -188,6 +188,7 @@ int vtkPillowPartition::RequestData(
     options.foldoverFree = this->GlobalUntangle;
     options.untangle.maxSweeps = this->MaxUntangleSweeps;
     options.stretchRounds = this->StretchRounds;
+    options.distortionIterations = this->DistortionIterations;
     const pillow::VolumeParameterization param =
       pillow::parameterizeVolume(mesh, boundary, segmentation, options);
     if (param.meanValueFallback)
@@ -219,6 +220,9 @@ int vtkPillowPartition::RequestData(
     addField<vtkDoubleArray>(blocks, "FaceStretchMeanValue", param.faceStretchMeanValue);
     addField<vtkDoubleArray>(blocks, "FaceStretch", param.faceStretch);
     addField<vtkIntArray>(blocks, "MeanValueFallback", param.meanValueFallback);
+    addField<vtkDoubleArray>(blocks, "MinVolumeRatioUntangled", param.minVolumeRatioBefore);
+    addField<vtkDoubleArray>(blocks, "MinVolumeRatio", param.minVolumeRatio);
+    addField<vtkIntArray>(blocks, "DistortionLowered", param.distortionLowered);
     vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
     widest->SetName("WidestCornerAngles");
     for (const pillow::CornerSectors& c :
@@ -261,6 +265,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "StretchRounds: " << this->StretchRounds << "\n";
+  os << indent << "DistortionIterations: " << this->DistortionIterations << "\n";
   os << indent << "GlobalUntangle: " << this->GlobalUntangle << "\n";
   os << indent << "RefineRounds: " << this->RefineRounds << "\n";
   os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";

@@ -67,6 +67,12 @@ public:
   vtkSetClampMacro(StretchRounds, int, 0, 100);
   vtkGetMacro(StretchRounds, int);
 
+  /// L-BFGS iterations lowering the untangled map's distortion against the physical tets
+  /// (pillow::VolumeParameterizationOptions::distortionIterations; 0: the harmonic map of
+  /// ref. [20] as untangled).
+  vtkSetClampMacro(DistortionIterations, int, 0, 100000);
+  vtkGetMacro(DistortionIterations, int);
+
   /// Gauss–Seidel sweeps the untangler may spend on the tets the harmonic map inverts.
   vtkSetClampMacro(MaxUntangleSweeps, int, 0, 10000);
   vtkGetMacro(MaxUntangleSweeps, int);
@@ -85,6 +91,7 @@ protected:
   bool SlideBoundary = true;
   bool GlobalUntangle = true;
   int StretchRounds = 0;
+  int DistortionIterations = 0;
   int RefineRounds = 8;
   int MaxUntangleSweeps = 200;
 

@@ -127,6 +127,18 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="DistortionIterations" command="SetDistortionIterations"
+        number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="100000" />
+        <Documentation>
+          L-BFGS iterations lowering the distortion of the untangled map: all free vertices at
+          once (the boundary sliding as in untangling), the shape + volume energy of Garanzha
+          et al. 2021 against the physical tets, the map kept valid throughout (a barrier).
+          Gives protrusions (fingers, wings), which the harmonic map squeezes exponentially,
+          their share of the parameter volume. 0: the harmonic map (ref. [20]) as untangled.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="MaxUntangleSweeps" command="SetMaxUntangleSweeps"
         number_of_elements="1" default_values="200">
         <IntRangeDomain name="range" min="0" max="10000" />

@@ -66,12 +66,16 @@ def parse_run_args(argv):
     p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
     p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
     p.add_argument("--stretch-rounds", type=int, default=0)
+    p.add_argument("--distortion-iterations", type=int, default=0)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
         raise PillowError("bad arguments: " + " ".join(argv))
     if not 0 <= opts.stretch_rounds <= 100:
         raise PillowError("--stretch-rounds must be in 0..100, got %d" % opts.stretch_rounds)
+    if not 0 <= opts.distortion_iterations <= 100000:
+        raise PillowError("--distortion-iterations must be in 0..100000, got %d"
+                          % opts.distortion_iterations)
     if not 1 <= opts.degree <= 5:
         raise PillowError("--degree must be in 1..5, got %d" % opts.degree)
     if opts.grid is not None:
@@ -232,7 +236,8 @@ def _run_chain_into(opts, work):
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
         mesh = ns["TetGenMesh"](Input=reader)
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
-    partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds}
+    partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
+                      "DistortionIterations": opts.distortion_iterations}
     if opts.patches:
         patches = _open(pv, opts.patches, "patches ")
         _update(patches, messages, "cannot read patches '%s'" % opts.patches)

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace pillow;
 
 namespace
@@ -18,11 +20,19 @@ struct Parameterized
   VolumeParameterization param;
 };
 
-Parameterized parameterizeBox(const TetMesh& mesh, int n)
+Parameterized parameterizeBox(const TetMesh& mesh, int n, const VolumeParameterizationOptions& options = {})
 {
   const Eigen::MatrixX3d reference = test::unitCubeTetMesh(n).vertices;
   const TetBoundary boundary = boundaryOfTetMesh(mesh);
-  return { mesh, parameterizeVolume(mesh, boundary, test::referenceCubeSegmentation(boundary, reference)) };
+  return { mesh, parameterizeVolume(mesh, boundary, test::referenceCubeSegmentation(boundary, reference), options) };
+}
+
+VolumeParameterizationOptions lowerDistortion()
+{
+  VolumeParameterizationOptions options;
+  options.distortionIterations = 300;
+  options.distortionBelow = HUGE_VAL; // every vertex: on these meshes no tet is compressed
+  return options;
 }
 
 double parameterVolume(const VolumeParameterization& p)
@@ -59,6 +69,28 @@ TEST(VolumeParameterization, LinearPrecisionOnTheUnitCube)
     EXPECT_LT((r.param.cubeCoords - r.input.vertices).cwiseAbs().maxCoeff(), 1e-9) << "n = " << n;
     expectExactBoundary(r.param);
   }
+}
+
+TEST(VolumeParameterization, LoweringTheDistortionKeepsTheExactMapOfTheCube)
+{
+  // The identity is the energy's minimum (J = I in every tet and boundary triangle) and the
+  // harmonic map's answer: the distortion solve, boundary sliding, must leave it in place.
+  const Parameterized r = parameterizeBox(test::unitCubeTetMesh(4), 4, lowerDistortion());
+  EXPECT_TRUE(r.param.distortionLowered);
+  EXPECT_NEAR(r.param.minVolumeRatioBefore, 1.0, 1e-9);
+  EXPECT_NEAR(r.param.minVolumeRatio, 1.0, 1e-9);
+  EXPECT_LT((r.param.cubeCoords - r.input.vertices).cwiseAbs().maxCoeff(), 1e-9);
+  expectExactBoundary(r.param);
+}
+
+TEST(VolumeParameterization, LoweringTheDistortionOfAWarpedCubeKeepsABijection)
+{
+  const Parameterized r = parameterizeBox(test::warpedCubeTetMesh(6), 6, lowerDistortion());
+  EXPECT_TRUE(r.param.distortionLowered);
+  EXPECT_EQ(countInvertedTets(r.param.cubeCoords, r.param.mesh.tets), 0);
+  EXPECT_NEAR(parameterVolume(r.param), 1.0, 1e-12);
+  EXPECT_GT(r.param.minVolumeRatio, 0.0);
+  expectExactBoundary(r.param);
 }
 
 TEST(VolumeParameterization, WarpedCubeIsABijection)

@@ -122,6 +122,15 @@ def test_partition_stage_writes_its_results_only():
     assert results_in(out) == ["partition", "partition.vtm", "report.json"]
 
 
+def test_distortion_option_is_checked_and_runs():
+    out = stale_results("distortion")
+    r = run(out, small_cube_mesh(), "--distortion-iterations", "-1")
+    assert (r.returncode, r.stderr) == (2, "pillow: --distortion-iterations must be in 0..100000, got -1\n")
+    r = run(out, small_cube_mesh(), "--until", "partition", "--distortion-iterations", "50")
+    assert r.returncode == 0, r.stderr
+    assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+
+
 def test_a_run_dying_half_way_leaves_all_files_or_none():
     out = stale_results("no_display")
     r = run(out, small_cube_mesh(), "--method", "single", "--grid", "4,4,4,4", display=False)
