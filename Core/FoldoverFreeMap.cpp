@@ -310,8 +310,8 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
   const bool valid = report.invertedBefore == 0 && minDet > 0;
   double eps = valid ? options.validEps : std::sqrt(1e-8 + 0.04 * std::pow(std::min(minDet, 0.0), 2));
   // The map returned is the one with the fewest inverted tets; the solves stop when that
-  // number has not dropped for options.patience solves. From a valid map, the last valid one
-  // (the entry map if none is).
+  // number has not dropped for options.patience solves. From a valid map, the first one
+  // valid again (the entry map if none is).
   Eigen::MatrixX3d best = x;
   int fewest = report.invertedBefore, sinceFewest = 0;
   for (int solve = 0; solve < options.maxSolves && !unknowns.coords.empty(); ++solve)
@@ -322,7 +322,7 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
     minDet = energy.minDet(x);
     report.solves = solve + 1;
     const int inverted = countInverted();
-    if (inverted < fewest || (valid && minDet > 0)) // valid again and of lower energy
+    if (inverted < fewest || (valid && minDet > 0)) // valid again
     {
       fewest = inverted;
       best = x;

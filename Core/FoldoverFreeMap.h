@@ -66,7 +66,8 @@ struct FoldoverFreeReport
 /// x: the map (rows), coordinate k of vertex v changes only if bit k of freeAxes[v] is set;
 /// guards: boundary triangles that must keep their orientation in their axis plane.
 /// A map valid on entry (no tet inverted, no guard flat) starts at ε = options.validEps; the
-/// map returned is the last valid one the solves reach, of lower energy (or the entry map).
+/// map returned is the first one the solves reach that is valid again (or the entry map if
+/// none is).
 FoldoverFreeReport foldoverFreeMap(const Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>& tets,
   const Eigen::MatrixX3d& physical, Eigen::MatrixX3d& x, const std::vector<char>& freeAxes,
   const std::vector<GuardTriangle>& guards = {}, const FoldoverFreeOptions& options = {});
