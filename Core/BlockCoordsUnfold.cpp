@@ -356,19 +356,17 @@ int slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
         const int axis = freeAxis(faces);
         // Its two neighbours on the edge (or at the edge's ends) bound the search, wherever
         // v is now: a fold may have put it beyond one of them.
-        double lo = HUGE_VAL, hi = -HUGE_VAL;
-        int neighbours = 0;
+        double lo = HUGE_VAL, hi = -HUGE_VAL; // none or one neighbour: an empty range
         for (int u : around[b0][v0])
           for (int j = 0; j < 4; ++j)
           {
             const int w = sv.mesh.tets(u, j);
             if (w == v0 || (ids[b0].faces[w] & faces) != faces)
               continue;
-            ++neighbours;
             lo = std::min(lo, sv.blockCoords(w, axis));
             hi = std::max(hi, sv.blockCoords(w, axis));
           }
-        if (neighbours < 2 || lo == hi)
+        if (!(lo < hi))
           continue;
         const double s0 = sv.blockCoords(v0, axis);
         auto place = [&](double s) { // v at s along the edge, in every block of the edge
@@ -593,15 +591,13 @@ void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
         pushSlivers(b, blocks[b], ids[b]);
   };
   pass(kQuick);
-  if (folded() > 0 && folded() <= kThoroughAtMost)
+  const int left = folded();
+  if (left > 0 && left <= kThoroughAtMost)
     pass(kThorough);
   if (folded() > 0)
     pass(kSliding);
-  if (folded() > 0)
-  {
-    if (slideEdgeVertices(blocks, ids) > 0 && folded() > 0)
-      pass(kSliding);
-  }
+  if (folded() > 0 && slideEdgeVertices(blocks, ids) > 0 && folded() > 0)
+    pass(kSliding);
   // A split round's pieces can fold anew, and the pass after it may not repair them all (an
   // elongated ellipsoid: 22 -> 17 -> 31): a round that leaves no fewer is undone, and ends it.
   for (int round = 0, total = folded(); round < kRefineRounds && total > 0; ++round)
