@@ -56,18 +56,36 @@ struct CutMesh
   }
 };
 
+// Gradient of pillowEnvelopeFunction(block, ·) (the functions are affine).
+Eigen::Vector3d envelopeGradient(int block)
+{
+  Eigen::Vector3d g = Eigen::Vector3d::Zero();
+  if (block != 0)
+    g[frustumAxis(block)] = frustumSide(block) == 0 ? 1.0 : -1.0;
+  return g;
+}
+
+// Beyond the paper, where the cut leaves BlockCoords folded: a vertex this close to a cut
+// plane (share of its shortest edge in the cube) moves onto it before the cut. A plane
+// passing that close makes a sliver whose block map (not affine in a frustum) can fold it;
+// on the plane, the vertex is a corner of the pieces instead.
+constexpr double kSnapShare = 0.2;
+
 class Cutter
 {
 public:
-  Cutter(CutMesh& mesh, int function) : m_(mesh), k_(function)
+  /// inserted: the functions in the envelope so far, before `function`; snap: vertices near
+  /// the plane move onto it (snapNearPlane).
+  Cutter(CutMesh& mesh, int function, const std::vector<int>& inserted, bool snap) : m_(mesh), k_(function)
   {
     g_.resize(m_.cube.size());
     side_.resize(m_.cube.size());
     for (size_t v = 0; v < m_.cube.size(); ++v)
-    {
       g_[v] = pillowEnvelopeFunction(k_, m_.cube[v]) - m_.envelope[v];
+    if (snap)
+      snapNearPlane(inserted);
+    for (size_t v = 0; v < m_.cube.size(); ++v)
       side_[v] = g_[v] < -kOnPlane ? -1 : (g_[v] > kOnPlane ? 1 : 0);
-    }
   }
 
   void run()
@@ -85,6 +103,78 @@ public:
   int degenerate() const { return degenerate_; }
 
 private:
+  // Moves the vertices within kSnapShare of their shortest cube edge of the plane onto it,
+  // where that keeps them in the region of the same envelope function, off the earlier cut
+  // planes, on their cube faces, and leaves every tet around them at least half its volume.
+  void snapNearPlane(const std::vector<int>& inserted)
+  {
+    const size_t nv = m_.cube.size();
+    std::vector<double> shortest(nv, HUGE_VAL);
+    std::vector<std::vector<int>> around(nv);
+    for (size_t t = 0; t < m_.tets.size(); ++t)
+      for (int a = 0; a < 4; ++a)
+      {
+        around[m_.tets[t][a]].push_back(static_cast<int>(t));
+        for (int b = a + 1; b < 4; ++b)
+        {
+          const double l = (m_.cube[m_.tets[t][a]] - m_.cube[m_.tets[t][b]]).norm();
+          shortest[m_.tets[t][a]] = std::min(shortest[m_.tets[t][a]], l);
+          shortest[m_.tets[t][b]] = std::min(shortest[m_.tets[t][b]], l);
+        }
+      }
+    // The envelope function whose region holds x, if one does by more than `margin`.
+    const auto region = [&](const Eigen::Vector3d& x, double margin) {
+      int best = -1;
+      double low = HUGE_VAL, second = HUGE_VAL;
+      for (int j : inserted)
+      {
+        const double l = pillowEnvelopeFunction(j, x);
+        if (l < low)
+        {
+          second = low;
+          low = l;
+          best = j;
+        }
+        else
+          second = std::min(second, l);
+      }
+      return second - low > margin ? best : -1;
+    };
+    for (size_t v = 0; v < nv; ++v)
+    {
+      if (std::abs(g_[v]) <= kOnPlane || std::abs(g_[v]) >= kSnapShare * shortest[v])
+        continue;
+      const Eigen::Vector3d x = m_.cube[v];
+      const int b = region(x, kSnapShare * shortest[v]);
+      if (b < 0)
+        continue;
+      Eigen::Vector3d dir = envelopeGradient(k_) - envelopeGradient(b);
+      for (int d = 0; d < 3; ++d)
+        if (x[d] == 0.0 || x[d] == 1.0)
+          dir[d] = 0; // a boundary vertex stays on its cube faces
+      const double slope = (envelopeGradient(k_) - envelopeGradient(b)).dot(dir);
+      if (slope <= 0)
+        continue;
+      const Eigen::Vector3d y = x - (g_[v] / slope) * dir;
+      if (region(y, 0.0) != b)
+        continue;
+      std::vector<double> before;
+      for (int t : around[v])
+        before.push_back(m_.volume(m_.tets[t]));
+      m_.cube[v] = y;
+      bool kept = true;
+      for (size_t i = 0; i < around[v].size() && kept; ++i)
+        kept = m_.volume(m_.tets[around[v][i]]) >= 0.5 * before[i];
+      if (!kept)
+      {
+        m_.cube[v] = x;
+        continue;
+      }
+      m_.envelope[v] = pillowEnvelopeFunction(b, y);
+      g_[v] = 0.0;
+    }
+  }
+
   // The vertex where the plane crosses edge ab (a, b on opposite sides), made once per edge.
   int cut(int a, int b)
   {
@@ -292,42 +382,71 @@ PillowPartitionResult extractBlocks(const CutMesh& cm)
   return result;
 }
 
-} // namespace
-
-PillowPartitionResult partitionPillow(const TetMesh& mesh, const Eigen::MatrixX3d& cubeCoords)
+// The cut mesh of the input, its vertices moved onto nearby cut planes with snap.
+CutMesh cutPillow(const TetMesh& mesh, const Eigen::MatrixX3d& cubeCoords, bool snap)
 {
-  const Eigen::Index nv = mesh.vertices.rows();
-  if (cubeCoords.rows() != nv)
-    throw std::runtime_error("pillow partition: " + std::to_string(cubeCoords.rows()) +
-      " cube coordinates for " + std::to_string(nv) + " vertices");
   CutMesh cm;
-  for (Eigen::Index v = 0; v < nv; ++v)
+  for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
   {
     cm.cube.push_back(cubeCoords.row(v).transpose());
     cm.phys.push_back(mesh.vertices.row(v).transpose());
     cm.envelope.push_back(pillowEnvelopeFunction(1, cm.cube.back()));
   }
-  int inverted = 0;
   for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
   {
     cm.tets.push_back({ mesh.tets(t, 0), mesh.tets(t, 1), mesh.tets(t, 2), mesh.tets(t, 3) });
     cm.label.push_back(1);
-    inverted += cm.volume(cm.tets.back()) <= 0;
   }
-  if (inverted)
-    throw std::runtime_error("pillow partition: " + std::to_string(inverted) +
-      " tets are inverted or flat in the cube parameterization");
-
+  std::vector<int> inserted{ 1 };
   for (int k : { 2, 3, 4, 5, 6, 0 })
   {
-    Cutter cutter(cm, k);
+    Cutter cutter(cm, k, inserted, snap);
     cutter.run();
+    inserted.push_back(k);
     if (cutter.degenerate())
       throw std::runtime_error("pillow partition: cutting made " + std::to_string(cutter.degenerate()) +
         " flat tets");
   }
+  return cm;
+}
 
-  return extractBlocks(cm);
+int foldedTets(const PillowPartitionResult& r)
+{
+  int n = 0;
+  for (const PillowSubVolume& b : r.blocks)
+    n += b.foldedTets;
+  return n;
+}
+
+} // namespace
+
+PillowPartitionResult partitionPillow(const TetMesh& mesh, const Eigen::MatrixX3d& cubeCoords, CutSnapping snapping)
+{
+  const Eigen::Index nv = mesh.vertices.rows();
+  if (cubeCoords.rows() != nv)
+    throw std::runtime_error("pillow partition: " + std::to_string(cubeCoords.rows()) +
+      " cube coordinates for " + std::to_string(nv) + " vertices");
+  int inverted = 0;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    inverted += signedTetVolume(cubeCoords, mesh.tets, t) <= 0;
+  if (inverted)
+    throw std::runtime_error("pillow partition: " + std::to_string(inverted) +
+      " tets are inverted or flat in the cube parameterization");
+
+  // Snapping first would do as well on the shared models but the octopus (0 -> 3 left: the
+  // repair of the last few folds depends on where it starts); the elongated ellipsoid of 8k
+  // vertices needs it (15 -> 0).
+  const bool snapFirst = snapping == CutSnapping::Always;
+  PillowPartitionResult result = extractBlocks(cutPillow(mesh, cubeCoords, snapFirst));
+  result.snappedCut = snapFirst;
+  if (snapping == CutSnapping::WhereFolded && foldedTets(result) > 0)
+  {
+    PillowPartitionResult snapped = extractBlocks(cutPillow(mesh, cubeCoords, true));
+    snapped.snappedCut = true;
+    if (foldedTets(snapped) < foldedTets(result))
+      result = std::move(snapped);
+  }
+  return result;
 }
 
 } // namespace pillow

@@ -27,6 +27,7 @@ struct PillowSubVolume
 struct PillowPartitionResult
 {
   std::array<PillowSubVolume, kPillowBlocks> blocks;
+  bool snappedCut = false; // vertices near the cut planes were snapped onto them (CutSnapping)
 };
 
 /// The pillow partition is the minimization diagram of seven affine functions of the cube
@@ -34,8 +35,18 @@ struct PillowPartitionResult
 /// (x_d or 1 - x_d); x lies in the block of the smallest.
 double pillowEnvelopeFunction(int block, const Eigen::Vector3d& x);
 
+/// Beyond the paper: vertices within a fifth of their shortest cube edge of a cut plane
+/// moved onto it before the cut (their cube coordinates only), so the plane makes no sliver.
+enum class CutSnapping
+{
+  Never,       // the cut as the cube map gives it (the paper's)
+  WhereFolded, // ... and where its BlockCoords stay folded, snapped, if fewer stay folded
+  Always
+};
+
 /// Cuts mesh (with per-vertex cube parameters cubeCoords, a bijective map onto [0,1]^3) into
 /// the 7 pillow blocks. Throws std::runtime_error with a one-line message on failure.
-PillowPartitionResult partitionPillow(const TetMesh& mesh, const Eigen::MatrixX3d& cubeCoords);
+PillowPartitionResult partitionPillow(const TetMesh& mesh, const Eigen::MatrixX3d& cubeCoords,
+  CutSnapping snapping = CutSnapping::WhereFolded);
 
 } // namespace pillow

@@ -239,6 +239,8 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
   };
 
   report.invertedBefore = countInverted();
+  Eigen::MatrixX3d fewestInverted = options.keepFewestInverted ? x : Eigen::MatrixX3d();
+  int fewest = report.invertedBefore;
   double minSigma = 0;
   std::vector<int> poor = poorTets(&minSigma);
   std::vector<char> active(nv, 0);
@@ -279,6 +281,12 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
     }
     report.sweeps = sweep + 1;
     poor = poorTets(&minSigma);
+    if (options.keepFewestInverted)
+      if (const int inverted = countInverted(); inverted < fewest)
+      {
+        fewest = inverted;
+        fewestInverted = x;
+      }
     if (poor.size() < bestPoor)
     {
       bestPoor = poor.size();
@@ -291,6 +299,12 @@ UntangleReport untangleTets(const Tets& tets, Eigen::MatrixX3d& x,
   }
 
   report.invertedAfter = countInverted();
+  if (options.keepFewestInverted && report.invertedAfter > fewest)
+  {
+    x.swap(fewestInverted);
+    report.invertedAfter = fewest;
+    poor = poorTets(&minSigma);
+  }
   for (int v = 0; v < nv; ++v)
     report.slidVertices += freeAxes[v] != kFixedVertex && freeAxes[v] != kFreeVertex && x.row(v) != entry.row(v);
   report.poorAfter = static_cast<int>(poor.size());

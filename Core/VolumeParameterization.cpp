@@ -357,8 +357,10 @@ std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabe
 
 namespace
 {
+// persistent: each local untangling returns its state with the fewest inverted tets, and
+// refinement goes on through a round that leaves a few more than the best one so far.
 VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& boundary,
-  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options, bool persistent)
 {
   const auto nf = boundary.surface.triangles.rows();
   if (static_cast<Eigen::Index>(segmentation.patchOfTriangle.size()) != nf)
@@ -414,14 +416,16 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
 
   // Untangling, and where it stalls, more freedom: the inner edges of the tets left inverted
   // are split (the midpoints are free) and untangling resumes, a few rounds at most.
-  int lastInverted = 0;
+  UntangleOptions untangle = options.untangle;
+  untangle.keepFewestInverted |= persistent;
+  int lastInverted = 0, fewestInverted = 0;
   for (int round = 0;; ++round)
   {
     labels = splitter.faceLabels();
     const std::vector<char> freedom = untangleFreedom(mask, options.slideBoundary);
     const std::vector<GuardTriangle> guards =
       options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
-    UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, freedom, options.untangle, guards);
+    UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, freedom, untangle, guards);
     // A handful of inverted tets the refinement below removes more cheaply than a global run
     // (venus: 3 left, 5 global solves gain nothing in 4.5 s, 18 edge splits and 0.5 s of local
     // untangling then leave none); in the last round the global run is tried in any case.
@@ -444,8 +448,13 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     out.untangle.invertedBefore = before;
     out.untangleRounds = round + 1;
     // Refinement that does not lower the count feeds on itself (where the boundary map
-    // crowds whole regions into a point, split tets stay inverted): stop there.
-    if (r.invertedAfter == 0 || round == options.refineRounds || (round && r.invertedAfter > lastInverted))
+    // crowds whole regions into a point, split tets stay inverted): stop there. Persistent,
+    // only where it multiplies the count: a round may leave a few more than the last, whose
+    // splits the next round repairs (bent capsule: 4, 5, 0).
+    fewestInverted = round ? std::min(fewestInverted, r.invertedAfter) : r.invertedAfter;
+    const bool feeds = persistent ? r.invertedAfter > 2 * fewestInverted + options.foldoverFreeAbove
+                                  : r.invertedAfter > lastInverted;
+    if (r.invertedAfter == 0 || round == options.refineRounds || (round && feeds))
       break;
     lastInverted = r.invertedAfter;
     const int splits = splitEdgesOfInvertedTets(splitter, mask, out.cubeCoords);
@@ -487,17 +496,25 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
 VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
 {
-  VolumeParameterization out = parameterizeWith(mesh, boundary, segmentation, options);
+  VolumeParameterization out = parameterizeWith(mesh, boundary, segmentation, options, false);
+  if (out.untangle.invertedAfter > 0 && options.persistentRetry)
+  {
+    VolumeParameterization persistent = parameterizeWith(mesh, boundary, segmentation, options, true);
+    persistent.persistentRetry = true;
+    if (persistent.untangle.invertedAfter < out.untangle.invertedAfter)
+      out = std::move(persistent);
+  }
   if (out.untangle.invertedAfter == 0 || options.stretchRounds == 0)
     return out;
   // A spread boundary map asks more of the harmonic interior, and untangling can fail where it
   // succeeds with the mean-value map (ref. [20]), which is then kept.
   VolumeParameterizationOptions meanValue = options;
   meanValue.stretchRounds = 0;
-  VolumeParameterization fallback = parameterizeWith(mesh, boundary, segmentation, meanValue);
+  VolumeParameterization fallback = parameterizeWith(mesh, boundary, segmentation, meanValue, out.persistentRetry);
   if (fallback.untangle.invertedAfter >= out.untangle.invertedAfter)
     return out;
   fallback.meanValueFallback = true;
+  fallback.persistentRetry = out.persistentRetry;
   return fallback;
 }
 

@@ -44,6 +44,13 @@ struct VolumeParameterizationOptions
   /// ... only when the local untangling leaves more than this many tets inverted, except in
   /// the last refinement round: a handful are refined away (0: whenever any are left).
   int foldoverFreeAbove = 5;
+  /// Beyond the paper: where untangling and refinement leave tets inverted, all of it again,
+  /// persistent: each local untangling returns its state with the fewest inverted tets (the
+  /// δ-regularized energy lets tets cross on the way down, bent capsule: 8 on entry, 13 on
+  /// exit), and refinement goes on through a round that leaves a few more than the best
+  /// (there: 4, 5, 0). Kept if it leaves fewer. Not the first try: the octopus's map changes
+  /// with it, and its BlockCoords then keep a fold.
+  bool persistentRetry = true;
   /// Beyond ref. [20]: rounds of stretch-minimizing reweighting of each patch's mean-value map
   /// (StretchMinimizingMap.h), which spreads protrusions the mean-value map crowds into a
   /// corner of the face. 0: the mean-value map (ref. [20]). Where the untangling then leaves
@@ -89,6 +96,7 @@ struct VolumeParameterization
   double minVolumeRatio = 0;        // (the cube's volume 1 spread like the physical volume)
                                     // before and after distortionIterations
   bool distortionLowered = false;   // the distortion-lowered map is valid and kept
+  bool persistentRetry = false;     // the map is persistentRetry's
 };
 
 /// mesh: positively oriented tets; boundary = boundaryOfTetMesh(mesh); segmentation of

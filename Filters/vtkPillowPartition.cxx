@@ -21,6 +21,7 @@
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
@@ -192,7 +193,9 @@ int vtkPillowPartition::RequestData(
     const pillow::VolumeParameterization param =
       pillow::parameterizeVolume(mesh, boundary, segmentation, options);
     if (param.meanValueFallback)
-      vtkLogF(INFO, "PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map");
+      vtkOutputWindowDisplayText("PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map\n");
+    if (param.persistentRetry)
+      vtkOutputWindowDisplayText("PillowPartition: untangling left tets inverted; untangled again keeping each run's fewest inverted, and refining on\n");
     if (param.untangle.invertedAfter > 0)
       throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
         " tets stay inverted after untangling and " + std::to_string(param.refinedEdges) + " edge splits (" + std::to_string(param.untangle.frozenInverted) +
@@ -201,6 +204,8 @@ int vtkPillowPartition::RequestData(
 
     const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords);
     stage("partition", 0.9);
+    if (partition.snappedCut)
+      vtkOutputWindowDisplayText("PillowPartition: the cut left BlockCoords folded; cut again with the vertices near the cut planes snapped onto them\n");
 
     blocks->ShallowCopy(pillow::vtk::partitionToVTK(partition));
     int folded = 0;
@@ -223,6 +228,8 @@ int vtkPillowPartition::RequestData(
     addField<vtkDoubleArray>(blocks, "MinVolumeRatioUntangled", param.minVolumeRatioBefore);
     addField<vtkDoubleArray>(blocks, "MinVolumeRatio", param.minVolumeRatio);
     addField<vtkIntArray>(blocks, "DistortionLowered", param.distortionLowered);
+    addField<vtkIntArray>(blocks, "PersistentUntangle", param.persistentRetry);
+    addField<vtkIntArray>(blocks, "SnappedCut", partition.snappedCut);
     vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
     widest->SetName("WidestCornerAngles");
     for (const pillow::CornerSectors& c :

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -26,9 +27,10 @@ Point key(const Eigen::MatrixX3d& x, int v) { return { x(v, 0), x(v, 1), x(v, 2)
 
 // Every property the partition promises, on the partition of `mesh` with cube coordinates.
 // maxFoldedShare: the share of tets left folded in block coordinates (unfoldBlockCoords).
-void checkPartition(const TetMesh& mesh, const Eigen::MatrixX3d& cube, double tol, double maxFoldedShare)
+void checkPartition(const TetMesh& mesh, const Eigen::MatrixX3d& cube, double tol, double maxFoldedShare,
+  CutSnapping snapping = CutSnapping::WhereFolded)
 {
-  const PillowPartitionResult r = partitionPillow(mesh, cube);
+  const PillowPartitionResult r = partitionPillow(mesh, cube, snapping);
   double physical = 0;
   int folded = 0, tets = 0;
   // Block faces by their corner points in cube coordinates (shared vertices are the same
@@ -128,6 +130,47 @@ TEST(PillowPartition, Ellipsoid)
   const VolumeParameterization p = parameterizeBox(test::ellipsoidTetMesh(8), 8);
   ASSERT_EQ(p.untangle.invertedAfter, 0);
   checkPartition(p.mesh, p.cubeCoords, 1e-12, 0.0);
+}
+
+// The worst tet shape in cube coordinates over the blocks: volume over the cube of the
+// longest edge (a regular tet: 0.118).
+double worstCubeShape(const PillowPartitionResult& r)
+{
+  double worst = HUGE_VAL;
+  for (const PillowSubVolume& sv : r.blocks)
+    for (Eigen::Index t = 0; t < sv.mesh.tets.rows(); ++t)
+    {
+      double longest = 0;
+      for (int i = 0; i < 4; ++i)
+        for (int j = i + 1; j < 4; ++j)
+          longest = std::max(longest, (sv.cubeCoords.row(sv.mesh.tets(t, i)) - sv.cubeCoords.row(sv.mesh.tets(t, j))).norm());
+      worst = std::min(worst, signedTetVolume(sv.cubeCoords, sv.mesh.tets, t) / std::pow(longest, 3));
+    }
+  return worst;
+}
+
+TEST(PillowPartition, SnappingToTheCutPlanesLeavesNoSliver)
+{
+  // The grid vertex at the middle of the core face x = 1/3, moved 1e-5 into the core: the
+  // cut along the core face passes that close and makes slivers, unless the vertex is snapped
+  // back onto the plane; the partition keeps every property either way.
+  const int n = 6;
+  const TetMesh cube = test::unitCubeTetMesh(n);
+  Eigen::MatrixX3d x = cube.vertices;
+  const int v = 2 + (n + 1) * (3 + (n + 1) * 3); // grid point (2,3,3)/6
+  ASSERT_LT((x.row(v) - Eigen::RowVector3d(1.0 / 3, 0.5, 0.5)).norm(), 1e-12);
+  x(v, 0) += 1e-5;
+  const double exact = worstCubeShape(partitionPillow(cube, cube.vertices, CutSnapping::Never));
+  const PillowPartitionResult plain = partitionPillow(cube, x, CutSnapping::Never);
+  const PillowPartitionResult snapped = partitionPillow(cube, x, CutSnapping::Always);
+  EXPECT_FALSE(plain.snappedCut);
+  EXPECT_TRUE(snapped.snappedCut);
+  EXPECT_LT(worstCubeShape(plain), 1e-3 * exact);
+  EXPECT_NEAR(worstCubeShape(snapped), exact, 1e-9);
+  checkPartition(cube, x, 1e-12, 0.0, CutSnapping::Always);
+  // Only the snapped vertex's cube coordinates changed: the pieces are the exact grid's.
+  for (int b = 0; b < kPillowBlocks; ++b)
+    EXPECT_EQ(snapped.blocks[b].mesh.tets.rows(), partitionPillow(cube, cube.vertices, CutSnapping::Never).blocks[b].mesh.tets.rows());
 }
 
 TEST(PillowPartition, RejectsAFoldedParameterization)

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 using namespace pillow;
 
@@ -147,6 +148,44 @@ TEST(VolumeParameterization, UntanglesAFoldedInterior)
     vol += signedTetVolume(x, mesh.tets, t);
   }
   EXPECT_NEAR(vol, 1.0, 1e-12);
+}
+
+TEST(VolumeParameterization, UntanglingCanReturnItsStateWithTheFewestInverted)
+{
+  // Interior vertices of the exact cube scattered (a fixed pseudo-random sequence), untangled
+  // for two sweeps: the runs take the same path with and without keepFewestInverted, and
+  // kept, the map returned has no more inverted tets than the entry map or the last one.
+  const int n = 5;
+  const TetMesh mesh = test::unitCubeTetMesh(n);
+  std::vector<char> movable(static_cast<size_t>(mesh.vertices.rows()), 0);
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+    movable[i] = (mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all() ? kFreeVertex : kFixedVertex;
+  int better = 0;
+  for (unsigned seed = 1; seed <= 20; ++seed)
+  {
+    std::mt19937 random(seed);
+    Eigen::MatrixX3d scattered = mesh.vertices;
+    for (Eigen::Index i = 0; i < scattered.rows(); ++i)
+      for (int k = 0; k < 3 && movable[i]; ++k)
+        scattered(i, k) += (double(random()) / double(random.max()) - 0.5) * 2.0 / n;
+    // A third of the scattered vertices stay where they are: no run can untangle all.
+    std::vector<char> free = movable;
+    for (Eigen::Index i = 0; i < scattered.rows(); ++i)
+      if (random() % 3 == 0)
+        free[i] = kFixedVertex;
+    UntangleOptions options;
+    options.maxSweeps = 6;
+    Eigen::MatrixX3d last = scattered, fewest = scattered;
+    const UntangleReport plain = untangleTets(mesh.tets, last, free, options);
+    options.keepFewestInverted = true;
+    const UntangleReport kept = untangleTets(mesh.tets, fewest, free, options);
+    ASSERT_GT(kept.invertedBefore, 0) << "seed " << seed;
+    EXPECT_EQ(kept.invertedAfter, countInvertedTets(fewest, mesh.tets)) << "seed " << seed;
+    EXPECT_EQ(plain.invertedAfter, countInvertedTets(last, mesh.tets)) << "seed " << seed;
+    EXPECT_LE(kept.invertedAfter, std::min(kept.invertedBefore, plain.invertedAfter)) << "seed " << seed;
+    better += kept.invertedAfter < plain.invertedAfter;
+  }
+  EXPECT_GT(better, 0) << "no run ended worse than a state it passed: the test does not test";
 }
 
 TEST(VolumeParameterization, MeanValueMapReproducesAPlane)

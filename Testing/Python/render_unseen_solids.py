@@ -5,9 +5,9 @@ vertices each, automatic segmentation, grid 8,8,8,5. Each must come out certifie
 folded in BlockCoords, and meet the fitting chain's targets: fitting error and volume error
 within 1%, two-sided boundary distance within 2% of the bounding-box diagonal.
 
-Not here, measured instead (README): at 8k surface vertices the bent capsule's cube map keeps
-13 tets inverted and the elongated ellipsoid keeps 17 folded in BlockCoords; at 3.7k the bent
-capsule runs, certified, but at volume error 1.8% and boundary distance 2.6%."""
+Not here, measured instead (README): the same solids at 8k surface vertices (the bent capsule's
+partition at that size is in test_partition.py); at 3.7k the bent capsule runs, certified, but
+at volume error 1.8% and boundary distance 2.6%."""
 import os
 import sys
 

@@ -165,6 +165,36 @@ def test_hand():
     assert field.GetArray("FoldedBlockTets").GetValue(0) == 0
 
 
+def bent_capsule(x, y, z):
+    """Distance to a 120° arc of radius 1.5 in the xy plane, minus the tube radius 0.45."""
+    angle = np.clip(np.arctan2(y, x), -np.pi / 3, np.pi / 3)
+    return np.sqrt((x - 1.5 * np.cos(angle)) ** 2 + (y - 1.5 * np.sin(angle)) ** 2 + z ** 2) - 0.45
+
+
+def test_bent_capsule_untangled_persistently():
+    # A solid never tuned on, 8.4k surface vertices, its corners relocated (run's first try):
+    # the harmonic map inverts 190 tets and untangling with refinement leaves 6, then 5, and
+    # 40 (feeding on itself); untangled again keeping each run's fewest inverted and refining
+    # on through a round that leaves a few more (4, 5, 0), none. (As labelled, 8 stay.)
+    from pillow_test_meshes import implicit_surface
+    out = os.environ.get("PILLOW_TEST_OUT", "/tmp")
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, "bent_capsule.stl")
+    assert implicit_surface(bent_capsule, (0.0, 2.1, -1.9, 1.9, -0.6, 0.6), 48, path) > 8000
+    mesh = TetGenMesh(Input=simple.OpenDataFile(path))  # noqa: F821 (added by LoadPlugin)
+    mesh.UpdatePipeline()
+    points, cells = tets_of(sm.Fetch(mesh))
+    flt = PillowPartition(Input=mesh, RelocateCorners=1)  # noqa: F821
+    flt.UpdatePipeline()
+    blocks = sm.Fetch(flt)
+    check_blocks(blocks, tet_volumes(points, cells).sum(), block_coords_in_cube=False)
+    field = blocks.GetFieldData()
+    assert field.GetArray("InvertedHarmonic").GetValue(0) > 100
+    assert field.GetArray("PersistentUntangle").GetValue(0) == 1
+    assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
+    assert block_coords_folds(blocks) == [0] * 7
+
+
 def test_corner_relocation_keeps_the_partition_sound():
     # The penguin's labelled corners include two close together (a curve 0.03 of the mean of
     # its parallel curves; without the det J untangling of CurveFit no valid solid starts
