@@ -190,6 +190,7 @@ int vtkPillowPartition::RequestData(
     options.untangle.maxSweeps = this->MaxUntangleSweeps;
     options.stretchRounds = this->StretchRounds;
     options.distortionIterations = this->DistortionIterations;
+    options.persistentRetry = this->PersistentUntangle;
     const pillow::VolumeParameterization param =
       pillow::parameterizeVolume(mesh, boundary, segmentation, options);
     if (param.meanValueFallback)
@@ -202,7 +203,7 @@ int vtkPillowPartition::RequestData(
         " of them with no vertex free to move)");
     stage("parameterization", 0.6);
 
-    const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords);
+    const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords, static_cast<pillow::CutSnapping>(this->SnapToCutPlanes));
     stage("partition", 0.9);
     if (partition.snappedCut)
       vtkOutputWindowDisplayText("PillowPartition: the cut left BlockCoords folded; cut again with the vertices near the cut planes snapped onto them\n");
@@ -276,4 +277,6 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GlobalUntangle: " << this->GlobalUntangle << "\n";
   os << indent << "RefineRounds: " << this->RefineRounds << "\n";
   os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";
+  os << indent << "PersistentUntangle: " << this->PersistentUntangle << "\n";
+  os << indent << "SnapToCutPlanes: " << this->SnapToCutPlanes << "\n";
 }

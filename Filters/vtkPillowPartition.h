@@ -73,6 +73,18 @@ public:
   vtkSetClampMacro(DistortionIterations, int, 0, 100000);
   vtkGetMacro(DistortionIterations, int);
 
+  /// Where untangling and refinement leave tets inverted, all of it again keeping each
+  /// untangling's fewest-inverted state and refining on through a round that leaves a few
+  /// more (pillow::VolumeParameterizationOptions::persistentRetry; default on).
+  vtkSetMacro(PersistentUntangle, bool);
+  vtkGetMacro(PersistentUntangle, bool);
+  vtkBooleanMacro(PersistentUntangle, bool);
+
+  /// Vertices near a cut plane moved onto it before the cut (pillow::CutSnapping): 0 never
+  /// (the paper's cut), 1 where the cut as mapped leaves BlockCoords folded (default), 2 always.
+  vtkSetClampMacro(SnapToCutPlanes, int, 0, 2);
+  vtkGetMacro(SnapToCutPlanes, int);
+
   /// Gauss–Seidel sweeps the untangler may spend on the tets the harmonic map inverts.
   vtkSetClampMacro(MaxUntangleSweeps, int, 0, 10000);
   vtkGetMacro(MaxUntangleSweeps, int);
@@ -94,6 +106,8 @@ protected:
   int DistortionIterations = 0;
   int RefineRounds = 8;
   int MaxUntangleSweeps = 200;
+  bool PersistentUntangle = true;
+  int SnapToCutPlanes = 1;
 
 private:
   vtkPillowPartition(const vtkPillowPartition&) = delete;

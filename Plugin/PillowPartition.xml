@@ -116,6 +116,33 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="PersistentUntangle" command="SetPersistentUntangle"
+        number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Where untangling and refinement leave tets inverted, run them all again, keeping each
+          untangling's state with the fewest inverted tets (the regularized energy lets tets
+          cross on the way down) and refining on through a round that leaves a few more than the
+          best. Kept if it leaves fewer. Off: the first run's result.
+        </Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SnapToCutPlanes" command="SetSnapToCutPlanes"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Never" />
+          <Entry value="1" text="Where BlockCoords fold" />
+          <Entry value="2" text="Always" />
+        </EnumerationDomain>
+        <Documentation>
+          Move the vertices within a fifth of their shortest edge of a pillow cut plane onto it
+          before the cut (cube coordinates only), so the cut makes no sliver for the
+          non-affine frustum maps to fold. Never: the cut as the cube map gives it (the
+          paper's). Where BlockCoords fold: cut again snapped where the first cut leaves
+          BlockCoords folded, kept if fewer stay folded.
+        </Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="StretchRounds" command="SetStretchRounds"
         number_of_elements="1" default_values="0">
         <IntRangeDomain name="range" min="0" max="100" />
