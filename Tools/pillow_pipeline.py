@@ -52,6 +52,9 @@ def _grid(text):
     return g
 
 
+SNAPPING = {"never": 0, "where-folded": 1, "always": 2}  # PillowPartition.SnapToCutPlanes
+
+
 def parse_run_args(argv):
     p = _Parser(prog="pillow run", add_help=False)
     p.add_argument("mesh")
@@ -67,6 +70,8 @@ def parse_run_args(argv):
     p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
     p.add_argument("--stretch-rounds", type=int, default=0)
     p.add_argument("--distortion-iterations", type=int, default=0)
+    p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
+    p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -237,7 +242,9 @@ def _run_chain_into(opts, work):
         mesh = ns["TetGenMesh"](Input=reader)
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
-                      "DistortionIterations": opts.distortion_iterations}
+                      "DistortionIterations": opts.distortion_iterations,
+                      "PersistentUntangle": int(opts.persistent_untangle == "on"),
+                      "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes]}
     if opts.patches:
         patches = _open(pv, opts.patches, "patches ")
         _update(patches, messages, "cannot read patches '%s'" % opts.patches)

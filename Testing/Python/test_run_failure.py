@@ -9,7 +9,7 @@ import pytest
 from vtkmodules.vtkCommonCore import vtkIntArray
 from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkFiltersGeometry import vtkGeometryFilter
-from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader, vtkXMLPolyDataWriter
 
 from pillow_test_meshes import kuhn_cube_grid, write_vtu
 
@@ -129,6 +129,21 @@ def test_distortion_option_is_checked_and_runs():
     r = run(out, small_cube_mesh(), "--until", "partition", "--distortion-iterations", "50")
     assert r.returncode == 0, r.stderr
     assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+
+
+def test_partition_variants_are_checked_and_run():
+    out = stale_results("variants")
+    r = run(out, small_cube_mesh(), "--snap-to-cut-planes", "sometimes")
+    assert (r.returncode, r.stderr) == (2, "pillow: argument --snap-to-cut-planes: invalid choice: 'sometimes'"
+                                           " (choose from 'never', 'where-folded', 'always')\n")
+    r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
+            "--persistent-untangle", "off")
+    assert r.returncode == 0, r.stderr
+    assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+    reader = vtkXMLMultiBlockDataReader()
+    reader.SetFileName(os.path.join(out, "partition.vtm"))
+    reader.Update()
+    assert reader.GetOutput().GetFieldData().GetArray("SnappedCut").GetValue(0) == 1
 
 
 def test_a_run_dying_half_way_leaves_all_files_or_none():
