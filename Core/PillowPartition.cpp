@@ -148,11 +148,12 @@ private:
       const int b = region(x, kSnapShare * shortest[v]);
       if (b < 0)
         continue;
-      Eigen::Vector3d dir = envelopeGradient(k_) - envelopeGradient(b);
+      const Eigen::Vector3d normal = envelopeGradient(k_) - envelopeGradient(b); // of the plane g = 0
+      Eigen::Vector3d dir = normal;
       for (int d = 0; d < 3; ++d)
         if (x[d] == 0.0 || x[d] == 1.0)
           dir[d] = 0; // a boundary vertex stays on its cube faces
-      const double slope = (envelopeGradient(k_) - envelopeGradient(b)).dot(dir);
+      const double slope = normal.dot(dir);
       if (slope <= 0)
         continue;
       const Eigen::Vector3d y = x - (g_[v] / slope) * dir;

@@ -206,7 +206,9 @@ int vtkPillowPartition::RequestData(
     const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords, static_cast<pillow::CutSnapping>(this->SnapToCutPlanes));
     stage("partition", 0.9);
     if (partition.snappedCut)
-      vtkOutputWindowDisplayText("PillowPartition: the cut left BlockCoords folded; cut again with the vertices near the cut planes snapped onto them\n");
+      vtkOutputWindowDisplayText(this->SnapToCutPlanes == 2
+          ? "PillowPartition: cut with the vertices near the cut planes snapped onto them\n"
+          : "PillowPartition: the cut left BlockCoords folded; cut again with the vertices near the cut planes snapped onto them\n");
 
     blocks->ShallowCopy(pillow::vtk::partitionToVTK(partition));
     int folded = 0;

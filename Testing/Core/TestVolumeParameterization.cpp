@@ -28,6 +28,16 @@ Parameterized parameterizeBox(const TetMesh& mesh, int n, const VolumeParameteri
   return { mesh, parameterizeVolume(mesh, boundary, test::referenceCubeSegmentation(boundary, reference), options) };
 }
 
+// Untangling freedom on a unit-cube grid: the vertices inside the cube free, the rest fixed.
+std::vector<char> innerVerticesFree(const TetMesh& mesh)
+{
+  std::vector<char> free(static_cast<size_t>(mesh.vertices.rows()), kFixedVertex);
+  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
+    if ((mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all())
+      free[i] = kFreeVertex;
+  return free;
+}
+
 VolumeParameterizationOptions lowerDistortion()
 {
   VolumeParameterizationOptions options;
@@ -135,9 +145,7 @@ TEST(VolumeParameterization, UntanglesAFoldedInterior)
   Eigen::MatrixX3d x = mesh.vertices;
   const int v = 1 + (n + 1) * (1 + (n + 1) * 1); // grid point (1,1,1)/n
   x.row(v) = Eigen::RowVector3d(0.6, 0.55, 0.5);
-  std::vector<char> movable(static_cast<size_t>(x.rows()), 0);
-  for (Eigen::Index i = 0; i < x.rows(); ++i)
-    movable[i] = (mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all() ? kFreeVertex : kFixedVertex;
+  const std::vector<char> movable = innerVerticesFree(mesh);
   const UntangleReport rep = untangleTets(mesh.tets, x, movable);
   EXPECT_GT(rep.invertedBefore, 0);
   EXPECT_EQ(rep.invertedAfter, 0);
@@ -152,14 +160,13 @@ TEST(VolumeParameterization, UntanglesAFoldedInterior)
 
 TEST(VolumeParameterization, UntanglingCanReturnItsStateWithTheFewestInverted)
 {
-  // Interior vertices of the exact cube scattered (a fixed pseudo-random sequence), untangled
-  // for two sweeps: the runs take the same path with and without keepFewestInverted, and
-  // kept, the map returned has no more inverted tets than the entry map or the last one.
+  // Interior vertices of the exact cube scattered (a fixed pseudo-random sequence), a third of
+  // them pinned, untangled for six sweeps: the runs take the same path with and without
+  // keepFewestInverted, and kept, the map returned has no more inverted tets than the entry
+  // map or the last one.
   const int n = 5;
   const TetMesh mesh = test::unitCubeTetMesh(n);
-  std::vector<char> movable(static_cast<size_t>(mesh.vertices.rows()), 0);
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
-    movable[i] = (mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all() ? kFreeVertex : kFixedVertex;
+  const std::vector<char> movable = innerVerticesFree(mesh);
   int better = 0;
   for (unsigned seed = 1; seed <= 20; ++seed)
   {
@@ -296,10 +303,7 @@ TEST(VolumeParameterization, UntangleSlidesAFaceVertexWithinItsFace)
   const int n = 4;
   const TetMesh mesh = test::unitCubeTetMesh(n);
   const int v = 1 + (n + 1) * 1; // grid point (1,1,0)/n
-  std::vector<char> freeAxes(static_cast<size_t>(mesh.vertices.rows()), kFixedVertex);
-  for (Eigen::Index i = 0; i < mesh.vertices.rows(); ++i)
-    if ((mesh.vertices.row(i).array() > 0).all() && (mesh.vertices.row(i).array() < 1).all())
-      freeAxes[i] = kFreeVertex;
+  std::vector<char> freeAxes = innerVerticesFree(mesh);
   for (const char axes : { kFixedVertex, char(3) })
   {
     Eigen::MatrixX3d x = mesh.vertices;
