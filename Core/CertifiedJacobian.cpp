@@ -82,24 +82,29 @@ int splitDirection(const Eigen::MatrixXd& c, const std::array<int, 3>& N)
   return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
 }
 
-// out = f ⊛ g along axis t of a tensor of sizes n (first index fastest); n[t] grows by
-// f's length − 1.
-void convolveAlong(const std::vector<double>& in, std::array<int, 3>& n, int t, const std::vector<double>& f,
+// out = f ⊛ in along axis t of a tensor of sizes n (first index fastest); n[t] grows by
+// len − 1. The innermost loop runs along the contiguous axis (it vectorizes), and k runs
+// downwards so that every output still sums its terms in increasing input index, the order
+// of a plain loop over the input: the same bits, whichever loop is used.
+void convolveAlong(const double* in, std::array<int, 3>& n, int t, const double* f, int len,
   std::vector<double>& out)
 {
   std::array<int, 3> m = n;
-  m[t] += static_cast<int>(f.size()) - 1;
+  m[t] += len - 1;
   out.assign(static_cast<size_t>(m[0]) * m[1] * m[2], 0.0);
-  const int stride = t == 0 ? 1 : (t == 1 ? m[0] : m[0] * m[1]);
-  for (int c = 0; c < n[2]; ++c)
-    for (int b = 0; b < n[1]; ++b)
-      for (int a = 0; a < n[0]; ++a)
+  const int shift = t == 0 ? 1 : (t == 1 ? m[0] : m[0] * m[1]);
+  for (int k = len - 1; k >= 0; --k)
+  {
+    const double fk = f[k];
+    for (int c = 0; c < n[2]; ++c)
+      for (int b = 0; b < n[1]; ++b)
       {
-        const double v = in[a + n[0] * (b + n[1] * c)];
-        double* o = out.data() + a + m[0] * (b + m[1] * c);
-        for (size_t k = 0; k < f.size(); ++k)
-          o[k * stride] += v * f[k];
+        const double* __restrict x = in + n[0] * (b + n[1] * c);
+        double* __restrict o = out.data() + m[0] * (b + m[1] * c) + k * shift;
+        for (int a = 0; a < n[0]; ++a)
+          o[a] += x[a] * fk;
       }
+  }
   n = m;
 }
 
@@ -200,6 +205,10 @@ JacobianKernel::JacobianKernel(const std::array<int, 3>& p)
       for (int a = 0; a <= N_[0]; ++a)
         divisor_.push_back(b0[a] * b1[b] * b2[c]);
   derivative_.resize(count(p));
+  const int maxDegree = *std::max_element(p.begin(), p.end());
+  for (int q = 0; q <= maxDegree; ++q)
+    lineBinomials_.push_back(binomialRow(q));
+  filter_.resize(maxDegree + 1);
   for (int d = 0; d < 3; ++d)
   {
     crossDegree_[d] = sum(q_[(d + 1) % 3], q_[(d + 2) % 3]);
@@ -267,11 +276,11 @@ void JacobianKernel::pointChange(const double* cross, const std::array<const dou
     for (int t = 0; t < 3; ++t)
     {
       const int q = q_[dir][t];
-      const auto binom = binomialRow(q);
-      std::vector<double> f(q + 1);
+      const std::vector<double>& binom = lineBinomials_[q];
+      double* f = filter_.data();
       for (int a = 0; a <= q; ++a)
         f[a] = binom[a] * (t == dir ? p_[t] / width[t] * (w[t][a + 1] - w[t][a]) : w[t][a]);
-      convolveAlong(y, size, t, f, z);
+      convolveAlong(y.data(), size, t, f, q + 1, z);
       std::swap(y, z);
     }
     for (int r = 0; r < numCoefs(); ++r)

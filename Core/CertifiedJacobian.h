@@ -77,6 +77,8 @@ private:
   std::array<std::array<int, 3>, 3> crossDegree_; // of H_v×H_w, H_w×H_u, H_u×H_v
   std::array<int, 3> crossCount_;
   std::array<std::vector<double>, 2> line_;       // pointChange scratch
+  std::vector<std::vector<double>> lineBinomials_; // C(q, a) for q = 0..max p
+  std::vector<double> filter_;                    // pointChange: one axis' factor
 };
 
 enum class JacobianSign
