@@ -216,9 +216,40 @@ double FitTerm::value(const ControlPoints& X, double weight, ControlPoints* grad
 {
   if (A.rows() == 0)
     return 0;
-  const Eigen::MatrixX3d r = A * X - V;
+  // Both products in one pass over A for the three coordinates (Eigen's make one per column;
+  // A holds (p+1)^3 entries per data point and is the bulk of the memory traffic). The sums
+  // run in Eigen's order, with its folding of the factor into A's values: the same bits as
+  // r = A X − V and grad += (2 w s) Aᵀ r.
+  const double *x0 = X.col(0).data(), *x1 = X.col(1).data(), *x2 = X.col(2).data();
+  Eigen::MatrixX3d r(A.rows(), 3);
+  for (Eigen::Index i = 0; i < A.rows(); ++i)
+  {
+    double s0 = 0, s1 = 0, s2 = 0;
+    for (SparseRows::InnerIterator it(A, i); it; ++it)
+    {
+      s0 += it.value() * x0[it.index()];
+      s1 += it.value() * x1[it.index()];
+      s2 += it.value() * x2[it.index()];
+    }
+    r(i, 0) = s0 - V(i, 0);
+    r(i, 1) = s1 - V(i, 1);
+    r(i, 2) = s2 - V(i, 2);
+  }
   if (grad)
-    *grad += (2 * weight * scale) * (A.transpose() * r);
+  {
+    const double factor = 2 * weight * scale;
+    ControlPoints g = ControlPoints::Zero(X.rows(), 3);
+    double *g0 = g.col(0).data(), *g1 = g.col(1).data(), *g2 = g.col(2).data();
+    for (Eigen::Index i = 0; i < A.rows(); ++i)
+      for (SparseRows::InnerIterator it(A, i); it; ++it)
+      {
+        const double fa = factor * it.value();
+        g0[it.index()] += fa * r(i, 0);
+        g1[it.index()] += fa * r(i, 1);
+        g2[it.index()] += fa * r(i, 2);
+      }
+    *grad += g;
+  }
   return weight * scale * r.squaredNorm();
 }
 
