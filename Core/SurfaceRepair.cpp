@@ -1,11 +1,13 @@
 #include "SurfaceRepair.h"
 
+#include "ShortEdgeCollapse.h"
 #include "TriangleIntersection.h"
 #include "UnionFind.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <unordered_map>
 
 namespace pillow
@@ -364,6 +366,26 @@ ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRep
       return ValidationResult::failed("surface is oriented inward (enclosed volume < 0)");
     out.triangles.col(1).swap(out.triangles.col(2));
     result.notes.push_back("flipped all triangles to face outward");
+  }
+
+  if (o.repair && o.shortEdgeShare > 0)
+  {
+    double total = 0;
+    for (Eigen::Index t = 0; t < out.triangles.rows(); ++t)
+      for (int c = 0; c < 3; ++c)
+        total += (out.vertices.row(out.triangles(t, c)) - out.vertices.row(out.triangles(t, (c + 1) % 3))).norm();
+    const double mean = total / (3.0 * out.triangles.rows());
+    std::vector<int> kept;
+    const int collapsed = collapseShortEdges(out, o.shortEdgeShare * mean, &kept);
+    if (collapsed > 0)
+    {
+      for (int& k : kept)
+        k = keep[k];
+      keep.swap(kept);
+      std::ostringstream note;
+      note << "collapsed " << collapsed << " edges shorter than " << o.shortEdgeShare << " of the mean edge length";
+      result.notes.push_back(note.str());
+    }
   }
 
   std::vector<std::pair<int, int>> pairs = selfIntersections(out);

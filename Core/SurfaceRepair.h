@@ -16,6 +16,12 @@ struct SurfaceRepairOptions
 {
   /// Vertices closer than mergeTolerance * (bounding-box diagonal) are one vertex.
   double mergeTolerance = 1e-9;
+  /// Edges shorter than this share of the mean edge length are collapsed (ShortEdgeCollapse.h;
+  /// 0: kept). None of the shared models has an edge under 0.06 of its mean; marching-cubes
+  /// surfaces have them by the hundred. Not the default: it mends the bent capsule's cube map
+  /// but the elongated ellipsoid's fails with it (TetGen puts fewer inner points, 9877 -> 7133
+  /// vertices at 3.5k surface vertices, and 557 tets stay inverted).
+  double shortEdgeShare = 0;
   /// false: report the first defect instead of repairing it (validateSurface).
   bool repair = true;
   /// Rounds of local smoothing against self-intersections; round r smooths the vertices of
@@ -29,8 +35,8 @@ struct SurfaceRepairOptions
 /// vertices, removal of triangles with a repeated vertex and of duplicated triangles, zero-area
 /// triangles (refused), unused vertices dropped, consistent orientation, closed + manifold +
 /// one component + genus 0 (validateClosedSurface), outward orientation (enclosed volume > 0),
-/// self-intersections repaired by local Laplacian smoothing. Messages name input vertex and
-/// triangle ids. `out` is meaningful only when the result is ok.
+/// short edges collapsed, self-intersections repaired by local Laplacian smoothing. Messages
+/// name input vertex and triangle ids. `out` is meaningful only when the result is ok.
 ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& options = {});
 
 /// The checks of repairSurface without repairs: ok only for a surface ready to mesh.

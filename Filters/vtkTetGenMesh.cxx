@@ -56,7 +56,11 @@ int vtkTetGenMesh::RequestData(
     }
     this->UpdateProgress(0.05);
     if (this->Repair)
-      check = pillow::repairSurface(surface, clean);
+    {
+      pillow::SurfaceRepairOptions repair;
+      repair.shortEdgeShare = this->ShortEdgeShare;
+      check = pillow::repairSurface(surface, clean, repair);
+    }
     else
     {
       check = pillow::validateSurface(surface);
@@ -131,5 +135,6 @@ void vtkTetGenMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxRadiusEdgeRatio: " << this->MaxRadiusEdgeRatio << "\n";
   os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
   os << indent << "MaxVolume: " << this->MaxVolume << "\n";
+  os << indent << "ShortEdgeShare: " << this->ShortEdgeShare << "\n";
   os << indent << "Repair: " << this->Repair << "\n";
 }

@@ -40,6 +40,12 @@ public:
   vtkSetClampMacro(MaxVolume, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(MaxVolume, double);
 
+  /// With Repair: edges shorter than this share of the mean edge length are collapsed before
+  /// meshing (near-degenerate needles mesh into tets too thin for any cube map); 0 (the
+  /// default) keeps them.
+  vtkSetClampMacro(ShortEdgeShare, double, 0.0, 0.5);
+  vtkGetMacro(ShortEdgeShare, double);
+
   /// Repair the surface before meshing (on) or only validate it (off).
   vtkSetMacro(Repair, bool);
   vtkGetMacro(Repair, bool);
@@ -55,6 +61,7 @@ protected:
   double MaxRadiusEdgeRatio = 1.5;
   double MinDihedralAngle = 0.0;
   double MaxVolume = 0.0;
+  double ShortEdgeShare = 0.0;
   bool Repair = true;
 
 private:

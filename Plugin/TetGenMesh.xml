@@ -8,7 +8,7 @@
         e.g. from .stl, .ply, .obj, .vtp) is repaired when Repair is on: duplicated vertices
         are merged (texture seams, triangle soups), triangles with a repeated vertex and
         duplicated triangles are dropped, the triangles are oriented consistently and outward,
-        and triangle pairs that cross each other are separated by smoothing their vertices and
+        edges shorter than ShortEdgeShare of the mean edge length are collapsed (off by default), and triangle pairs that cross each other are separated by smoothing their vertices and
         a few rings around them. The surface must then be closed, manifold, one connected
         component and of genus 0; TetGen fills it with quality tetrahedra without adding
         points on the boundary, so the mesh boundary is the (repaired) input surface. An
@@ -59,6 +59,19 @@
           Largest allowed tet volume (TetGen -a), in the units of the input cubed. 0 chooses it
           from the surface: the enclosed volume divided by the larger of a quarter of the
           triangle count and 20000, so coarse surfaces still get a fine inside.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ShortEdgeShare" command="SetShortEdgeShare" number_of_elements="1"
+        default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="0.5" />
+        <Documentation>
+          With Repair on: edges shorter than this share of the mean edge length are collapsed to
+          their midpoints before meshing, where the surface stays a manifold of the same
+          topology and no triangle round them turns by more than 60 degrees. Such needles (as
+          marching cubes leaves them) mesh into tets 1e-11 of the mean volume, which no cube map
+          keeps positive in double precision. None of the shared models has one. 0 (default):
+          kept; 0.05 mends the cube map of marching-cubes surfaces such as a bent capsule, but
+          an elongated ellipsoid's fails with it (TetGen then puts fewer points inside).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1"

@@ -72,6 +72,7 @@ def parse_run_args(argv):
     p.add_argument("--distortion-iterations", type=int, default=0)
     p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
     p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
+    p.add_argument("--short-edge-share", type=float, default=0.0)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -81,6 +82,8 @@ def parse_run_args(argv):
     if not 0 <= opts.distortion_iterations <= 100000:
         raise PillowError("--distortion-iterations must be in 0..100000, got %d"
                           % opts.distortion_iterations)
+    if not 0 <= opts.short_edge_share <= 0.5:
+        raise PillowError("--short-edge-share must be in 0..0.5, got %g" % opts.short_edge_share)
     if not 1 <= opts.degree <= 5:
         raise PillowError("--degree must be in 1..5, got %d" % opts.degree)
     if opts.grid is not None:
@@ -239,7 +242,7 @@ def _run_chain_into(opts, work):
     info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
     mesh = reader
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
-        mesh = ns["TetGenMesh"](Input=reader)
+        mesh = ns["TetGenMesh"](Input=reader, ShortEdgeShare=opts.short_edge_share)
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
                       "DistortionIterations": opts.distortion_iterations,

@@ -81,3 +81,39 @@ def test_tet_mesh_passes_unchanged(name):
     assert (out.GetNumberOfPoints(), out.GetNumberOfCells()) == (points, tets)
     assert notes == []
     assert min(volumes(out)) > 0
+
+
+def test_needles_of_a_marching_cubes_surface_are_collapsed(tmp_path):
+    """Marching cubes leaves needles (two vertices nearly at one point) where the surface passes
+    close to a lattice node; meshed, they make tets far too thin for a cube map. With
+    ShortEdgeShare 0.05 they are collapsed first; with 0 (the default) they stay."""
+    import numpy as np
+    from pillow_test_meshes import implicit_surface
+    path = str(tmp_path / "ball.stl")
+    implicit_surface(lambda x, y, z: x * x + y * y + z * z - 0.7, (-1, 1) * 3, 24, path)  # 336 needles
+    reader = OpenDataFile(path)
+    shares = {}
+    for share in (0.05, 0.0):
+        mesh = TetGenMesh(Input=reader, ShortEdgeShare=share)
+        mesh.UpdatePipeline()
+        out = sm.Fetch(mesh)
+        notes = out.GetFieldData().GetAbstractArray("InputNotes")
+        notes = [notes.GetValue(i) for i in range(notes.GetNumberOfValues())]
+        surface = vtkDataSetSurfaceFilter()
+        surface.SetInputData(out)
+        surface.Update()
+        b = surface.GetOutput()
+        pts = np.array([b.GetPoint(i) for i in range(b.GetNumberOfPoints())])
+        tris = np.array([[b.GetCell(t).GetPointId(c) for c in range(3)] for t in range(b.GetNumberOfCells())])
+        edges = np.linalg.norm(pts[tris[:, [1, 2, 0]]] - pts[tris], axis=2)
+        vol = np.array(volumes(out))
+        shares[share] = (notes, edges.min() / edges.mean(), vol.min() / vol.mean())
+        Delete(mesh)
+    Delete(reader)
+    (notes, shortest, thinnest), (kept_notes, kept_shortest, kept_thinnest) = shares[0.05], shares[0.0]
+    collapsed = [n for n in notes if n.startswith("collapsed ")]
+    assert len(collapsed) == 1 and collapsed[0].endswith(" edges shorter than 0.05 of the mean edge length")
+    assert int(collapsed[0].split()[1]) > 0
+    assert not any(n.startswith("collapsed ") for n in kept_notes)
+    assert kept_shortest < 0.05 <= shortest
+    assert thinnest > 10 * kept_thinnest
