@@ -19,8 +19,8 @@ struct SurfaceRepairOptions
   /// Edges shorter than this share of the mean edge length are collapsed (ShortEdgeCollapse.h;
   /// 0: kept). None of the shared models has an edge under 0.06 of its mean; marching-cubes
   /// surfaces have them by the hundred. Not the default: it mends the bent capsule's cube map
-  /// but the elongated ellipsoid's fails with it (TetGen puts fewer inner points, 9877 -> 7133
-  /// vertices at 3.5k surface vertices, and 557 tets stay inverted).
+  /// but the elongated ellipsoid's fails with it (557 tets stay inverted at 3.5k surface
+  /// vertices; README).
   double shortEdgeShare = 0;
   /// false: report the first defect instead of repairing it (validateSurface).
   bool repair = true;

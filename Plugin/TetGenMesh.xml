@@ -71,7 +71,7 @@
           marching cubes leaves them) mesh into tets 1e-11 of the mean volume, which no cube map
           keeps positive in double precision. None of the shared models has one. 0 (default):
           kept; 0.05 mends the cube map of marching-cubes surfaces such as a bent capsule, but
-          an elongated ellipsoid's fails with it (TetGen then puts fewer points inside).
+          an elongated ellipsoid's fails with it.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1"
