@@ -154,17 +154,7 @@ int collapseShortEdges(TriMesh& surface, double minLength, std::vector<int>* kep
       changed = true;
     }
   }
-  if (collapses == 0)
-  {
-    if (keptTriangles)
-    {
-      keptTriangles->resize(surface.triangles.rows());
-      for (int t = 0; t < surface.triangles.rows(); ++t)
-        (*keptTriangles)[t] = t;
-    }
-    return 0;
-  }
-  // Compact, in the input's order.
+  // Compact, in the input's order (without collapses: the same surface).
   std::vector<int> newId(surface.vertices.rows(), -1);
   int nv = 0;
   for (int v = 0; v < surface.vertices.rows(); ++v)
