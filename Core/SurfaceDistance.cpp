@@ -12,49 +12,62 @@ namespace
 
 constexpr int kLeafTriangles = 4;
 
-double pointSegmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
+Eigen::Vector3d closestPointOnSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 {
   const Eigen::Vector3d ab = b - a;
   const double len2 = ab.squaredNorm();
   const double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
+  return a + t * ab;
 }
 
 } // namespace
 
-double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   const Eigen::Vector3d& b, const Eigen::Vector3d& c)
 {
   const Eigen::Vector3d ab = b - a, ac = c - a;
   // The barycentric region tests below divide by the doubled area; a sliver whose area is
   // lost to rounding is its three edges.
   if (!(ab.cross(ac).squaredNorm() > 1e-30 * ab.squaredNorm() * ac.squaredNorm()))
-    return std::min({ pointSegmentDistance(p, a, b), pointSegmentDistance(p, b, c),
-      pointSegmentDistance(p, c, a) });
+  {
+    const Eigen::Vector3d q[3] = { closestPointOnSegment(p, a, b), closestPointOnSegment(p, b, c),
+      closestPointOnSegment(p, c, a) };
+    int best = 0;
+    for (int k = 1; k < 3; ++k)
+      if ((q[k] - p).norm() < (q[best] - p).norm())
+        best = k;
+    return q[best];
+  }
   // Voronoi regions of the corners, then of the edges, else the face (Ericson §5.1.5).
   const Eigen::Vector3d ap = p - a;
   const double d1 = ab.dot(ap), d2 = ac.dot(ap);
   if (d1 <= 0 && d2 <= 0)
-    return ap.norm();
+    return a;
   const Eigen::Vector3d bp = p - b;
   const double d3 = ab.dot(bp), d4 = ac.dot(bp);
   if (d3 >= 0 && d4 <= d3)
-    return bp.norm();
+    return b;
   const double vc = d1 * d4 - d3 * d2;
   if (vc <= 0 && d1 >= 0 && d3 <= 0)
-    return (p - (a + d1 / (d1 - d3) * ab)).norm();
+    return a + d1 / (d1 - d3) * ab;
   const Eigen::Vector3d cp = p - c;
   const double d5 = ab.dot(cp), d6 = ac.dot(cp);
   if (d6 >= 0 && d5 <= d6)
-    return cp.norm();
+    return c;
   const double vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0)
-    return (p - (a + d2 / (d2 - d6) * ac)).norm();
+    return a + d2 / (d2 - d6) * ac;
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
-    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
+    return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
   const double denom = 1 / (va + vb + vc);
-  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c)
+{
+  return (p - closestPointOnTriangle(p, a, b, c)).norm();
 }
 
 SurfaceDistance::SurfaceDistance(TriMesh surface)

@@ -11,8 +11,12 @@
 namespace pillow
 {
 
-/// Distance from p to the triangle (a, b, c), its inside, edges or corners (Ericson,
+/// The point of the triangle (a, b, c), its inside, edges or corners, nearest to p (Ericson,
 /// Real-Time Collision Detection §5.1.5); a degenerate triangle counts as its edges.
+Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
+  const Eigen::Vector3d& b, const Eigen::Vector3d& c);
+
+/// Distance from p to the triangle (a, b, c): |p - closestPointOnTriangle(p, a, b, c)|.
 double pointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 

@@ -1,6 +1,7 @@
 #include "SurfaceRepair.h"
 
 #include "ShortEdgeCollapse.h"
+#include "TangentialRelaxation.h"
 #include "TriangleIntersection.h"
 #include "UnionFind.h"
 
@@ -384,6 +385,20 @@ ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRep
       keep.swap(kept);
       std::ostringstream note;
       note << "collapsed " << collapsed << " edges shorter than " << o.shortEdgeShare << " of the mean edge length";
+      result.notes.push_back(note.str());
+    }
+  }
+
+  if (o.repair && o.relaxation != SurfaceRelaxation::never)
+  {
+    const double needles = poorTriangleShare(out, o.needleShape);
+    if (o.relaxation == SurfaceRelaxation::always || needles > o.needleShare)
+    {
+      const TangentialRelaxationReport r = relaxTangentially(out);
+      std::ostringstream note;
+      note << "relaxed " << r.movedVertices << " vertices tangentially on the surface ("
+           << std::lround(100 * needles) << "% of the triangles had a shape below " << o.needleShape
+           << "; worst shape " << r.minShapeBefore << " -> " << r.minShapeAfter << ")";
       result.notes.push_back(note.str());
     }
   }

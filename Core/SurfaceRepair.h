@@ -12,6 +12,14 @@
 namespace pillow
 {
 
+/// When repairSurface relaxes the surface tangentially (TangentialRelaxation.h).
+enum class SurfaceRelaxation
+{
+  never,
+  whereNeedles, // more than needleShare of the triangles have a shape below needleShape
+  always
+};
+
 struct SurfaceRepairOptions
 {
   /// Vertices closer than mergeTolerance * (bounding-box diagonal) are one vertex.
@@ -22,6 +30,12 @@ struct SurfaceRepairOptions
   /// but the elongated ellipsoid's fails with it (557 tets stay inverted at 3.5k surface
   /// vertices; README).
   double shortEdgeShare = 0;
+  /// Tangential relaxation after the collapse. Marching-cubes surfaces have 5 to 7 % of their
+  /// triangles below shape 0.05; the shared models at most 0.12 % (igea 19 of 16.5k), so by
+  /// default they stay as given.
+  SurfaceRelaxation relaxation = SurfaceRelaxation::whereNeedles;
+  double needleShape = 0.05;
+  double needleShare = 0.01;
   /// false: report the first defect instead of repairing it (validateSurface).
   bool repair = true;
   /// Rounds of local smoothing against self-intersections; round r smooths the vertices of
@@ -35,7 +49,7 @@ struct SurfaceRepairOptions
 /// vertices, removal of triangles with a repeated vertex and of duplicated triangles, zero-area
 /// triangles (refused), unused vertices dropped, consistent orientation, closed + manifold +
 /// one component + genus 0 (validateClosedSurface), outward orientation (enclosed volume > 0),
-/// short edges collapsed, self-intersections repaired by local Laplacian smoothing. Messages
+/// short edges collapsed, tangential relaxation, self-intersections repaired by local Laplacian smoothing. Messages
 /// name input vertex and triangle ids. `out` is meaningful only when the result is ok.
 ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& options = {});
 

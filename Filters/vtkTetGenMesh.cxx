@@ -59,6 +59,7 @@ int vtkTetGenMesh::RequestData(
     {
       pillow::SurfaceRepairOptions repair;
       repair.shortEdgeShare = this->ShortEdgeShare;
+      repair.relaxation = static_cast<pillow::SurfaceRelaxation>(this->SurfaceRelaxation);
       check = pillow::repairSurface(surface, clean, repair);
     }
     else
@@ -136,5 +137,6 @@ void vtkTetGenMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinDihedralAngle: " << this->MinDihedralAngle << "\n";
   os << indent << "MaxVolume: " << this->MaxVolume << "\n";
   os << indent << "ShortEdgeShare: " << this->ShortEdgeShare << "\n";
+  os << indent << "SurfaceRelaxation: " << this->SurfaceRelaxation << "\n";
   os << indent << "Repair: " << this->Repair << "\n";
 }

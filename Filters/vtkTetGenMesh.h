@@ -46,6 +46,12 @@ public:
   vtkSetClampMacro(ShortEdgeShare, double, 0.0, 0.5);
   vtkGetMacro(ShortEdgeShare, double);
 
+  /// With Repair: tangential relaxation of the surface on itself before meshing
+  /// (pillow::relaxTangentially): 0 never, 1 where over 1% of the triangles are needles
+  /// (shape below 0.05, as marching cubes leaves them; default), 2 always.
+  vtkSetClampMacro(SurfaceRelaxation, int, 0, 2);
+  vtkGetMacro(SurfaceRelaxation, int);
+
   /// Repair the surface before meshing (on) or only validate it (off).
   vtkSetMacro(Repair, bool);
   vtkGetMacro(Repair, bool);
@@ -62,6 +68,7 @@ protected:
   double MinDihedralAngle = 0.0;
   double MaxVolume = 0.0;
   double ShortEdgeShare = 0.0;
+  int SurfaceRelaxation = 1;
   bool Repair = true;
 
 private:

@@ -8,7 +8,7 @@
         e.g. from .stl, .ply, .obj, .vtp) is repaired when Repair is on: duplicated vertices
         are merged (texture seams, triangle soups), triangles with a repeated vertex and
         duplicated triangles are dropped, the triangles are oriented consistently and outward,
-        edges shorter than ShortEdgeShare of the mean edge length are collapsed (off by default), and triangle pairs that cross each other are separated by smoothing their vertices and
+        edges shorter than ShortEdgeShare of the mean edge length are collapsed (off by default), a surface full of needle triangles is relaxed tangentially on itself, and triangle pairs that cross each other are separated by smoothing their vertices and
         a few rings around them. The surface must then be closed, manifold, one connected
         component and of genus 0; TetGen fills it with quality tetrahedra without adding
         points on the boundary, so the mesh boundary is the (repaired) input surface. An
@@ -74,6 +74,24 @@
           an elongated ellipsoid's fails with it.
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="SurfaceRelaxation" command="SetSurfaceRelaxation"
+        number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Never" />
+          <Entry value="1" text="Where needles" />
+          <Entry value="2" text="Always" />
+        </EnumerationDomain>
+        <Documentation>
+          With Repair on: each vertex moves in turn towards the centroid of its triangles in its
+          tangent plane and back onto the input surface (10 sweeps; no move may lower the worst
+          shape round it or flip a triangle), so the triangles get even and the surface keeps
+          its geometry. Where needles (default): only when more than 1% of the triangles have a
+          shape below 0.05 (4 sqrt(3) area over the summed squared edges), as marching cubes
+          leaves them; their tets are too thin for the cube map. None of the shared models has
+          that many, so they mesh as given. Creases are not kept: a relaxed vertex may slide
+          across one.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1"
         default_values="1">
         <BooleanDomain name="bool" />

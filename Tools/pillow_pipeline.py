@@ -53,6 +53,7 @@ def _grid(text):
 
 
 SNAPPING = {"never": 0, "where-folded": 1, "always": 2}  # PillowPartition.SnapToCutPlanes
+RELAXATION = {"never": 0, "where-needles": 1, "always": 2}  # TetGenMesh.SurfaceRelaxation
 
 
 def parse_run_args(argv):
@@ -73,6 +74,7 @@ def parse_run_args(argv):
     p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
     p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
     p.add_argument("--short-edge-share", type=float, default=0.0)
+    p.add_argument("--surface-relaxation", choices=list(RELAXATION), default="where-needles")
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -242,7 +244,8 @@ def _run_chain_into(opts, work):
     info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
     mesh = reader
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
-        mesh = ns["TetGenMesh"](Input=reader, ShortEdgeShare=opts.short_edge_share)
+        mesh = ns["TetGenMesh"](Input=reader, ShortEdgeShare=opts.short_edge_share,
+                                SurfaceRelaxation=RELAXATION[opts.surface_relaxation])
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
                       "DistortionIterations": opts.distortion_iterations,

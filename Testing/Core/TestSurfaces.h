@@ -64,5 +64,53 @@ inline TriMesh icosphere(int levels)
   return fromLists(v, f);
 }
 
+/// Splits edge (a, b) at a + s (b − a) in both its triangles, keeping their orientation.
+inline void splitEdge(TriMesh& m, int a, int b, double s)
+{
+  const int n = static_cast<int>(m.vertices.rows());
+  m.vertices.conservativeResize(n + 1, 3);
+  m.vertices.row(n) = m.vertices.row(a) + s * (m.vertices.row(b) - m.vertices.row(a));
+  std::vector<std::array<int, 3>> tris;
+  for (Eigen::Index t = 0; t < m.triangles.rows(); ++t)
+  {
+    std::array<int, 3> f = { m.triangles(t, 0), m.triangles(t, 1), m.triangles(t, 2) };
+    int at = -1;
+    for (int c = 0; c < 3; ++c)
+      if ((f[c] == a && f[(c + 1) % 3] == b) || (f[c] == b && f[(c + 1) % 3] == a))
+        at = c;
+    if (at < 0)
+    {
+      tris.push_back(f);
+      continue;
+    }
+    const int p = f[at], q = f[(at + 1) % 3], r = f[(at + 2) % 3];
+    tris.push_back({ p, n, r });
+    tris.push_back({ n, q, r });
+  }
+  m.triangles.resize(static_cast<Eigen::Index>(tris.size()), 3);
+  for (size_t t = 0; t < tris.size(); ++t)
+    for (int c = 0; c < 3; ++c)
+      m.triangles(static_cast<Eigen::Index>(t), c) = tris[t][c];
+}
+
+/// The icosphere of level 2 (320 triangles) with five edges of distinct triangles split at
+/// 1e-4 of their length: ten needle triangles (330 in all), the same polyhedron.
+inline TriMesh icosphereWithNeedles()
+{
+  const TriMesh sphere = icosphere(2);
+  TriMesh needles = sphere;
+  int made = 0;
+  std::map<int, int> used;
+  for (Eigen::Index t = 0; t < sphere.triangles.rows() && made < 5; t += 37)
+  {
+    const int a = sphere.triangles(t, 0), b = sphere.triangles(t, 1);
+    if (used[a]++ || used[b]++)
+      continue;
+    splitEdge(needles, a, b, 1e-4);
+    ++made;
+  }
+  return needles;
+}
+
 } // namespace testsurfaces
 } // namespace pillow

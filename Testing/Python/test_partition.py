@@ -181,7 +181,8 @@ def test_bent_capsule_untangled_persistently():
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, "bent_capsule.stl")
     assert implicit_surface(bent_capsule, (0.0, 2.1, -1.9, 1.9, -0.6, 0.6), 48, path) > 8000
-    mesh = TetGenMesh(Input=simple.OpenDataFile(path))  # noqa: F821 (added by LoadPlugin)
+    # The surface as marching cubes gives it (relaxed, its harmonic map inverts far fewer).
+    mesh = TetGenMesh(Input=simple.OpenDataFile(path), SurfaceRelaxation=0)  # noqa: F821 (added by LoadPlugin)
     mesh.UpdatePipeline()
     points, cells = tets_of(sm.Fetch(mesh))
     flt = PillowPartition(Input=mesh, RelocateCorners=1)  # noqa: F821

@@ -83,18 +83,26 @@ def test_tet_mesh_passes_unchanged(name):
     assert min(volumes(out)) > 0
 
 
-def test_needles_of_a_marching_cubes_surface_are_collapsed(tmp_path):
-    """Marching cubes leaves needles (two vertices nearly at one point) where the surface passes
-    close to a lattice node; meshed, they make tets far too thin for a cube map. With
-    ShortEdgeShare 0.05 they are collapsed first; with 0 (the default) they stay."""
+def test_needles_of_a_marching_cubes_surface_are_relaxed_or_collapsed(tmp_path):
+    """Marching cubes leaves needles (two vertices nearly at one point, or one nearly on an
+    edge) where the surface passes close to a lattice node; meshed, they make tets far too thin
+    for a cube map. By default (SurfaceRelaxation 1: 11% of this ball's triangles are needles,
+    over 1%) the surface is relaxed tangentially on itself first; with ShortEdgeShare 0.05 (and
+    no relaxation) the short edges are collapsed instead; with neither, the needles stay."""
     import numpy as np
     from pillow_test_meshes import implicit_surface
+    from vtkmodules.vtkFiltersCore import vtkImplicitPolyDataDistance
     path = str(tmp_path / "ball.stl")
     implicit_surface(lambda x, y, z: x * x + y * y + z * z - 0.7, (-1, 1) * 3, 24, path)  # 336 needles
     reader = OpenDataFile(path)
-    shares = {}
-    for share in (0.05, 0.0):
-        mesh = TetGenMesh(Input=reader, ShortEdgeShare=share)
+    reader.UpdatePipeline()
+    distance = vtkImplicitPolyDataDistance()
+    distance.SetInput(sm.Fetch(reader))
+    settings = {"relaxed": dict(), "collapsed": dict(ShortEdgeShare=0.05, SurfaceRelaxation=0),
+                "kept": dict(SurfaceRelaxation=0)}
+    results = {}
+    for name, props in settings.items():
+        mesh = TetGenMesh(Input=reader, **props)  # noqa: F821 (added by LoadPlugin)
         mesh.UpdatePipeline()
         out = sm.Fetch(mesh)
         notes = out.GetFieldData().GetAbstractArray("InputNotes")
@@ -107,13 +115,24 @@ def test_needles_of_a_marching_cubes_surface_are_collapsed(tmp_path):
         tris = np.array([[b.GetCell(t).GetPointId(c) for c in range(3)] for t in range(b.GetNumberOfCells())])
         edges = np.linalg.norm(pts[tris[:, [1, 2, 0]]] - pts[tris], axis=2)
         vol = np.array(volumes(out))
-        shares[share] = (notes, edges.min() / edges.mean(), vol.min() / vol.mean())
+        off = max(abs(distance.EvaluateFunction(p)) for p in pts)
+        results[name] = (notes, edges.min() / edges.mean(), vol.min() / vol.mean(), off, len(tris))
         Delete(mesh)
     Delete(reader)
-    (notes, shortest, thinnest), (kept_notes, kept_shortest, kept_thinnest) = shares[0.05], shares[0.0]
+    kept_notes, kept_shortest, kept_thinnest, kept_off, kept_triangles = results["kept"]
+    assert not any(n.startswith(("collapsed ", "relaxed ")) for n in kept_notes)
+    assert kept_off < 1e-12 and kept_shortest < 0.05
+
+    notes, shortest, thinnest, off, triangles = results["relaxed"]
+    relaxed = [n for n in notes if n.startswith("relaxed ")]
+    assert len(relaxed) == 1 and " vertices tangentially on the surface (11% of the triangles had a shape below 0.05;" in relaxed[0]
+    assert not any(n.startswith("collapsed ") for n in notes)
+    assert triangles == kept_triangles  # the same triangles, their vertices slid
+    assert off < 1e-12  # on the input surface
+    assert shortest > 0.2 and thinnest > 100 * kept_thinnest
+
+    notes, shortest, thinnest, off, triangles = results["collapsed"]
     collapsed = [n for n in notes if n.startswith("collapsed ")]
     assert len(collapsed) == 1 and collapsed[0].endswith(" edges shorter than 0.05 of the mean edge length")
-    assert int(collapsed[0].split()[1]) > 0
-    assert not any(n.startswith("collapsed ") for n in kept_notes)
-    assert kept_shortest < 0.05 <= shortest
-    assert thinnest > 10 * kept_thinnest
+    assert int(collapsed[0].split()[1]) > 0 and triangles < kept_triangles
+    assert shortest >= 0.05 and thinnest > 10 * kept_thinnest
