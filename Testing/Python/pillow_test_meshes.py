@@ -65,3 +65,16 @@ def implicit_surface(f, bounds, n, path):
     writer.SetFileTypeToBinary()
     assert writer.Write()
     return clean.GetOutput().GetNumberOfPoints()
+
+
+def dumbbell(x, y, z):
+    """Two balls of radius 0.7 at x = ±1 joined by a neck of radius 0.35 (smooth unions)."""
+    def ball(cx, r):
+        return np.sqrt((x - cx) ** 2 + y ** 2 + z ** 2) - r
+
+    def smooth_min(a, b, k):
+        h = np.clip(0.5 + 0.5 * (b - a) / k, 0, 1)
+        return b * (1 - h) + a * h - k * h * (1 - h)
+
+    neck = np.maximum(np.sqrt(y ** 2 + z ** 2) - 0.35, np.abs(x) - 1)
+    return smooth_min(smooth_min(ball(-1, 0.7), ball(1, 0.7), 0.1), neck, 0.25)

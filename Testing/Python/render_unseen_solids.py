@@ -15,26 +15,12 @@ import numpy as np
 
 sys.path.insert(0, os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Tools"))
 import pillow_pipeline as pp  # noqa: E402
-from pillow_test_meshes import implicit_surface  # noqa: E402
+from pillow_test_meshes import dumbbell, implicit_surface  # noqa: E402
 from paraview import servermanager as sm  # noqa: E402
 from paraview.simple import XMLMultiBlockDataReader  # noqa: E402
 
 out = os.path.join(os.environ["PILLOW_TEST_OUT"], "unseen")
 os.makedirs(out, exist_ok=True)
-
-
-def ball(x, y, z, cx, r):
-    return np.sqrt((x - cx) ** 2 + y ** 2 + z ** 2) - r
-
-
-def smooth_min(a, b, k):
-    h = np.clip(0.5 + 0.5 * (b - a) / k, 0, 1)
-    return b * (1 - h) + a * h - k * h * (1 - h)
-
-
-def dumbbell(x, y, z):
-    neck = np.maximum(np.sqrt(y ** 2 + z ** 2) - 0.35, np.abs(x) - 1)
-    return smooth_min(smooth_min(ball(x, y, z, -1, 0.7), ball(x, y, z, 1, 0.7), 0.1), neck, 0.25)
 
 
 def ellipsoid(x, y, z):

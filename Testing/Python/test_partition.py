@@ -196,6 +196,30 @@ def test_bent_capsule_untangled_persistently():
     assert block_coords_folds(blocks) == [0] * 7
 
 
+def test_needle_rich_dumbbell_partitions_once_relaxed():
+    # A marching-cubes dumbbell of 31.8k surface vertices (3% of its triangles needles): as
+    # given, 107 tets stay inverted in the cube map after 7 minutes of untangling (43 with its
+    # corners relocated); relaxed tangentially by TetGenMesh's default, it partitions in
+    # seconds, every BlockCoords tet positive.
+    from pillow_test_meshes import dumbbell, implicit_surface
+    out = os.environ.get("PILLOW_TEST_OUT", "/tmp")
+    os.makedirs(out, exist_ok=True)
+    path = os.path.join(out, "dumbbell_31k.stl")
+    assert implicit_surface(dumbbell, (-1.9, 1.9, -0.9, 0.9, -0.9, 0.9), 93, path) == 31774
+    mesh = TetGenMesh(Input=simple.OpenDataFile(path))  # noqa: F821 (added by LoadPlugin)
+    mesh.UpdatePipeline()
+    tets = sm.Fetch(mesh)
+    notes = tets.GetFieldData().GetAbstractArray("InputNotes")
+    assert any(notes.GetValue(i).startswith("relaxed ") for i in range(notes.GetNumberOfValues()))
+    points, cells = tets_of(tets)
+    flt, blocks = partition(mesh)
+    check_blocks(blocks, tet_volumes(points, cells).sum(), block_coords_in_cube=False)
+    field = blocks.GetFieldData()
+    assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
+    assert field.GetArray("PersistentUntangle").GetValue(0) == 0
+    assert block_coords_folds(blocks) == [0] * 7
+
+
 def test_corner_relocation_keeps_the_partition_sound():
     # The penguin's labelled corners include two close together (a curve 0.03 of the mean of
     # its parallel curves; without the det J untangling of CurveFit no valid solid starts

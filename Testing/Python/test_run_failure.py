@@ -136,6 +136,9 @@ def test_partition_variants_are_checked_and_run():
     r = run(out, small_cube_mesh(), "--snap-to-cut-planes", "sometimes")
     assert (r.returncode, r.stderr) == (2, "pillow: argument --snap-to-cut-planes: invalid choice: 'sometimes'"
                                            " (choose from 'never', 'where-folded', 'always')\n")
+    r = run(out, small_cube_mesh(), "--surface-relaxation", "often")
+    assert (r.returncode, r.stderr) == (2, "pillow: argument --surface-relaxation: invalid choice: 'often'"
+                                           " (choose from 'never', 'where-needles', 'always')\n")
     r = run(out, small_cube_mesh(), "--short-edge-share", "0.9")
     assert (r.returncode, r.stderr) == (2, "pillow: --short-edge-share must be in 0..0.5, got 0.9\n")
     r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
