@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
+#include <vector>
 
 namespace pillow
 {
@@ -32,6 +34,15 @@ Eigen::Vector3d doubledAreaNormal(const Eigen::MatrixX3d& x, const TriMesh& s, i
 {
   const Eigen::Vector3d a = corner(x, s, t, 0);
   return (corner(x, s, t, 1) - a).cross(corner(x, s, t, 2) - a);
+}
+
+// Area-weighted normal of vertex v (not normalized).
+Eigen::Vector3d vertexNormal(const Eigen::MatrixX3d& x, const TriMesh& s, const SurfaceTopology& topo, int v)
+{
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (const int* t = topo.vertexTriangles.begin(v); t != topo.vertexTriangles.end(v); ++t)
+    n += doubledAreaNormal(x, s, *t);
+  return n;
 }
 
 // The nearest point to p of the input triangles sharing a vertex with triangle `hint`,
@@ -92,6 +103,7 @@ TangentialRelaxationReport relaxTangentially(TriMesh& surface, const TangentialR
   for (int v = 0; v < nv; ++v)
     if (topo.vertexTriangles.size(v) > 0)
       hint[v] = *topo.vertexTriangles.begin(v);
+  std::vector<std::pair<Eigen::Vector3d, bool>> corners; // per corner of v's triangles
   for (int sweep = 0; sweep < options.sweeps; ++sweep)
     for (int v = 0; v < nv; ++v)
     {
@@ -119,16 +131,27 @@ TangentialRelaxationReport relaxTangentially(TriMesh& surface, const TangentialR
       int h = hint[v];
       const Eigen::Vector3d moved = projectOntoInput(input, topo, old + options.step * d, h);
 
-      std::vector<char> facing;
+      // Each triangle of v seen from the normals of its three corners: a move may not turn one
+      // against a corner normal it faced (a fold round a neighbour, not only round v).
+      corners.clear();
       for (const int* t = first; t != last; ++t)
-        facing.push_back(doubledAreaNormal(x, surface, *t).dot(normal) > 0);
+        for (int k = 0; k < 3; ++k)
+        {
+          const Eigen::Vector3d n = vertexNormal(x, surface, topo, surface.triangles(*t, k));
+          corners.push_back({ n, doubledAreaNormal(x, surface, *t).dot(n) > 0 });
+        }
       x.row(v) = moved.transpose();
       double worstAfter = std::numeric_limits<double>::infinity();
       bool flipped = false;
       for (const int* t = first; t != last; ++t)
       {
         worstAfter = std::min(worstAfter, shapeOf(x, surface, *t));
-        flipped |= facing[t - first] && !(doubledAreaNormal(x, surface, *t).dot(normal) > 0);
+        const Eigen::Vector3d n = doubledAreaNormal(x, surface, *t);
+        for (int k = 0; k < 3; ++k)
+        {
+          const auto& [cornerNormal, faced] = corners[3 * (t - first) + k];
+          flipped |= faced && !(n.dot(cornerNormal) > 0);
+        }
       }
       if (flipped || worstAfter < worst)
         x.row(v) = old.transpose();

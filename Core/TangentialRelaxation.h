@@ -39,8 +39,8 @@ double triangleShape(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const E
 double poorTriangleShare(const TriMesh& surface, double below);
 
 /// surface: closed, manifold, consistently oriented. A move is kept only if it does not lower
-/// the worst shape among the vertex's triangles and turns none of them facing along the
-/// vertex normal to face against it; vertices stay on the input surface (the nearest point of
+/// the worst shape among the vertex's triangles and turns none of them against the normal of
+/// a corner it faced; vertices stay on the input surface (the nearest point of
 /// the input triangles round the one the vertex was last found in).
 TangentialRelaxationReport relaxTangentially(TriMesh& surface, const TangentialRelaxationOptions& options = {});
 
