@@ -1,13 +1,14 @@
 """The whole chain (pvbatch under Xvfb: run renders jacobian.png) on solids the project was never
 tuned on, built here as level sets of implicit functions: a dumbbell (two balls joined by a
 neck), an elongated ellipsoid (4 : 1.2 : 1) and a bumpy blob, about 2.5k to 3.7k surface
-vertices each, automatic segmentation, grid 8,8,8,5. Each must come out certified, with no tet
+vertices each, relaxed tangentially by TetGenMesh's default (2 to 4% of their triangles are
+needles), automatic segmentation, grid 8,8,8,5. Each must come out certified, with no tet
 folded in BlockCoords, and meet the fitting chain's targets: fitting error and volume error
 within 1%, two-sided boundary distance within 2% of the bounding-box diagonal.
 
 Not here, measured instead (README): the same solids at 8k surface vertices (the bent capsule's
-partition at that size is in test_partition.py); at 3.7k the bent capsule runs, certified, but
-at volume error 1.8% and boundary distance 2.6%."""
+partition at that size is in test_partition.py) and at 30k; at 3.7k the bent capsule runs,
+certified, but at volume error 1.1%."""
 import os
 import sys
 
