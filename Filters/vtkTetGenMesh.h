@@ -6,7 +6,8 @@
  * Input: vtkPolyData (polygons) or vtkUnstructuredGrid (tetrahedra). Output: a
  * vtkUnstructuredGrid of positively oriented tets. A surface is repaired (Repair on: merged
  * duplicated vertices, dropped degenerate/duplicated triangles, consistent outward
- * orientation, self-intersections smoothed away locally; Core/SurfaceRepair.h) and must be
+ * orientation, a surface full of needle triangles relaxed tangentially on itself,
+ * self-intersections smoothed away locally; Core/SurfaceRepair.h) and must be
  * closed, manifold, one component and genus 0; TetGen then meshes it keeping the surface
  * as the boundary (no Steiner points on it). A tet mesh is checked (Core/MeshValidation.h),
  * flipped when all its tets are negative, and stripped of unused points (point data kept).
