@@ -105,7 +105,8 @@ std::vector<int> labelsFromSurface(vtkPolyData* poly, const pillow::TetBoundary&
   }
   if (matched != static_cast<int>(labels.size()) || matched != surface.triangles.rows())
     throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(matched) +
-      " of " + std::to_string(labels.size()) + " boundary triangles found)");
+      " of " + std::to_string(labels.size()) + " boundary triangles found; TetGenMesh's repairs and relaxation move "
+      "vertices: label its output's boundary, or mesh the surface as given with SurfaceRelaxation never)");
   return labels;
 }
 } // namespace

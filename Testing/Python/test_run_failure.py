@@ -51,6 +51,12 @@ def cube_patches(name, label):
     """The boundary of small_cube_mesh() as a .vtp with cell data PatchId = label(normal)."""
     surface = vtkGeometryFilter()
     surface.SetInputData(kuhn_cube_grid(2))
+    return labelled_surface(surface, name, label)
+
+
+def labelled_surface(surface, name, label):
+    """The polydata of algorithm `surface` as a .vtp with cell data PatchId = label(normal,
+    centroid) per triangle."""
     normals = vtkPolyDataNormals()
     normals.SetInputConnection(surface.GetOutputPort())
     normals.ComputeCellNormalsOn()
@@ -63,7 +69,9 @@ def cube_patches(name, label):
     ids.SetName("PatchId")
     n = poly.GetCellData().GetNormals()
     for t in range(poly.GetNumberOfCells()):
-        ids.InsertNextValue(label(n.GetTuple3(t)))
+        cell = poly.GetCell(t).GetPoints()
+        centroid = [sum(cell.GetPoint(k)[a] for k in range(3)) / 3 for a in range(3)]
+        ids.InsertNextValue(label(n.GetTuple3(t), centroid))
     poly.GetCellData().AddArray(ids)
     path = os.path.join(OUT, name)
     w = vtkXMLPolyDataWriter()
@@ -73,15 +81,15 @@ def cube_patches(name, label):
     return path
 
 
-def cube_face(normal):
-    """0..5 for -X, +X, -Y, +Y, -Z, +Z."""
-    axis = max(range(3), key=lambda a: abs(normal[a]))
-    return 2 * axis + (normal[axis] > 0)
+def cube_face(direction, _=None):
+    """0..5 for -X, +X, -Y, +Y, -Z, +Z: where `direction` points most."""
+    axis = max(range(3), key=lambda a: abs(direction[a]))
+    return 2 * axis + (direction[axis] > 0)
 
 
 def test_patches_that_are_not_six_disks_give_one_line():
     out = stale_results("bad_patches")
-    r = run(out, small_cube_mesh(), "--patches", cube_patches("one_patch.vtp", lambda n: 3))
+    r = run(out, small_cube_mesh(), "--patches", cube_patches("one_patch.vtp", lambda n, c: 3))
     assert r.returncode == 2
     assert r.stderr.count("\n") == 1 and "patch 0 (-X) is empty" in r.stderr, r.stderr
     assert results_in(out) == [] and work_folders_in(out) == []
@@ -89,6 +97,26 @@ def test_patches_that_are_not_six_disks_give_one_line():
     r = run(out, small_cube_mesh(), "--patches", cube_patches("faces.vtp", cube_face), "--until", "partition")
     assert r.returncode == 0, r.stderr
     assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+
+
+def test_patches_of_a_relaxed_surface_are_refused_with_a_hint():
+    # A marching-cubes ball (11% needles) labelled by where its triangles lie (their normals
+    # are too noisy to label it by): relaxed by default, its vertices no longer meet the
+    # labels' ones, which one line says, with what to do. (Meshed as given, the labels match,
+    # but its cube map fails after a minute of untangling: the needles' tets are too thin.)
+    from pillow_test_meshes import implicit_surface
+    from vtkmodules.vtkIOGeometry import vtkSTLReader
+    stl = os.path.join(OUT, "needle_ball.stl")
+    implicit_surface(lambda x, y, z: x * x + y * y + z * z - 0.7, (-1, 1) * 3, 24, stl)
+    reader = vtkSTLReader()
+    reader.SetFileName(stl)
+    ball = labelled_surface(reader, "needle_ball.vtp", lambda n, c: cube_face(c))
+    out = stale_results("needle_patches")
+    r = run(out, ball, "--patches", ball, "--until", "partition")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert "patch surface does not match the mesh boundary" in r.stderr, r.stderr
+    assert "relaxation move vertices" in r.stderr and "SurfaceRelaxation never" in r.stderr, r.stderr
+    assert results_in(out) == [] and work_folders_in(out) == []
 
 
 def small_cube_mesh():
