@@ -30,9 +30,9 @@ struct SurfaceRepairOptions
   /// but the elongated ellipsoid's fails with it (557 tets stay inverted at 3.5k surface
   /// vertices; README).
   double shortEdgeShare = 0;
-  /// Tangential relaxation after the collapse. Marching-cubes surfaces have 5 to 7 % of their
-  /// triangles below shape 0.05; the shared models at most 0.12 % (igea 19 of 16.5k), so by
-  /// default they stay as given.
+  /// Tangential relaxation after the collapse. Marching-cubes surfaces have 2 to 11 % of their
+  /// triangles below shape 0.05 (triangleShape); the shared models at most 0.12 % (igea 19 of
+  /// 16.5k), so by default they stay as given.
   SurfaceRelaxation relaxation = SurfaceRelaxation::whereNeedles;
   double needleShape = 0.05;
   double needleShare = 0.01;
@@ -49,8 +49,8 @@ struct SurfaceRepairOptions
 /// vertices, removal of triangles with a repeated vertex and of duplicated triangles, zero-area
 /// triangles (refused), unused vertices dropped, consistent orientation, closed + manifold +
 /// one component + genus 0 (validateClosedSurface), outward orientation (enclosed volume > 0),
-/// short edges collapsed, tangential relaxation, self-intersections repaired by local Laplacian smoothing. Messages
-/// name input vertex and triangle ids. `out` is meaningful only when the result is ok.
+/// short edges collapsed, tangential relaxation, self-intersections repaired by local
+/// Laplacian smoothing. Messages name input vertex and triangle ids. `out` is meaningful only when the result is ok.
 ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& options = {});
 
 /// The checks of repairSurface without repairs: ok only for a surface ready to mesh.
