@@ -232,7 +232,8 @@ double enclosedVolume(const TriMesh& s)
   return v / 6.0;
 }
 
-ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& o)
+ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& o,
+  std::vector<int>* keptTriangles)
 {
   const int nf = static_cast<int>(in.triangles.rows());
   const int nv = static_cast<int>(in.vertices.rows());
@@ -431,6 +432,8 @@ ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRep
     result.notes.push_back("repaired " + what + " by smoothing " +
       str(std::count(moved.begin(), moved.end(), 1)) + " vertices");
   }
+  if (keptTriangles)
+    keptTriangles->swap(keep);
   return result;
 }
 

@@ -50,8 +50,11 @@ struct SurfaceRepairOptions
 /// triangles (refused), unused vertices dropped, consistent orientation, closed + manifold +
 /// one component + genus 0 (validateClosedSurface), outward orientation (enclosed volume > 0),
 /// short edges collapsed, tangential relaxation, self-intersections repaired by local
-/// Laplacian smoothing. Messages name input vertex and triangle ids. `out` is meaningful only when the result is ok.
-ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& options = {});
+/// Laplacian smoothing. Messages name input vertex and triangle ids. `out` is meaningful only
+/// when the result is ok; then keptTriangles (when given) gets per triangle of `out` its row
+/// in `in`.
+ValidationResult repairSurface(const TriMesh& in, TriMesh& out, const SurfaceRepairOptions& options = {},
+  std::vector<int>* keptTriangles = nullptr);
 
 /// The checks of repairSurface without repairs: ok only for a surface ready to mesh.
 ValidationResult validateSurface(const TriMesh& surface);

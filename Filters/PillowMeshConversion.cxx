@@ -2,8 +2,10 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
+#include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkCellTypes.h>
+#include <vtkDataArray.h>
 #include <vtkDataSet.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -103,6 +105,28 @@ bool fromPolyData(vtkPolyData* poly, TriMesh& mesh, std::string& error)
     for (int c = 0; c < 3; ++c)
       mesh.triangles(static_cast<Eigen::Index>(t), c) = tris[t][c];
   return true;
+}
+
+bool patchIdsFromPolyData(vtkPolyData* poly, TriMesh& mesh, std::vector<int>& patchIds, std::string& error)
+{
+  if (!fromPolyData(poly, mesh, error))
+  {
+    error = "patch surface: " + error;
+    return false;
+  }
+  vtkDataArray* ids = poly->GetCellData()->GetArray("PatchId");
+  if (!ids || ids->GetNumberOfComponents() != 1)
+    error = "patch surface: no cell array PatchId (one component)";
+  else if (mesh.triangles.rows() != poly->GetNumberOfCells())
+    error = "patch surface: every cell must be a triangle";
+  else
+  {
+    patchIds.resize(static_cast<size_t>(mesh.triangles.rows()));
+    for (Eigen::Index t = 0; t < mesh.triangles.rows(); ++t)
+      patchIds[t] = static_cast<int>(ids->GetComponent(t, 0));
+    return true;
+  }
+  return false;
 }
 
 bool fromDataSet(vtkDataSet* data, TetMesh& mesh, std::string& error)

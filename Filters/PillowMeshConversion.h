@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 class vtkDataSet;
 class vtkPolyData;
@@ -26,6 +27,10 @@ bool fromPolyData(vtkPolyData* poly, TriMesh& mesh, std::string& error);
 /// The tets of a data set; false and a reason (naming the first other cell type) when it has
 /// cells that are not tetrahedra. An empty data set converts to an empty mesh.
 bool fromDataSet(vtkDataSet* data, TetMesh& mesh, std::string& error);
+
+/// The triangles of a patch surface and their cell array PatchId (one component, one value
+/// per cell, so every cell must be a triangle); false and a reason prefixed "patch surface: ".
+bool patchIdsFromPolyData(vtkPolyData* poly, TriMesh& mesh, std::vector<int>& patchIds, std::string& error);
 
 vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(const TetMesh& mesh);
 

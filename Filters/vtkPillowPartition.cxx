@@ -8,6 +8,7 @@
 #include "PillowPartition.h"
 #include "PillowPartitionData.h"
 #include "SurfaceTopology.h"
+#include "TriangleLabels.h"
 #include "VolumeParameterization.h"
 
 #include <vtkCellData.h>
@@ -27,7 +28,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
-#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -62,51 +62,16 @@ void addField(vtkDataObject* data, const char* name, T value)
 std::vector<int> labelsFromSurface(vtkPolyData* poly, const pillow::TetBoundary& boundary)
 {
   pillow::TriMesh surface;
+  std::vector<int> ids;
   std::string error;
-  if (!pillow::vtk::fromPolyData(poly, surface, error))
-    throw std::runtime_error("patch surface: " + error);
-  vtkDataArray* ids = poly->GetCellData()->GetArray("PatchId");
-  if (!ids || ids->GetNumberOfComponents() != 1)
-    throw std::runtime_error("patch surface: no cell array PatchId (one component)");
-  if (surface.triangles.rows() != poly->GetNumberOfCells())
-    throw std::runtime_error("patch surface: every cell must be a triangle");
-
-  std::map<std::array<double, 3>, int> vertexAt;
-  for (Eigen::Index v = 0; v < boundary.surface.vertices.rows(); ++v)
-    vertexAt[{ boundary.surface.vertices(v, 0), boundary.surface.vertices(v, 1), boundary.surface.vertices(v, 2) }] =
-      static_cast<int>(v);
-  std::map<std::array<int, 3>, int> triangleOf;
-  for (Eigen::Index t = 0; t < boundary.surface.triangles.rows(); ++t)
-  {
-    std::array<int, 3> k = { boundary.surface.triangles(t, 0), boundary.surface.triangles(t, 1),
-      boundary.surface.triangles(t, 2) };
-    std::sort(k.begin(), k.end());
-    triangleOf[k] = static_cast<int>(t);
-  }
-  std::vector<int> labels(static_cast<size_t>(boundary.surface.triangles.rows()), -1);
+  if (!pillow::vtk::patchIdsFromPolyData(poly, surface, ids, error))
+    throw std::runtime_error(error);
   int matched = 0;
-  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-  {
-    std::array<int, 3> k;
-    bool found = true;
-    for (int c = 0; c < 3 && found; ++c)
-    {
-      const auto p = surface.vertices.row(surface.triangles(t, c));
-      const auto it = vertexAt.find({ p[0], p[1], p[2] });
-      found = it != vertexAt.end();
-      k[c] = found ? it->second : -1;
-    }
-    std::sort(k.begin(), k.end());
-    const auto it = found ? triangleOf.find(k) : triangleOf.end();
-    if (it == triangleOf.end())
-      continue;
-    labels[it->second] = static_cast<int>(ids->GetComponent(t, 0));
-    ++matched;
-  }
+  const std::vector<int> labels = pillow::labelsByVertexPositions(surface, ids, boundary.surface, matched);
   if (matched != static_cast<int>(labels.size()) || matched != surface.triangles.rows())
     throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(matched) +
       " of " + std::to_string(labels.size()) + " boundary triangles found; TetGenMesh's repairs and relaxation move "
-      "vertices: label its output's boundary, or mesh the surface as given with SurfaceRelaxation never)");
+      "vertices: give it the patch surface too and take its Boundary output, as run --patches does)");
   return labels;
 }
 } // namespace

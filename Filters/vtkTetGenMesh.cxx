@@ -4,11 +4,15 @@
 #include "PillowMeshConversion.h"
 #include "PillowTetGen.h"
 #include "SurfaceRepair.h"
+#include "TriangleLabels.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkCellData.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
@@ -21,12 +25,25 @@
 
 vtkStandardNewMacro(vtkTetGenMesh);
 
-vtkTetGenMesh::vtkTetGenMesh() = default;
+vtkTetGenMesh::vtkTetGenMesh()
+{
+  this->SetNumberOfInputPorts(2);
+  this->SetNumberOfOutputPorts(2);
+}
 
-int vtkTetGenMesh::FillInputPortInformation(int, vtkInformation* info)
+int vtkTetGenMesh::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
-  info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  if (port == 0)
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkUnstructuredGrid");
+  else
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+int vtkTetGenMesh::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
   return 1;
 }
 
@@ -34,8 +51,11 @@ int vtkTetGenMesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
-  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
+  vtkPolyData* patches = vtkPolyData::GetData(inputVector[1]);
+  vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
+  vtkPolyData* boundaryOut = vtkPolyData::GetData(outputVector, 1);
   output->Initialize();
+  boundaryOut->Initialize();
   std::string error;
   pillow::ValidationResult check;
   vtkSmartPointer<vtkUnstructuredGrid> result;
@@ -54,18 +74,41 @@ int vtkTetGenMesh::RequestData(
       vtkErrorMacro(<< error);
       return 1;
     }
+    // Patch labels of the input's triangles, carried through the repairs to the surface meshed.
+    std::vector<int> labels;
+    if (patches)
+    {
+      pillow::TriMesh labelled;
+      std::vector<int> ids;
+      if (!pillow::vtk::patchIdsFromPolyData(patches, labelled, ids, error))
+      {
+        vtkErrorMacro(<< error);
+        return 1;
+      }
+      int matched = 0;
+      labels = pillow::labelsByVertexPositions(labelled, ids, surface, matched);
+      if (matched != surface.triangles.rows() || matched != labelled.triangles.rows())
+      {
+        vtkErrorMacro(<< "patch surface does not match the input surface (" << matched << " of "
+                      << surface.triangles.rows() << " triangles found at the same points)");
+        return 1;
+      }
+    }
     this->UpdateProgress(0.05);
+    std::vector<int> kept;
     if (this->Repair)
     {
       pillow::SurfaceRepairOptions repair;
       repair.shortEdgeShare = this->ShortEdgeShare;
       repair.relaxation = static_cast<pillow::SurfaceRelaxation>(this->SurfaceRelaxation);
-      check = pillow::repairSurface(surface, clean, repair);
+      check = pillow::repairSurface(surface, clean, repair, &kept);
     }
     else
     {
       check = pillow::validateSurface(surface);
       clean = surface;
+      for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
+        kept.push_back(static_cast<int>(t));
     }
     if (!check.ok)
     {
@@ -94,6 +137,17 @@ int vtkTetGenMesh::RequestData(
       std::to_string(mesh.tets.rows()) + " tets, " + std::to_string(mesh.vertices.rows()) +
       " vertices");
     result = pillow::vtk::toUnstructuredGrid(mesh);
+    // TetGen keeps the surface as the boundary (no Steiner points on it), so these are the
+    // mesh's boundary triangles at the mesh's points: PillowPartition's Patches match them.
+    boundaryOut->ShallowCopy(pillow::vtk::toPolyData(clean));
+    if (patches)
+    {
+      vtkNew<vtkIntArray> ids;
+      ids->SetName("PatchId");
+      for (int k : kept)
+        ids->InsertNextValue(labels[k]);
+      boundaryOut->GetCellData()->AddArray(ids);
+    }
   }
   else
   {

@@ -13,6 +13,11 @@
  * flipped when all its tets are negative, and stripped of unused points (point data kept).
  * What was repaired goes to the output window as text and to the output's field data
  * "InputNotes"; a bad input gives one error line and an empty output.
+ *
+ * Optional input 1 (Patches): the input surface's triangles (same points) with cell data
+ * PatchId. Output 1 (Boundary), for a surface input: the surface meshed, which is the mesh's
+ * boundary, with the Patches' PatchId carried through the repairs, so that it matches the
+ * mesh for PillowPartition's Patches input where repairs or relaxation moved vertices.
  */
 #pragma once
 
@@ -63,6 +68,7 @@ protected:
   ~vtkTetGenMesh() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double MaxRadiusEdgeRatio = 1.5;

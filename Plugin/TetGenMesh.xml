@@ -19,7 +19,7 @@
         repaired is printed to the output window and stored in the field data InputNotes;
         a bad input gives one error line naming the problem and an empty output.
       </Documentation>
-      <InputProperty name="Input" command="SetInputConnection">
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources" />
           <Group name="filters" />
@@ -32,6 +32,24 @@
           A closed triangle surface (polydata) to tetrahedralize, or a tetrahedral mesh
           (unstructured grid) to validate.
         </Documentation>
+      </InputProperty>
+      <InputProperty name="Patches" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources" />
+          <Group name="filters" />
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData" />
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="1" />
+        <Documentation>
+          Optional, with a surface input: its triangles (same point coordinates) with a cell
+          array PatchId. The labels follow the repairs and the relaxation to the Boundary
+          output, which then matches the mesh: connect it to PillowPartition's Patches.
+        </Documentation>
+        <Hints>
+          <Optional />
+        </Hints>
       </InputProperty>
       <DoubleVectorProperty name="MaxRadiusEdgeRatio" command="SetMaxRadiusEdgeRatio"
         number_of_elements="1" default_values="1.5">
@@ -101,6 +119,8 @@
           check it and refuse any defect.
         </Documentation>
       </IntVectorProperty>
+      <OutputPort name="Mesh" index="0" />
+      <OutputPort name="Boundary" index="1" />
       <Hints>
         <ShowInMenu category="Trivariate Splines" />
       </Hints>

@@ -243,17 +243,24 @@ def _run_chain_into(opts, work):
     reader = _open(pv, opts.mesh, "")
     info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
     mesh = reader
+    patches = None
+    if opts.patches:
+        patches = _open(pv, opts.patches, "patches ")
+        _update(patches, messages, "cannot read patches '%s'" % opts.patches)
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
+        # The patches label the surface as given; TetGenMesh carries them through its repairs
+        # and relaxation to its Boundary output, the mesh's boundary.
         mesh = ns["TetGenMesh"](Input=reader, ShortEdgeShare=opts.short_edge_share,
-                                SurfaceRelaxation=RELAXATION[opts.surface_relaxation])
+                                SurfaceRelaxation=RELAXATION[opts.surface_relaxation],
+                                **({"Patches": patches} if patches else {}))
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
+        if patches:
+            patches = pv.OutputPort(mesh, 1)
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
                       "DistortionIterations": opts.distortion_iterations,
                       "PersistentUntangle": int(opts.persistent_untangle == "on"),
                       "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes]}
-    if opts.patches:
-        patches = _open(pv, opts.patches, "patches ")
-        _update(patches, messages, "cannot read patches '%s'" % opts.patches)
+    if patches:
         partition_args["Patches"] = patches
     # Every fitting stage has its own constraint settings; grid and degree are the first's.
     stage_props = {"Validity": 1 if opts.validity == "certified" else 0,

@@ -99,23 +99,30 @@ def test_patches_that_are_not_six_disks_give_one_line():
     assert results_in(out) == ["partition", "partition.vtm", "report.json"]
 
 
-def test_patches_of_a_relaxed_surface_are_refused_with_a_hint():
+def test_patches_follow_the_surface_through_its_relaxation():
     # A marching-cubes ball (11% needles) labelled by where its triangles lie (their normals
-    # are too noisy to label it by): relaxed by default, its vertices no longer meet the
-    # labels' ones, which one line says, with what to do. (Meshed as given, the labels match,
-    # but its cube map fails after a minute of untangling: the needles' tets are too thin.)
+    # are too noisy to label it by): TetGenMesh relaxes it and carries the labels along, so
+    # they still name the mesh's boundary triangles (meshed as given, its cube map fails after
+    # a minute of untangling: the needles' tets are too thin). Labels of another surface are
+    # refused in one line.
     from pillow_test_meshes import implicit_surface
     from vtkmodules.vtkIOGeometry import vtkSTLReader
-    stl = os.path.join(OUT, "needle_ball.stl")
-    implicit_surface(lambda x, y, z: x * x + y * y + z * z - 0.7, (-1, 1) * 3, 24, stl)
-    reader = vtkSTLReader()
-    reader.SetFileName(stl)
-    ball = labelled_surface(reader, "needle_ball.vtp", lambda n, c: cube_face(c))
+    balls = []
+    for n in (24, 25):
+        stl = os.path.join(OUT, "needle_ball_%d.stl" % n)
+        implicit_surface(lambda x, y, z: x * x + y * y + z * z - 0.7, (-1, 1) * 3, n, stl)
+        reader = vtkSTLReader()
+        reader.SetFileName(stl)
+        balls.append(labelled_surface(reader, "needle_ball_%d.vtp" % n, lambda n, c: cube_face(c)))
     out = stale_results("needle_patches")
-    r = run(out, ball, "--patches", ball, "--until", "partition")
+    r = run(out, balls[0], "--patches", balls[0], "--until", "partition")
+    assert r.returncode == 0, r.stderr
+    # PillowPartition found every boundary triangle's label (else it refuses in one line).
+    assert "TetGenMesh: relaxed " in r.stdout
+    assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+    r = run(out, balls[0], "--patches", balls[1], "--until", "partition")
     assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
-    assert "patch surface does not match the mesh boundary" in r.stderr, r.stderr
-    assert "relaxation move vertices" in r.stderr and "SurfaceRelaxation never" in r.stderr, r.stderr
+    assert "patch surface does not match the input surface" in r.stderr, r.stderr
     assert results_in(out) == [] and work_folders_in(out) == []
 
 
