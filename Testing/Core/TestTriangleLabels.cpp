@@ -1,0 +1,41 @@
+// Labels carried between two surfaces with the same triangles: found whatever the order of the
+// triangles, of their corners and of the vertices; a moved vertex loses exactly its triangles.
+#include "TestSurfaces.h"
+#include "TriangleLabels.h"
+
+#include <gtest/gtest.h>
+
+using namespace pillow;
+
+TEST(TriangleLabels, FoundByVertexPositionsWhateverTheOrder)
+{
+  const TriMesh sphere = testsurfaces::icosphere(1); // 42 vertices, 80 triangles
+  const int nt = static_cast<int>(sphere.triangles.rows()), nv = static_cast<int>(sphere.vertices.rows());
+  std::vector<int> labels(nt);
+  for (int t = 0; t < nt; ++t)
+    labels[t] = t % 6;
+
+  // The same surface, vertices numbered backwards, triangles backwards, corners rotated.
+  TriMesh target;
+  target.vertices = sphere.vertices.colwise().reverse();
+  target.triangles.resize(nt, 3);
+  for (int t = 0; t < nt; ++t)
+    for (int c = 0; c < 3; ++c)
+      target.triangles(nt - 1 - t, c) = nv - 1 - sphere.triangles(t, (c + 1) % 3);
+  int matched = 0;
+  const std::vector<int> carried = labelsByVertexPositions(sphere, labels, target, matched);
+  EXPECT_EQ(matched, nt);
+  for (int t = 0; t < nt; ++t)
+    EXPECT_EQ(carried[nt - 1 - t], labels[t]);
+
+  // Vertex 0 moved by 1e-12: its five triangles have no twin, the others keep their labels.
+  TriMesh moved = sphere;
+  moved.vertices(0, 0) += 1e-12;
+  const std::vector<int> partial = labelsByVertexPositions(sphere, labels, moved, matched);
+  EXPECT_EQ(matched, nt - 5);
+  for (int t = 0; t < nt; ++t)
+  {
+    const bool usesVertex0 = (sphere.triangles.row(t).array() == 0).any();
+    EXPECT_EQ(partial[t], usesVertex0 ? -1 : labels[t]);
+  }
+}
