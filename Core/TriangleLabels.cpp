@@ -10,15 +10,19 @@ namespace pillow
 std::vector<int> labelsByVertexPositions(const TriMesh& labelled, const std::vector<int>& labels,
   const TriMesh& target, int& matched)
 {
+  // Vertices at one position are one (an .obj splits them at texture seams): the first's id.
   std::map<std::array<double, 3>, int> vertexAt;
+  std::vector<int> canonical(static_cast<size_t>(target.vertices.rows()));
   for (Eigen::Index v = 0; v < target.vertices.rows(); ++v)
-    vertexAt[{ target.vertices(v, 0), target.vertices(v, 1), target.vertices(v, 2) }] = static_cast<int>(v);
+    canonical[v] = vertexAt.emplace(std::array<double, 3>{ target.vertices(v, 0), target.vertices(v, 1),
+      target.vertices(v, 2) }, static_cast<int>(v)).first->second;
   std::map<std::array<int, 3>, int> triangleOf;
   for (Eigen::Index t = 0; t < target.triangles.rows(); ++t)
   {
-    std::array<int, 3> k = { target.triangles(t, 0), target.triangles(t, 1), target.triangles(t, 2) };
+    std::array<int, 3> k = { canonical[target.triangles(t, 0)], canonical[target.triangles(t, 1)],
+      canonical[target.triangles(t, 2)] };
     std::sort(k.begin(), k.end());
-    triangleOf[k] = static_cast<int>(t);
+    triangleOf.emplace(k, static_cast<int>(t));
   }
   std::vector<int> out(static_cast<size_t>(target.triangles.rows()), -1);
   std::vector<char> taken(out.size(), 0);

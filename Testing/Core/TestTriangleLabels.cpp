@@ -1,5 +1,6 @@
 // Labels carried between two surfaces with the same triangles: found whatever the order of the
-// triangles, of their corners and of the vertices; a moved vertex loses exactly its triangles.
+// triangles, of their corners and of the vertices, and across vertices split at one point; a
+// moved vertex loses exactly its triangles.
 #include "TestSurfaces.h"
 #include "TriangleLabels.h"
 
@@ -27,6 +28,22 @@ TEST(TriangleLabels, FoundByVertexPositionsWhateverTheOrder)
   EXPECT_EQ(matched, nt);
   for (int t = 0; t < nt; ++t)
     EXPECT_EQ(carried[nt - 1 - t], labels[t]);
+
+  // Vertex 0 split in two at one point (as an .obj splits vertices at texture seams): found.
+  TriMesh split = sphere;
+  split.vertices.conservativeResize(nv + 1, 3);
+  split.vertices.row(nv) = sphere.vertices.row(0);
+  for (int t = 0, moved = 0; t < nt && moved < 2; ++t)
+    for (int c = 0; c < 3; ++c)
+      if (split.triangles(t, c) == 0)
+      {
+        split.triangles(t, c) = nv;
+        ++moved;
+      }
+  EXPECT_EQ(labelsByVertexPositions(sphere, labels, split, matched), labels);
+  EXPECT_EQ(matched, nt);
+  EXPECT_EQ(labelsByVertexPositions(split, labels, sphere, matched), labels);
+  EXPECT_EQ(matched, nt);
 
   // Vertex 0 moved by 1e-12: its five triangles have no twin, the others keep their labels.
   TriMesh moved = sphere;
