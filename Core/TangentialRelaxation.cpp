@@ -36,6 +36,14 @@ Eigen::Vector3d doubledAreaNormal(const Eigen::MatrixX3d& x, const TriMesh& s, i
   return (corner(x, s, t, 1) - a).cross(corner(x, s, t, 2) - a);
 }
 
+double minShape(const TriMesh& s)
+{
+  double worst = std::numeric_limits<double>::infinity();
+  for (Eigen::Index t = 0; t < s.triangles.rows(); ++t)
+    worst = std::min(worst, shapeOf(s.vertices, s, static_cast<int>(t)));
+  return worst;
+}
+
 // Area-weighted normal of vertex v (not normalized).
 Eigen::Vector3d vertexNormal(const Eigen::MatrixX3d& x, const TriMesh& s, const SurfaceTopology& topo, int v)
 {
@@ -95,9 +103,7 @@ TangentialRelaxationReport relaxTangentially(TriMesh& surface, const TangentialR
   const int nv = static_cast<int>(surface.vertices.rows());
   Eigen::MatrixX3d& x = surface.vertices;
   TangentialRelaxationReport report;
-  report.minShapeBefore = std::numeric_limits<double>::infinity();
-  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-    report.minShapeBefore = std::min(report.minShapeBefore, shapeOf(x, surface, static_cast<int>(t)));
+  report.minShapeBefore = minShape(surface);
 
   std::vector<int> hint(nv, -1); // per vertex, the input triangle it was last found in
   for (int v = 0; v < nv; ++v)
@@ -159,9 +165,7 @@ TangentialRelaxationReport relaxTangentially(TriMesh& surface, const TangentialR
         hint[v] = h;
     }
 
-  report.minShapeAfter = std::numeric_limits<double>::infinity();
-  for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-    report.minShapeAfter = std::min(report.minShapeAfter, shapeOf(x, surface, static_cast<int>(t)));
+  report.minShapeAfter = minShape(surface);
   for (int v = 0; v < nv; ++v)
   {
     const double move = (x.row(v) - input.vertices.row(v)).norm();
