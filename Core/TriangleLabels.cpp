@@ -7,8 +7,8 @@
 namespace pillow
 {
 
-std::vector<int> labelsByVertexPositions(const TriMesh& labelled, const std::vector<int>& labels,
-  const TriMesh& target, int& matched)
+CarriedLabels labelsByVertexPositions(const TriMesh& labelled, const std::vector<int>& labels,
+  const TriMesh& target)
 {
   // Vertices at one position are one (an .obj splits them at texture seams): the first's id.
   std::map<std::array<double, 3>, int> vertexAt;
@@ -24,9 +24,9 @@ std::vector<int> labelsByVertexPositions(const TriMesh& labelled, const std::vec
     std::sort(k.begin(), k.end());
     triangleOf.emplace(k, static_cast<int>(t));
   }
-  std::vector<int> out(static_cast<size_t>(target.triangles.rows()), -1);
-  std::vector<char> taken(out.size(), 0);
-  matched = 0;
+  CarriedLabels out;
+  out.labels.assign(static_cast<size_t>(target.triangles.rows()), -1);
+  std::vector<char> taken(out.labels.size(), 0);
   for (Eigen::Index t = 0; t < labelled.triangles.rows(); ++t)
   {
     std::array<int, 3> k;
@@ -43,9 +43,10 @@ std::vector<int> labelsByVertexPositions(const TriMesh& labelled, const std::vec
     if (it == triangleOf.end() || taken[it->second])
       continue;
     taken[it->second] = 1;
-    out[it->second] = labels[t];
-    ++matched;
+    out.labels[it->second] = labels[t];
+    ++out.matched;
   }
+  out.oneToOne = out.matched == target.triangles.rows() && out.matched == labelled.triangles.rows();
   return out;
 }
 

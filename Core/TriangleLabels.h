@@ -11,10 +11,15 @@
 namespace pillow
 {
 
-/// labels: one per triangle of `labelled`. Returns per triangle of `target` the label of its
-/// twin in `labelled` (-1 where none) and, in `matched`, how many have one; the two surfaces
-/// correspond one to one when matched equals both triangle counts.
-std::vector<int> labelsByVertexPositions(const TriMesh& labelled, const std::vector<int>& labels,
-  const TriMesh& target, int& matched);
+struct CarriedLabels
+{
+  std::vector<int> labels; // per triangle of the target, its twin's label (-1 where none)
+  int matched = 0;         // target triangles with a twin
+  bool oneToOne = false;   // every triangle of both surfaces has its twin
+};
+
+/// labels: one per triangle of `labelled`; the target triangles take them from their twins.
+CarriedLabels labelsByVertexPositions(const TriMesh& labelled, const std::vector<int>& labels,
+  const TriMesh& target);
 
 } // namespace pillow

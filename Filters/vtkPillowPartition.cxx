@@ -66,13 +66,12 @@ std::vector<int> labelsFromSurface(vtkPolyData* poly, const pillow::TetBoundary&
   std::string error;
   if (!pillow::vtk::patchIdsFromPolyData(poly, surface, ids, error))
     throw std::runtime_error(error);
-  int matched = 0;
-  const std::vector<int> labels = pillow::labelsByVertexPositions(surface, ids, boundary.surface, matched);
-  if (matched != static_cast<int>(labels.size()) || matched != surface.triangles.rows())
-    throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(matched) +
-      " of " + std::to_string(labels.size()) + " boundary triangles found; TetGenMesh's repairs and relaxation move "
+  pillow::CarriedLabels carried = pillow::labelsByVertexPositions(surface, ids, boundary.surface);
+  if (!carried.oneToOne)
+    throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(carried.matched) +
+      " of " + std::to_string(carried.labels.size()) + " boundary triangles found; TetGenMesh's repairs and relaxation move "
       "vertices: give it the patch surface too and take its Boundary output, as run --patches does)");
-  return labels;
+  return std::move(carried.labels);
 }
 } // namespace
 

@@ -20,7 +20,9 @@
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <numeric>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkTetGenMesh);
@@ -85,14 +87,14 @@ int vtkTetGenMesh::RequestData(
         vtkErrorMacro(<< error);
         return 1;
       }
-      int matched = 0;
-      labels = pillow::labelsByVertexPositions(labelled, ids, surface, matched);
-      if (matched != surface.triangles.rows() || matched != labelled.triangles.rows())
+      pillow::CarriedLabels carried = pillow::labelsByVertexPositions(labelled, ids, surface);
+      if (!carried.oneToOne)
       {
-        vtkErrorMacro(<< "patch surface does not match the input surface (" << matched << " of "
+        vtkErrorMacro(<< "patch surface does not match the input surface (" << carried.matched << " of "
                       << surface.triangles.rows() << " triangles found at the same points)");
         return 1;
       }
+      labels = std::move(carried.labels);
     }
     this->UpdateProgress(0.05);
     std::vector<int> kept;
@@ -107,8 +109,8 @@ int vtkTetGenMesh::RequestData(
     {
       check = pillow::validateSurface(surface);
       clean = surface;
-      for (Eigen::Index t = 0; t < surface.triangles.rows(); ++t)
-        kept.push_back(static_cast<int>(t));
+      kept.resize(static_cast<size_t>(surface.triangles.rows()));
+      std::iota(kept.begin(), kept.end(), 0);
     }
     if (!check.ok)
     {

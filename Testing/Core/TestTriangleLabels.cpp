@@ -23,11 +23,11 @@ TEST(TriangleLabels, FoundByVertexPositionsWhateverTheOrder)
   for (int t = 0; t < nt; ++t)
     for (int c = 0; c < 3; ++c)
       target.triangles(nt - 1 - t, c) = nv - 1 - sphere.triangles(t, (c + 1) % 3);
-  int matched = 0;
-  const std::vector<int> carried = labelsByVertexPositions(sphere, labels, target, matched);
-  EXPECT_EQ(matched, nt);
+  const CarriedLabels carried = labelsByVertexPositions(sphere, labels, target);
+  EXPECT_EQ(carried.matched, nt);
+  EXPECT_TRUE(carried.oneToOne);
   for (int t = 0; t < nt; ++t)
-    EXPECT_EQ(carried[nt - 1 - t], labels[t]);
+    EXPECT_EQ(carried.labels[nt - 1 - t], labels[t]);
 
   // Vertex 0 split in two at one point (as an .obj splits vertices at texture seams): found.
   TriMesh split = sphere;
@@ -40,19 +40,22 @@ TEST(TriangleLabels, FoundByVertexPositionsWhateverTheOrder)
         split.triangles(t, c) = nv;
         ++moved;
       }
-  EXPECT_EQ(labelsByVertexPositions(sphere, labels, split, matched), labels);
-  EXPECT_EQ(matched, nt);
-  EXPECT_EQ(labelsByVertexPositions(split, labels, sphere, matched), labels);
-  EXPECT_EQ(matched, nt);
+  for (const CarriedLabels& c : { labelsByVertexPositions(sphere, labels, split), labelsByVertexPositions(split, labels, sphere) })
+  {
+    EXPECT_EQ(c.labels, labels);
+    EXPECT_EQ(c.matched, nt);
+    EXPECT_TRUE(c.oneToOne);
+  }
 
   // Vertex 0 moved by 1e-12: its five triangles have no twin, the others keep their labels.
   TriMesh moved = sphere;
   moved.vertices(0, 0) += 1e-12;
-  const std::vector<int> partial = labelsByVertexPositions(sphere, labels, moved, matched);
-  EXPECT_EQ(matched, nt - 5);
+  const CarriedLabels partial = labelsByVertexPositions(sphere, labels, moved);
+  EXPECT_EQ(partial.matched, nt - 5);
+  EXPECT_FALSE(partial.oneToOne);
   for (int t = 0; t < nt; ++t)
   {
     const bool usesVertex0 = (sphere.triangles.row(t).array() == 0).any();
-    EXPECT_EQ(partial[t], usesVertex0 ? -1 : labels[t]);
+    EXPECT_EQ(partial.labels[t], usesVertex0 ? -1 : labels[t]);
   }
 }
