@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace pillow
 {
@@ -224,8 +225,37 @@ struct ParameterBoundedSurface
     surface.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
     for (size_t t = 0; t < triangles.size(); ++t)
       surface.triangles.row(static_cast<Eigen::Index>(t)) << triangles[t][0], triangles[t][1], triangles[t][2];
-    return twoSidedBoundaryDistance(mp, surface,
-      Eigen::Map<const Eigen::VectorXd>(bounds.data(), static_cast<Eigen::Index>(bounds.size())));
+    return twoSidedBoundaryDistance(mp, surface, tightenLargest(mp, surface.vertices));
+  }
+
+  // The bounds are loose where the fitted boundary slid far along the surface against the
+  // parameters, as parameter correction makes it do. The largest are replaced by the distance
+  // (distancesToBoundary), in doubling batches, until no bound left exceeds the largest
+  // distance found: the max is then the distance's, at the cost of a few hundred vertices.
+  Eigen::VectorXd tightenLargest(const MultiPatch& mp, const Eigen::MatrixX3d& points) const
+  {
+    Eigen::VectorXd out = Eigen::Map<const Eigen::VectorXd>(bounds.data(), static_cast<Eigen::Index>(bounds.size()));
+    std::vector<Eigen::Index> order(static_cast<size_t>(out.size()));
+    std::iota(order.begin(), order.end(), Eigen::Index(0));
+    std::stable_sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return out[a] > out[b]; });
+    double exactMax = 0;
+    size_t done = 0;
+    for (size_t batch = 64; done < order.size() && out[order[done]] > exactMax; batch *= 2)
+    {
+      const size_t n = std::min(batch, order.size() - done);
+      Eigen::MatrixX3d p(static_cast<Eigen::Index>(n), 3);
+      for (size_t k = 0; k < n; ++k)
+        p.row(static_cast<Eigen::Index>(k)) = points.row(order[done + k]);
+      const Eigen::VectorXd d = distancesToBoundary(mp, p);
+      for (size_t k = 0; k < n; ++k)
+      {
+        double& o = out[order[done + k]];
+        o = std::min(o, d[static_cast<Eigen::Index>(k)]);
+        exactMax = std::max(exactMax, o);
+      }
+      done += n;
+    }
+    return out;
   }
 };
 

@@ -58,6 +58,8 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
 /// where that stops on the face's border, the same on the faces across it. Never above
 /// ‖H_b(u_i) − V_i‖, never below the distance, and equal to it where the closest point is the
 /// nearest local one on those faces (the steps stop at rounding level when they converge).
+/// The largest bounds are then replaced by distancesToBoundary until none left exceeds the
+/// largest of those, so the side's max is distancesToBoundary's.
 TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition);
 
 /// The same for one solid over the whole cube (the `single` method): the tet mesh's boundary,

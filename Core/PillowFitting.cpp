@@ -7,6 +7,7 @@
 #include "FitEnergies.h"
 #include "InitialSolids.h"
 #include "LeastSquaresFit.h"
+#include "ParameterCorrection.h"
 #include "PillowFitData.h"
 #include "Quality.h"
 #include "ScaledJacobianBarrier.h"
@@ -515,30 +516,62 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
 
 namespace
 {
+/// Moves the data's parameters to their foot points on entity e as now in X (curve or face),
+/// where those lie within 0.5% of the data's extent. Every foot point taken made the faces bulge
+/// between the features they miss (full runs: blub's volume error 0.12% -> 1.24%, hand's
+/// 1.92% -> 4.71%); with this reach 0.61% and 2.93%, and mannequin's boundary distance still
+/// falls, 2.18% -> 1.71% (1.52% with every foot point).
+int correctEntityParameters(const PillowFit& fit, const PillowEntity& e, const ControlPoints& X,
+  FitData& data)
+{
+  const double reach = 0.005 * boundingBoxDiagonal(data.points);
+  const std::vector<KnotVector> bases = entityBases(fit, e);
+  ControlPoints P(static_cast<Eigen::Index>(e.globalIds.size()), 3);
+  for (size_t i = 0; i < e.globalIds.size(); ++i)
+    P.row(static_cast<Eigen::Index>(i)) = X.row(e.globalIds[i]);
+  if (bases.size() == 1)
+    return correctParameters(BSplineCurve{ bases[0], P }, data.points, data.params, reach);
+  return correctParameters(BSplineSurface{ { bases[0], bases[1] }, P }, data.points, data.params, reach);
+}
+
 /// §5.3.1-5.3.2: the entities (curves or faces) one by one, each a GFD problem on its inner
-/// control points; `terms` adds the stage's energy and sets the characteristic length.
+/// control points; `terms` adds the stage's energy for the entity's data and sets the
+/// characteristic length. With parameter correction, each entity is fitted again from its
+/// result, its data's parameters moved to their foot points, as many rounds as asked.
 void fitEntities(PillowFit& fit, const PillowFitOptions& options,
   const std::vector<PillowEntity>& entities, double epsilon, const char* name,
-  const std::function<void(StageProblem&, const ControlGrid&, const PillowEntity&, const ControlPoints&)>& terms)
+  const std::function<FitData(const PillowEntity&)>& dataOf,
+  const std::function<void(StageProblem&, const ControlGrid&, const PillowEntity&, const FitData&,
+    const ControlPoints&)>& terms)
 {
   ControlPoints X = gatherGlobal(fit.topology, fit.solids);
   auto validity = solidsConstraint(fit, options);
-  int done = 0, iterations = 0;
+  int done = 0, iterations = 0, corrected = 0;
   for (const PillowEntity& e : entities)
   {
     const ControlGrid g = entityGrid(fit.topology, e);
-    StageProblem sp = freeRows(fit, g);
-    if (anyFree(sp))
+    FitData data = dataOf(e);
+    for (int round = 0; round <= options.parameterCorrection; ++round)
     {
-      terms(sp, g, e, X);
-      if (!sp.terms.empty())
-        iterations += solve(sp, X, validity.get(), gfdOptions(options, epsilon)).iterations;
+      if (round > 0 && correctEntityParameters(fit, e, X, data) == 0)
+        break;
+      StageProblem sp = freeRows(fit, g);
+      if (!anyFree(sp))
+        break;
+      terms(sp, g, e, data, X);
+      if (sp.terms.empty())
+        break;
+      iterations += solve(sp, X, validity.get(), gfdOptions(options, epsilon)).iterations;
+      corrected += round > 0;
     }
     report(options.progress, double(++done) / entities.size());
   }
   scatterGlobal(fit.topology, X, fit.solids);
   logLine(fit, std::string(name) + ": " + std::to_string(entities.size()) + " fitted, " +
-    std::to_string(iterations) + " GFD iterations");
+    std::to_string(iterations) + " GFD iterations" +
+    (options.parameterCorrection > 0
+        ? ", " + std::to_string(corrected) + " refits after parameter correction"
+        : std::string()));
 }
 } // namespace
 
@@ -546,8 +579,10 @@ void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, con
 {
   const double lc = options.weights.lambdaC;
   fitEntities(fit, options, fit.topology.curves, 1e-4, "curves",
-    [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& c, const ControlPoints& X) {
-      addFitTerm(sp, fit, entityBases(fit, c), curveData(c, partition), c.globalIds, 1.0 - lc);
+    [&](const PillowEntity& c) { return curveData(c, partition); },
+    [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& c, const FitData& data,
+      const ControlPoints& X) {
+      addFitTerm(sp, fit, entityBases(fit, c), data, c.globalIds, 1.0 - lc);
       const EdgeList edges = gridEdgesAlong(g, 0);
       addCone(sp, edges, lc); // E^c_val (eq. 16)
       sp.length = meanEdgeLength(X, edges);
@@ -558,8 +593,10 @@ void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, c
 {
   const double ls = options.weights.lambdaS, ms = options.weights.muS;
   fitEntities(fit, options, fit.topology.faces, 1e-5, "surfaces",
-    [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& f, const ControlPoints& X) {
-      addFitTerm(sp, fit, entityBases(fit, f), faceData(f, partition), f.globalIds, 1.0 - ls - ms);
+    [&](const PillowEntity& f) { return faceData(f, partition); },
+    [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& f, const FitData& data,
+      const ControlPoints& X) {
+      addFitTerm(sp, fit, entityBases(fit, f), data, f.globalIds, 1.0 - ls - ms);
       const EdgeList eu = gridEdgesAlong(g, 0), ev = gridEdgesAlong(g, 1);
       addCone(sp, eu, ls); // E^s_u, E^s_v, E^s_uv (eq. 20)
       addCone(sp, ev, ls);

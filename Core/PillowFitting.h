@@ -44,6 +44,10 @@ struct PillowFitOptions
   // Which points the GFD searches a weight τ_i for when the whole move is refused (GFD.h);
   // AllPoints is the paper's Algorithm 1.
   GFDWeightSearch weightSearch = GFDWeightSearch::ViolatingPoints;
+  // Beyond the paper: rounds of parameter correction of the curve and face data
+  // (ParameterCorrection.h), each a foot-point projection onto the fitted entity and a new
+  // fit from it; 0 = the paper's fixed parameters from the partition.
+  int parameterCorrection = 2;
   // Beyond the paper: eq. 25 has no fitting term, so smoothing drifts off the data. This
   // weight adds the normalized E_fit of the inner vertices to it (0 = the paper's eq. 25).
   double smoothFitWeight = 100;

@@ -8,6 +8,7 @@ vtkStandardNewMacro(vtkCurveFit);
 
 void vtkCurveFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
+  options.parameterCorrection = this->ParameterCorrection;
   options.weights.lambdaC = this->LambdaC;
   options.degree = this->Degree;
   for (int d = 0; d < 4; ++d)
@@ -23,6 +24,7 @@ void vtkCurveFit::RunStage(pillow::PillowFit& fit, const pillow::PillowPartition
 void vtkCurveFit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ParameterCorrection: " << this->ParameterCorrection << "\n";
   os << indent << "LambdaC: " << this->LambdaC << "\n";
   os << indent << "Grid: " << this->Grid[0] << "," << this->Grid[1] << "," << this->Grid[2] << ","
      << this->Grid[3] << "\n";

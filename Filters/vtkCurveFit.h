@@ -26,6 +26,11 @@ public:
   vtkSetClampMacro(LambdaC, double, 0.0, 1.0);
   vtkGetMacro(LambdaC, double);
 
+  /// Rounds of parameter correction (beyond the paper): the curve data's parameters moved to
+  /// their foot points on the fitted curve, then fitted again; 0 = the partition's parameters.
+  vtkSetClampMacro(ParameterCorrection, int, 0, 10);
+  vtkGetMacro(ParameterCorrection, int);
+
 protected:
   vtkCurveFit() = default;
   ~vtkCurveFit() override = default;
@@ -39,6 +44,7 @@ protected:
   int Grid[4] = { 0, 0, 0, 0 };
   int Degree = 3;
   double LambdaC = 1e-4;
+  int ParameterCorrection = 2;
 
 private:
   vtkCurveFit(const vtkCurveFit&) = delete;

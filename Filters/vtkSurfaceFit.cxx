@@ -8,6 +8,7 @@ vtkStandardNewMacro(vtkSurfaceFit);
 
 void vtkSurfaceFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
+  options.parameterCorrection = this->ParameterCorrection;
   options.weights.lambdaS = this->LambdaS;
   options.weights.muS = this->MuS;
 }
@@ -21,6 +22,7 @@ void vtkSurfaceFit::RunStage(pillow::PillowFit& fit, const pillow::PillowPartiti
 void vtkSurfaceFit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "ParameterCorrection: " << this->ParameterCorrection << "\n";
   os << indent << "LambdaS: " << this->LambdaS << "\n";
   os << indent << "MuS: " << this->MuS << "\n";
 }

@@ -19,6 +19,11 @@ public:
   vtkSetClampMacro(MuS, double, 0.0, 1.0);
   vtkGetMacro(MuS, double);
 
+  /// Rounds of parameter correction (beyond the paper): the face data's parameters moved to
+  /// their foot points on the fitted surface, then fitted again; 0 = the partition's parameters.
+  vtkSetClampMacro(ParameterCorrection, int, 0, 10);
+  vtkGetMacro(ParameterCorrection, int);
+
 protected:
   vtkSurfaceFit() = default;
   ~vtkSurfaceFit() override = default;
@@ -31,6 +36,7 @@ protected:
 
   double LambdaS = 1e-4;
   double MuS = 1e-4;
+  int ParameterCorrection = 2;
 
 private:
   vtkSurfaceFit(const vtkSurfaceFit&) = delete;

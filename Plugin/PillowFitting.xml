@@ -18,6 +18,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>λc of eq. (16): weight of the validity energy E_val (cone aperture of the control polygon's difference vectors) against the fitting energy E_fit (weight 1 − λc). Energies are normalized, so one value serves every model.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ParameterCorrection" command="SetParameterCorrection" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Rounds of parameter correction (beyond the paper; Hoschek 1988): after the fit, the parameters of the curve's data points move to their foot points on the fitted curve, and the curve is fitted again from there; only where the foot point lies within 0.5% of the data's extent (farther, the fit misses a feature and its foot point means nothing). The fit then follows the shape instead of where the partition's map put each vertex along it, which matters where that map crowds a feature. 0: the partition's parameters, as in the paper.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper (Propositions 1-3)"/>
@@ -56,6 +60,10 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>μs of eq. (20): weight of the orthogonality energy E_uv of the two cone axes; E_fit gets 1 − λs − μs.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ParameterCorrection" command="SetParameterCorrection" number_of_elements="1" default_values="2">
+        <IntRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Rounds of parameter correction (beyond the paper; Hoschek 1988): after the fit, the parameters of the face's data points move to their foot points on the fitted surface, and the surface is fitted again from there; only where the foot point lies within 0.5% of the data's extent (farther, the fit misses a feature and its foot point means nothing). The fit then follows the shape instead of where the partition's map put each vertex along it, which matters where that map crowds a feature. 0: the partition's parameters, as in the paper.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper (Propositions 1-3)"/>

@@ -75,6 +75,7 @@ def parse_run_args(argv):
     p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
     p.add_argument("--short-edge-share", type=float, default=0.0)
     p.add_argument("--surface-relaxation", choices=list(RELAXATION), default="where-needles")
+    p.add_argument("--parameter-correction", type=int, default=2)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -86,6 +87,8 @@ def parse_run_args(argv):
                           % opts.distortion_iterations)
     if not 0 <= opts.short_edge_share <= 0.5:
         raise PillowError("--short-edge-share must be in 0..0.5, got %g" % opts.short_edge_share)
+    if not 0 <= opts.parameter_correction <= 10:
+        raise PillowError("--parameter-correction must be in 0..10, got %d" % opts.parameter_correction)
     if not 1 <= opts.degree <= 5:
         raise PillowError("--degree must be in 1..5, got %d" % opts.degree)
     if opts.grid is not None:
@@ -266,6 +269,7 @@ def _run_chain_into(opts, work):
     stage_props = {"Validity": 1 if opts.validity == "certified" else 0,
                    "WeightSearch": 1 if opts.weight_search == "violations" else 0}
     fit_props = {"Degree": opts.degree}
+    correction_props = {"ParameterCorrection": opts.parameter_correction}
     if opts.grid:
         fit_props["Grid"] = opts.grid
     weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
@@ -276,7 +280,8 @@ def _run_chain_into(opts, work):
              ("smooth", "SmoothFair", ("lambda_f",))]
 
     def stage_proxy(stage, proxy_name, weights, upstream):
-        props = dict(stage_props, **(fit_props if stage == "curves" else {}))
+        props = dict(stage_props, **(fit_props if stage == "curves" else {}),
+                     **(correction_props if stage in ("curves", "surfaces") else {}))
         for w in weights:
             if w in opts.weights:
                 props[weight_props[w]] = opts.weights[w]
@@ -326,6 +331,7 @@ def _run_chain_into(opts, work):
         "degree": opts.degree,
         "validity": opts.validity,
         "weight_search": opts.weight_search,
+        "parameter_correction": opts.parameter_correction,
         "corners_relocated": bool(relocate),
     }
     if opts.until == "partition":
