@@ -79,5 +79,16 @@ inline PillowPartitionResult syntheticPillowPartition(int n,
   return p;
 }
 
+/// The outer-face vertices of a partition (block coordinate c = 0 of blocks 1..6), as f(block,
+/// vertex) in block order.
+template <typename F>
+void forOuterVertices(const PillowPartitionResult& p, F&& f)
+{
+  for (int b = 1; b < kPillowBlocks; ++b)
+    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
+      if (p.blocks[b].blockCoords(v, 2) == 0.0)
+        f(b, v);
+}
+
 } // namespace test
 } // namespace pillow

@@ -127,10 +127,9 @@ double meshToSolid(int rounds)
   // The pipeline's mesh side starts from the parameters, which the correction left behind; its
   // max is still the distance of the vertices on the outer faces to the solids' boundary.
   std::vector<Eigen::Vector3d> outer;
-  for (int b = 1; b < kPillowBlocks; ++b)
-    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
-      if (p.blocks[b].blockCoords(v, 2) == 0.0)
-        outer.push_back(p.blocks[b].mesh.vertices.row(v).transpose());
+  test::forOuterVertices(p, [&](int b, Eigen::Index v) {
+    outer.push_back(p.blocks[b].mesh.vertices.row(v).transpose());
+  });
   Eigen::MatrixX3d points(static_cast<Eigen::Index>(outer.size()), 3);
   for (size_t i = 0; i < outer.size(); ++i)
     points.row(static_cast<Eigen::Index>(i)) = outer[i].transpose();

@@ -43,17 +43,6 @@ Eigen::MatrixX3d scaledAboutCentre(Eigen::MatrixX3d x, double factor)
 
 const double kOffset = 0.005; // half of the 1 % growth of the unit cube
 
-// The outer-face vertices of a partition (block coordinate c = 0 of blocks 1..6), as f(block,
-// vertex) in block order.
-template <typename F>
-void forOuterVertices(const PillowPartitionResult& p, F&& f)
-{
-  for (int b = 1; b < kPillowBlocks; ++b)
-    for (Eigen::Index v = 0; v < p.blocks[b].blockCoords.rows(); ++v)
-      if (p.blocks[b].blockCoords(v, 2) == 0.0)
-        f(b, v);
-}
-
 // A parameter slid along [0, 1], a ↦ a + ε sin(πa): monotone for ε < 1/π, 0 and 1 kept, so
 // faces, edges and corners stay on themselves. The fitted boundary's tangential slip against the
 // parameters, which ‖H(u_i) − V_i‖ counts as distance.
@@ -65,7 +54,7 @@ double slid(double a, double eps)
 // Slides the outer-face vertices' block coordinates a and b along the face.
 void slideOuterParameters(PillowPartitionResult& p, double eps)
 {
-  forOuterVertices(p, [&](int b, Eigen::Index v) {
+  test::forOuterVertices(p, [&](int b, Eigen::Index v) {
     for (int d = 0; d < 2; ++d)
       p.blocks[b].blockCoords(v, d) = slid(p.blocks[b].blockCoords(v, d), eps);
   });
@@ -75,7 +64,7 @@ void slideOuterParameters(PillowPartitionResult& p, double eps)
 double parameterBound(const MultiPatch& mp, const PillowPartitionResult& p)
 {
   double out = 0;
-  forOuterVertices(p, [&](int b, Eigen::Index v) {
+  test::forOuterVertices(p, [&](int b, Eigen::Index v) {
     const Eigen::Vector3d h = evaluateSolid(mp.patches[b], p.blocks[b].blockCoords.row(v).transpose(), 0).x;
     out = std::max(out, (h - p.blocks[b].mesh.vertices.row(v).transpose()).norm());
   });
@@ -86,7 +75,7 @@ double parameterBound(const MultiPatch& mp, const PillowPartitionResult& p)
 double outerDiagonal(const PillowPartitionResult& p)
 {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  forOuterVertices(p, [&](int b, Eigen::Index v) {
+  test::forOuterVertices(p, [&](int b, Eigen::Index v) {
     lo = lo.cwiseMin(p.blocks[b].mesh.vertices.row(v).transpose());
     hi = hi.cwiseMax(p.blocks[b].mesh.vertices.row(v).transpose());
   });
@@ -221,7 +210,7 @@ TEST(SurfaceDistance, PillowBoundWithSlidParametersOnWarpedFaces)
   ASSERT_EQ(mp.patches.size(), static_cast<size_t>(kPillowBlocks));
   const double offset = 0.003;
   PillowPartitionResult p = test::syntheticPillowPartition(4, [](const Eigen::Vector3d& c) { return c; });
-  forOuterVertices(p, [&](int b, Eigen::Index v) {
+  test::forOuterVertices(p, [&](int b, Eigen::Index v) {
     const double a = p.blocks[b].blockCoords(v, 0), c = p.blocks[b].blockCoords(v, 1);
     const Eigen::Matrix3d e = evaluateSurface(boundarySurface(mp.patches[b], 5), a, c);
     const bool inside = a > 0 && a < 1 && c > 0 && c < 1;
@@ -244,7 +233,7 @@ TEST(SurfaceDistance, PillowBoundAcrossAFaceEdge)
   const MultiPatch mp = computeTopology(pillowedUnitCube());
   PillowPartitionResult p = test::syntheticPillowPartition(4, [](const Eigen::Vector3d& c) { return c; });
   const Eigen::Vector3d moved(0.8, 0.8, 1.01);
-  forOuterVertices(p, [&](int b, Eigen::Index v) {
+  test::forOuterVertices(p, [&](int b, Eigen::Index v) {
     if (p.blocks[b].mesh.vertices.row(v) == Eigen::RowVector3d(1, 1, 1))
       p.blocks[b].mesh.vertices.row(v) = moved.transpose();
   });
