@@ -7,6 +7,7 @@
 #include "FitEnergies.h"
 #include "InitialSolids.h"
 #include "LeastSquaresFit.h"
+#include "NormalDisplacement.h"
 #include "ParameterCorrection.h"
 #include "PillowFitData.h"
 #include "Quality.h"
@@ -39,6 +40,21 @@ constexpr int kCertifyDepth = 4;
 // μ of the quality pass's proximity term (pillowRaiseJacobian): a mean squared move of one
 // control-net edge costs as much as a mean barrier of μ.
 constexpr double kJacobianProximity = 0.01;
+
+// E_n of the quality pass (NormalDisplacement.h) on the solids' outer boundary as it is now:
+// frustum b's outer face is its side w = 0, whose control points are the block's first layer.
+std::shared_ptr<NormalDisplacement> outerSurfaceHold(const PillowFit& fit)
+{
+  std::vector<BSplineSurface> surfaces;
+  std::vector<std::vector<int>> rows;
+  for (int b = 1; b < kPillowBlocks; ++b)
+  {
+    surfaces.push_back(boundarySurface(fit.solids[b], 5));
+    const auto& ids = fit.topology.globalId[b];
+    rows.emplace_back(ids.begin(), ids.begin() + surfaces.back().coefs.rows());
+  }
+  return std::make_shared<NormalDisplacement>(surfaces, rows, fit.topology.numGlobal);
+}
 
 std::vector<ControlGrid> solidGrids(const PillowTopology& topo)
 {
@@ -767,11 +783,24 @@ void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
       *g += 2 * mu * R;
     return mu * R.squaredNorm();
   });
-  // The outer points slide in the surface: their gradients and directions are projected into
-  // the tangent plane (normal of the first outer face that has them, from its control net).
+  // With the surface held (beyond the earlier pass), the outer points move freely and E_n keeps
+  // the outer surface where SurfaceFit left it: κ/(S h²) Σ_s d_s² over its S samples, so a
+  // normal shift of the whole boundary by one control-net edge h costs κ.
+  std::shared_ptr<NormalDisplacement> hold;
+  double holdMu = 0;
+  if (options.jacobianSurfaceHold > 0 && options.jacobianMovesBoundary)
+  {
+    hold = outerSurfaceHold(fit);
+    holdMu = options.jacobianSurfaceHold / (std::max(hold->numSamples(), 1) * std::pow(p.characteristicLength, 2));
+    sp.terms.push_back([hold, holdMu](const ControlPoints& Y, ControlPoints* g) { return hold->value(Y, holdMu, g); });
+  }
+  const auto holdBlocks = std::make_shared<const std::vector<Eigen::Matrix3d>>(
+    hold ? hold->curvature(holdMu) : std::vector<Eigen::Matrix3d>());
+  // Else the outer points slide in the surface: their gradients and directions are projected
+  // into the tangent plane (normal of the first outer face that has them, from its control net).
   std::vector<Eigen::Vector3d> normal(fit.topology.numGlobal, Eigen::Vector3d::Zero());
   for (const PillowEntity& f : fit.topology.faces)
-    if (f.outer && options.jacobianMovesBoundary)
+    if (f.outer && options.jacobianMovesBoundary && !hold)
     {
       const int n0 = f.sizes[0], n1 = f.sizes[1];
       auto at = [&](int a, int b) { return Eigen::Vector3d(X.row(f.globalIds[a + n0 * b])); };
@@ -798,16 +827,18 @@ void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
       tangential(*grad);
     return e;
   };
-  // Block-Jacobi preconditioner: per point the barrier's Gauss–Newton block plus the proximity's
-  // 2μ, at the configuration of the last gradient (GFD takes gradients only at accepted
-  // configurations, where it then asks for the direction).
-  p.precondition = [curvature, mu, tangential](const ControlPoints& r) {
+  // Block-Jacobi preconditioner: per point the barrier's Gauss–Newton block (at the configuration
+  // of the last gradient: GFD takes gradients only at accepted configurations, where it then asks
+  // for the direction), the proximity's 2μ and E_n's constant Hessian block.
+  p.precondition = [curvature, mu, tangential, holdBlocks](const ControlPoints& r) {
     ControlPoints d = ControlPoints::Zero(r.rows(), 3);
     for (Eigen::Index i = 0; i < r.rows(); ++i)
     {
       Eigen::Matrix3d M = Eigen::Matrix3d::Identity() * 2 * mu;
       if (static_cast<Eigen::Index>(curvature->size()) == r.rows())
         M += (*curvature)[i];
+      if (static_cast<Eigen::Index>(holdBlocks->size()) == r.rows())
+        M += (*holdBlocks)[i];
       d.row(i) = M.ldlt().solve(r.row(i).transpose()).transpose();
     }
     tangential(d);

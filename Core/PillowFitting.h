@@ -60,10 +60,15 @@ struct PillowFitOptions
   // Beyond the paper: after eq. 25, raise the scaled Jacobian where it is below this target
   // (pillowRaiseJacobian); 0 = off, the paper's result.
   double jacobianTarget = 0.3;
-  // With it, the outer control points move too (not the 8 outer cube corners), in the surface's
-  // tangent plane: a patch corner near 180° or a sheared outer face bounds the scaled Jacobian
-  // there, whatever the inner points do.
+  // With it, the outer control points move too (not the 8 outer cube corners), held to the
+  // surface: a patch corner near 180° or a sheared outer face bounds the scaled Jacobian there,
+  // whatever the inner points do.
   bool jacobianMovesBoundary = true;
+  // With it, the weight κ of the outer surface's normal displacement (NormalDisplacement.h):
+  // the outer points move freely and the term holds the surface where SurfaceFit left it.
+  // 0: they slide in their tangent planes instead, whose straight moves leave a curved surface
+  // outwards (hand's volume +2.7% in the pass, blub's +0.68%).
+  double jacobianSurfaceHold = 1;
   std::function<void(double)> progress;    // fraction of the stage done
 };
 
@@ -100,8 +105,9 @@ void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, co
 /// the barrier E_SJ (ScaledJacobianBarrier.h) plus the proximity to the solids it starts from,
 /// moving every control point off the outer boundary (so the pillow edges and the core corners
 /// too, whose first control points fix det J at the block corners) and, with
-/// options.jacobianMovesBoundary, the outer ones but the 8 cube corners, in the surface's
-/// tangent plane. The validity condition holds after every move.
+/// options.jacobianMovesBoundary, the outer ones but the 8 cube corners, held to the surface by
+/// options.jacobianSurfaceHold (or, at 0, in its tangent plane). The validity condition holds
+/// after every move.
 void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options);
 
 /// The topology of solids produced by an earlier stage (grid and degree read off them).

@@ -11,6 +11,7 @@ void vtkSmoothFair::ConfigureOptions(pillow::PillowFitOptions& options)
   options.weights.lambdaF = this->LambdaF;
   options.jacobianTarget = this->JacobianTarget;
   options.jacobianMovesBoundary = this->JacobianMovesBoundary;
+  options.jacobianSurfaceHold = this->SurfaceHold;
 }
 
 void vtkSmoothFair::RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
@@ -26,4 +27,5 @@ void vtkSmoothFair::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LambdaF: " << this->LambdaF << "\n";
   os << indent << "JacobianTarget: " << this->JacobianTarget << "\n";
   os << indent << "JacobianMovesBoundary: " << this->JacobianMovesBoundary << "\n";
+  os << indent << "SurfaceHold: " << this->SurfaceHold << "\n";
 }

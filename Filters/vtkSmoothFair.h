@@ -4,7 +4,7 @@
  * (1-λf) E_smooth + λf E_fair subject to the validity constraint and fixed boundaries; then
  * (beyond the paper, JacobianTarget > 0) raises the scaled Jacobian below the target by moving
  * every control point off the outer boundary, and the outer ones but the cube corners with
- * JacobianMovesBoundary (pillow::pillowRaiseJacobian).
+ * JacobianMovesBoundary, held to the surface by SurfaceHold (pillow::pillowRaiseJacobian).
  */
 #pragma once
 
@@ -28,6 +28,11 @@ public:
   vtkSetMacro(JacobianMovesBoundary, bool);
   vtkGetMacro(JacobianMovesBoundary, bool);
 
+  /// Weight of the outer surface's normal displacement in that pass (the outer points then move
+  /// freely, held to the surface); 0: they slide in their tangent planes.
+  vtkSetClampMacro(SurfaceHold, double, 0.0, 1000.0);
+  vtkGetMacro(SurfaceHold, double);
+
 protected:
   vtkSmoothFair() = default;
   ~vtkSmoothFair() override = default;
@@ -41,6 +46,7 @@ protected:
   double LambdaF = 0.1;
   double JacobianTarget = 0.3;
   bool JacobianMovesBoundary = true;
+  double SurfaceHold = 1;
 
 private:
   vtkSmoothFair(const vtkSmoothFair&) = delete;

@@ -138,12 +138,16 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="JacobianTarget" command="SetJacobianTarget" number_of_elements="1" default_values="0.3">
         <DoubleRangeDomain name="range" min="0" max="1"/>
-        <Documentation>Beyond the paper: after eq. (25), a quality pass raises the scaled Jacobian wherever it is below this target. It minimizes a barrier on the scaled Jacobian at 4 samples per knot span and direction, plus the fitting error of the inner vertices, with the GFD algorithm. It moves every control point off the outer boundary: the interior, the inner faces and curves (the pillow edges and the core corners, which fix det J at the block corners). The validity constraint holds after every move. 0: no pass, which is the paper's result.</Documentation>
+        <Documentation>Beyond the paper: after eq. (25), a quality pass raises the scaled Jacobian wherever it is below this target. It minimizes a barrier on the scaled Jacobian at 4 samples per knot span and direction, plus the distance of the control points from where eq. (25) left them, with the GFD algorithm. It moves every control point off the outer boundary: the interior, the inner faces and curves (the pillow edges and the core corners, which fix det J at the block corners). The validity constraint holds after every move. 0: no pass, which is the paper's result.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="JacobianMovesBoundary" command="SetJacobianMovesBoundary" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Beyond the paper: the quality pass also moves the outer control points, except the 8 outer cube corners. The fitting error of the boundary vertices holds them on the surface. A patch corner near 180° or a sheared outer face limits the scaled Jacobian there, whatever the inner points do. Off: the outer boundary stays as SurfaceFit left it.</Documentation>
+        <Documentation>Beyond the paper: the quality pass also moves the outer control points, except the 8 outer cube corners, held to the surface by SurfaceHold. A patch corner near 180° or a sheared outer face limits the scaled Jacobian there, whatever the inner points do. Off: the outer boundary stays as SurfaceFit left it.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SurfaceHold" command="SetSurfaceHold" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Beyond the paper, with JacobianMovesBoundary: the weight of the outer surface's displacement along its normals (at 4 Gauss points per knot span and direction) in the quality pass. The outer control points then move freely, and this term keeps the surface where SurfaceFit left it: a shift of the whole boundary by one control-net edge costs this weight, against a mean barrier. 0: the outer points slide in their tangent planes instead. Those straight moves leave a curved surface outwards, so the volume grows (hand +2.7%, blub +0.68% in the pass).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper (Propositions 1-3)"/>

@@ -76,6 +76,7 @@ def parse_run_args(argv):
     p.add_argument("--short-edge-share", type=float, default=0.0)
     p.add_argument("--surface-relaxation", choices=list(RELAXATION), default="where-needles")
     p.add_argument("--parameter-correction", type=int, default=2)
+    p.add_argument("--surface-hold", type=float, default=1)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -89,6 +90,8 @@ def parse_run_args(argv):
         raise PillowError("--short-edge-share must be in 0..0.5, got %g" % opts.short_edge_share)
     if not 0 <= opts.parameter_correction <= 10:
         raise PillowError("--parameter-correction must be in 0..10, got %d" % opts.parameter_correction)
+    if not 0 <= opts.surface_hold <= 1000:
+        raise PillowError("--surface-hold must be in 0..1000, got %g" % opts.surface_hold)
     if not 1 <= opts.degree <= 5:
         raise PillowError("--degree must be in 1..5, got %d" % opts.degree)
     if opts.grid is not None:
@@ -281,7 +284,8 @@ def _run_chain_into(opts, work):
 
     def stage_proxy(stage, proxy_name, weights, upstream):
         props = dict(stage_props, **(fit_props if stage == "curves" else {}),
-                     **(correction_props if stage in ("curves", "surfaces") else {}))
+                     **(correction_props if stage in ("curves", "surfaces") else {}),
+                     **({"SurfaceHold": opts.surface_hold} if stage == "smooth" else {}))
         for w in weights:
             if w in opts.weights:
                 props[weight_props[w]] = opts.weights[w]
@@ -332,6 +336,7 @@ def _run_chain_into(opts, work):
         "validity": opts.validity,
         "weight_search": opts.weight_search,
         "parameter_correction": opts.parameter_correction,
+        "surface_hold": opts.surface_hold,
         "corners_relocated": bool(relocate),
     }
     if opts.until == "partition":

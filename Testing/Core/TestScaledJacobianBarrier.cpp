@@ -2,14 +2,18 @@
 // solids' shares summed alike on any number of threads, and the quality pass of the pillow chain
 // on solids with a pinched outer cube corner: min SJ rises back above the target, the result
 // stays certified, the outer boundary (or, when it may move, the 8 cube corners) stays bit for
-// bit, the same input gives the same output.
+// bit, the same input gives the same output; held to the surface (SurfaceHold), the volume and
+// the outer faces move less than with tangent-plane slides.
 #include "InitialSolids.h"
+#include "NormalDisplacement.h"
 #include "PillowFitting.h"
 #include "Quality.h"
 #include "ScaledJacobianBarrier.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
+
+#include <numeric>
 
 using namespace pillow;
 
@@ -170,6 +174,39 @@ TEST(ScaledJacobianBarrier, RaisePassLiftsAPinchedPillowEdgeAndKeepsTheBoundary)
            fit.solids[b].index(0, s[1] - 1, 0), fit.solids[b].index(s[0] - 1, s[1] - 1, 0) })
       EXPECT_TRUE((slid.solids[b].coefs.row(corner).array() == fit.solids[b].coefs.row(corner).array()).all());
   }
+  // Held to the surface (the default weight), the volume changes less than when the outer
+  // points slide in their tangent planes (SurfaceHold 0); held harder, the outer faces also
+  // move off themselves less.
+  auto raisedWith = [&](double hold) {
+    PillowFitOptions w = o;
+    w.jacobianSurfaceHold = hold;
+    PillowFit r = fit;
+    pillowRaiseJacobian(r, w);
+    EXPECT_TRUE(assessQuality(r.solids).certifiedPositive);
+    return r;
+  };
+  const PillowFit tangent = raisedWith(0), firm = raisedWith(100);
+  auto offSurface = [&](const PillowFit& moved) {
+    double e = 0;
+    for (int b = 1; b < kPillowBlocks; ++b)
+    {
+      const BSplineSurface s0 = boundarySurface(fit.solids[b], 5);
+      std::vector<int> rows(static_cast<size_t>(s0.coefs.rows()));
+      std::iota(rows.begin(), rows.end(), 0);
+      e += NormalDisplacement({ s0 }, { rows }, static_cast<int>(rows.size())).value(
+        boundarySurface(moved.solids[b], 5).coefs, 1.0, nullptr);
+    }
+    return e;
+  };
+  const double v0 = assessQuality(fit.solids).volume;
+  auto volumeChange = [&](const PillowFit& moved) { return std::abs(assessQuality(moved.solids).volume - v0); };
+  std::cout << "off the surface: held " << offSurface(slid) << ", firm " << offSurface(firm) << ", tangent "
+            << offSurface(tangent) << "; volume change held " << volumeChange(slid) << ", firm "
+            << volumeChange(firm) << ", tangent " << volumeChange(tangent) << "\n";
+  EXPECT_LT(volumeChange(slid), 0.8 * volumeChange(tangent));
+  EXPECT_LT(volumeChange(firm), 0.5 * volumeChange(tangent));
+  EXPECT_LT(offSurface(firm), 0.5 * offSurface(tangent));
+  EXPECT_GT(assessQuality(firm.solids).minScaledJacobian, 0.25);
   // Off, the pass leaves the solids untouched (the paper's result).
   PillowFit off = fit;
   o.jacobianTarget = 0;
