@@ -533,14 +533,12 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
 namespace
 {
 /// Moves the data's parameters to their foot points on entity e as now in X (curve or face),
-/// where those lie within 0.5% of the data's extent. Every foot point taken made the faces bulge
-/// between the features they miss (full runs: blub's volume error 0.12% -> 1.24%, hand's
-/// 1.92% -> 4.71%); with this reach 0.61% and 2.93%, and mannequin's boundary distance still
-/// falls, 2.18% -> 1.71% (1.52% with every foot point).
+/// where those lie within reachShare of the data's extent (its bounding-box diagonal;
+/// PillowFitOptions::correctionReach, whose README row has the measurements).
 int correctEntityParameters(const PillowFit& fit, const PillowEntity& e, const ControlPoints& X,
-  FitData& data)
+  double reachShare, FitData& data)
 {
-  const double reach = 0.005 * boundingBoxDiagonal(data.points);
+  const double reach = reachShare * boundingBoxDiagonal(data.points);
   const std::vector<KnotVector> bases = entityBases(fit, e);
   ControlPoints P(static_cast<Eigen::Index>(e.globalIds.size()), 3);
   for (size_t i = 0; i < e.globalIds.size(); ++i)
@@ -569,7 +567,7 @@ void fitEntities(PillowFit& fit, const PillowFitOptions& options,
     FitData data = dataOf(e);
     for (int round = 0; round <= options.parameterCorrection; ++round)
     {
-      if (round > 0 && correctEntityParameters(fit, e, X, data) == 0)
+      if (round > 0 && correctEntityParameters(fit, e, X, options.correctionReach, data) == 0)
         break;
       StageProblem sp = freeRows(fit, g);
       if (!anyFree(sp))

@@ -48,6 +48,10 @@ struct PillowFitOptions
   // (ParameterCorrection.h), each a foot-point projection onto the fitted entity and a new
   // fit from it; 0 = the paper's fixed parameters from the partition.
   int parameterCorrection = 2;
+  // How far a foot point may lie for its data point's parameters to move, as a share of the
+  // entity data's bounding-box diagonal (farther, the fit misses a feature and the foot point
+  // is no better a parameter than the map's); 1: every foot point.
+  double correctionReach = 0.005;
   // Beyond the paper: eq. 25 has no fitting term, so smoothing drifts off the data. This
   // weight adds the normalized E_fit of the inner vertices to it (0 = the paper's eq. 25).
   double smoothFitWeight = 100;

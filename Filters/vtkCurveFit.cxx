@@ -9,6 +9,7 @@ vtkStandardNewMacro(vtkCurveFit);
 void vtkCurveFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.parameterCorrection = this->ParameterCorrection;
+  options.correctionReach = this->CorrectionReach;
   options.weights.lambdaC = this->LambdaC;
   options.degree = this->Degree;
   for (int d = 0; d < 4; ++d)
@@ -25,6 +26,7 @@ void vtkCurveFit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ParameterCorrection: " << this->ParameterCorrection << "\n";
+  os << indent << "CorrectionReach: " << this->CorrectionReach << "\n";
   os << indent << "LambdaC: " << this->LambdaC << "\n";
   os << indent << "Grid: " << this->Grid[0] << "," << this->Grid[1] << "," << this->Grid[2] << ","
      << this->Grid[3] << "\n";

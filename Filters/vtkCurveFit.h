@@ -31,6 +31,10 @@ public:
   vtkSetClampMacro(ParameterCorrection, int, 0, 10);
   vtkGetMacro(ParameterCorrection, int);
 
+  /// Farthest foot point that moves a parameter, as a share of the data's extent (1: all).
+  vtkSetClampMacro(CorrectionReach, double, 1e-4, 1.0);
+  vtkGetMacro(CorrectionReach, double);
+
 protected:
   vtkCurveFit() = default;
   ~vtkCurveFit() override = default;
@@ -45,6 +49,7 @@ protected:
   int Degree = 3;
   double LambdaC = 1e-4;
   int ParameterCorrection = 2;
+  double CorrectionReach = 0.005;
 
 private:
   vtkCurveFit(const vtkCurveFit&) = delete;

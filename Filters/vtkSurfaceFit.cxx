@@ -9,6 +9,7 @@ vtkStandardNewMacro(vtkSurfaceFit);
 void vtkSurfaceFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.parameterCorrection = this->ParameterCorrection;
+  options.correctionReach = this->CorrectionReach;
   options.weights.lambdaS = this->LambdaS;
   options.weights.muS = this->MuS;
 }
@@ -23,6 +24,7 @@ void vtkSurfaceFit::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "ParameterCorrection: " << this->ParameterCorrection << "\n";
+  os << indent << "CorrectionReach: " << this->CorrectionReach << "\n";
   os << indent << "LambdaS: " << this->LambdaS << "\n";
   os << indent << "MuS: " << this->MuS << "\n";
 }

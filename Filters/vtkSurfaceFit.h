@@ -24,6 +24,10 @@ public:
   vtkSetClampMacro(ParameterCorrection, int, 0, 10);
   vtkGetMacro(ParameterCorrection, int);
 
+  /// Farthest foot point that moves a parameter, as a share of the data's extent (1: all).
+  vtkSetClampMacro(CorrectionReach, double, 1e-4, 1.0);
+  vtkGetMacro(CorrectionReach, double);
+
 protected:
   vtkSurfaceFit() = default;
   ~vtkSurfaceFit() override = default;
@@ -37,6 +41,7 @@ protected:
   double LambdaS = 1e-4;
   double MuS = 1e-4;
   int ParameterCorrection = 2;
+  double CorrectionReach = 0.005;
 
 private:
   vtkSurfaceFit(const vtkSurfaceFit&) = delete;

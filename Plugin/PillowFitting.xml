@@ -20,8 +20,12 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="ParameterCorrection" command="SetParameterCorrection" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="10"/>
-        <Documentation>Rounds of parameter correction (beyond the paper; Hoschek 1988): after the fit, the parameters of the curve's data points move to their foot points on the fitted curve, and the curve is fitted again from there; only where the foot point lies within 0.5% of the data's extent (farther, the fit misses a feature and its foot point means nothing). The fit then follows the shape instead of where the partition's map put each vertex along it, which matters where that map crowds a feature. 0: the partition's parameters, as in the paper.</Documentation>
+        <Documentation>Rounds of parameter correction (beyond the paper; Hoschek 1988): after the fit, the parameters of the curve's data points move to their foot points on the fitted curve, and the curve is fitted again from there; only where the foot point lies within CorrectionReach of the data's extent (farther, the fit misses a feature and its foot point means nothing). The fit then follows the shape instead of where the partition's map put each vertex along it, which matters where that map crowds a feature. 0: the partition's parameters, as in the paper.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CorrectionReach" command="SetCorrectionReach" number_of_elements="1" default_values="0.005">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>Beyond the paper, with ParameterCorrection: the farthest foot point that moves its data point's parameters, as a share of the bounding-box diagonal of the curve's data. Farther, the fit misses a feature (a fin, a finger), and the foot point is no better a parameter than the map's. 1: every foot point.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper (Propositions 1-3)"/>
@@ -62,8 +66,12 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="ParameterCorrection" command="SetParameterCorrection" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="10"/>
-        <Documentation>Rounds of parameter correction (beyond the paper; Hoschek 1988): after the fit, the parameters of the face's data points move to their foot points on the fitted surface, and the surface is fitted again from there; only where the foot point lies within 0.5% of the data's extent (farther, the fit misses a feature and its foot point means nothing). The fit then follows the shape instead of where the partition's map put each vertex along it, which matters where that map crowds a feature. 0: the partition's parameters, as in the paper.</Documentation>
+        <Documentation>Rounds of parameter correction (beyond the paper; Hoschek 1988): after the fit, the parameters of the face's data points move to their foot points on the fitted surface, and the surface is fitted again from there; only where the foot point lies within CorrectionReach of the data's extent (farther, the fit misses a feature and its foot point means nothing). The fit then follows the shape instead of where the partition's map put each vertex along it, which matters where that map crowds a feature. 0: the partition's parameters, as in the paper.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CorrectionReach" command="SetCorrectionReach" number_of_elements="1" default_values="0.005">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>Beyond the paper, with ParameterCorrection: the farthest foot point that moves its data point's parameters, as a share of the bounding-box diagonal of the face's data. Farther, the fit misses a feature (a fin, a finger), and the foot point is no better a parameter than the map's. 1: every foot point.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Paper (Propositions 1-3)"/>

@@ -77,6 +77,7 @@ def parse_run_args(argv):
     p.add_argument("--surface-relaxation", choices=list(RELAXATION), default="where-needles")
     p.add_argument("--parameter-correction", type=int, default=2)
     p.add_argument("--surface-hold", type=float, default=1)
+    p.add_argument("--correction-reach", type=float, default=0.005)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -90,6 +91,8 @@ def parse_run_args(argv):
         raise PillowError("--short-edge-share must be in 0..0.5, got %g" % opts.short_edge_share)
     if not 0 <= opts.parameter_correction <= 10:
         raise PillowError("--parameter-correction must be in 0..10, got %d" % opts.parameter_correction)
+    if not 0.0001 <= opts.correction_reach <= 1:
+        raise PillowError("--correction-reach must be in 0.0001..1, got %g" % opts.correction_reach)
     if not 0 <= opts.surface_hold <= 1000:
         raise PillowError("--surface-hold must be in 0..1000, got %g" % opts.surface_hold)
     if not 1 <= opts.degree <= 5:
@@ -272,7 +275,8 @@ def _run_chain_into(opts, work):
     stage_props = {"Validity": 1 if opts.validity == "certified" else 0,
                    "WeightSearch": 1 if opts.weight_search == "violations" else 0}
     fit_props = {"Degree": opts.degree}
-    correction_props = {"ParameterCorrection": opts.parameter_correction}
+    correction_props = {"ParameterCorrection": opts.parameter_correction,
+                        "CorrectionReach": opts.correction_reach}
     if opts.grid:
         fit_props["Grid"] = opts.grid
     weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
@@ -337,6 +341,7 @@ def _run_chain_into(opts, work):
         "weight_search": opts.weight_search,
         "parameter_correction": opts.parameter_correction,
         "surface_hold": opts.surface_hold,
+        "correction_reach": opts.correction_reach,
         "corners_relocated": bool(relocate),
     }
     if opts.until == "partition":

@@ -28,6 +28,7 @@ check(r["grid"] == [6, 6, 6, 4] and q["elements"] == 27 + 6 * 9, "grid %s, %s el
 check(q["certified_positive"] and q["uncertified_elements"] == 0, "certified")
 check(r["parameter_correction"] == 2, "parameter correction rounds %s" % r.get("parameter_correction"))
 check(r["surface_hold"] == 1, "surface hold %s" % r.get("surface_hold"))
+check(r["correction_reach"] == 0.005, "correction reach %s" % r.get("correction_reach"))
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
 # The two-sided boundary distance: the coarse sample polyhedron (74 vertices) against the smooth

@@ -178,6 +178,8 @@ def test_partition_variants_are_checked_and_run():
     assert (r.returncode, r.stderr) == (2, "pillow: --short-edge-share must be in 0..0.5, got 0.9\n")
     r = run(out, small_cube_mesh(), "--parameter-correction", "11")
     assert (r.returncode, r.stderr) == (2, "pillow: --parameter-correction must be in 0..10, got 11\n")
+    r = run(out, small_cube_mesh(), "--correction-reach", "0")
+    assert (r.returncode, r.stderr) == (2, "pillow: --correction-reach must be in 0.0001..1, got 0\n")
     r = run(out, small_cube_mesh(), "--surface-hold", "2000")
     assert (r.returncode, r.stderr) == (2, "pillow: --surface-hold must be in 0..1000, got 2000\n")
     r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
