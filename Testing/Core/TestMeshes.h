@@ -8,6 +8,7 @@
 
 #include <array>
 #include <functional>
+#include <numeric>
 #include <vector>
 
 namespace pillow
@@ -47,6 +48,14 @@ inline TetMesh unitCubeTetMesh(int n)
     for (int c = 0; c < 4; ++c)
       m.tets(static_cast<Eigen::Index>(t), c) = tets[t][c];
   return m;
+}
+
+/// 0, 1, ..., n − 1: the rows of a point array that holds one entity's control points alone.
+inline std::vector<int> identityRows(int n)
+{
+  std::vector<int> rows(static_cast<size_t>(n));
+  std::iota(rows.begin(), rows.end(), 0);
+  return rows;
 }
 
 inline double signedVolume(const Eigen::MatrixX3d& x, const TetMesh& m, int t)

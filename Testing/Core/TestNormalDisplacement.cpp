@@ -2,12 +2,12 @@
 // for a plane moved within itself and off it, and the gradient and Hessian blocks on a curved
 // surface against finite differences.
 #include "NormalDisplacement.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
-#include <numeric>
-
 using namespace pillow;
+using pillow::test::identityRows;
 
 namespace
 {
@@ -23,13 +23,6 @@ BSplineSurface netSurface(int n0, int n1, double bend)
     for (int i = 0; i < n0; ++i)
       s.coefs.row(s.index(i, j)) << 2 * gu[i] + 0.3 * gv[j], gv[j], 4 * bend * (gu[i] - 0.5) * (gu[i] - 0.5);
   return s;
-}
-
-std::vector<int> identityRows(int n)
-{
-  std::vector<int> rows(n);
-  std::iota(rows.begin(), rows.end(), 0);
-  return rows;
 }
 } // namespace
 

@@ -13,8 +13,6 @@
 
 #include <gtest/gtest.h>
 
-#include <numeric>
-
 using namespace pillow;
 
 namespace
@@ -191,9 +189,8 @@ TEST(ScaledJacobianBarrier, RaisePassLiftsAPinchedPillowEdgeAndKeepsTheBoundary)
     for (int b = 1; b < kPillowBlocks; ++b)
     {
       const BSplineSurface s0 = boundarySurface(fit.solids[b], 5);
-      std::vector<int> rows(static_cast<size_t>(s0.coefs.rows()));
-      std::iota(rows.begin(), rows.end(), 0);
-      e += NormalDisplacement({ s0 }, { rows }, static_cast<int>(rows.size())).value(
+      const int n = static_cast<int>(s0.coefs.rows());
+      e += NormalDisplacement({ s0 }, { test::identityRows(n) }, n).value(
         boundarySurface(moved.solids[b], 5).coefs, 1.0, nullptr);
     }
     return e;
