@@ -496,26 +496,34 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
 VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
 {
-  VolumeParameterization out = parameterizeWith(mesh, boundary, segmentation, options, false);
-  if (out.untangle.invertedAfter > 0 && options.persistentRetry)
-  {
-    VolumeParameterization persistent = parameterizeWith(mesh, boundary, segmentation, options, true);
-    persistent.persistentRetry = true;
-    if (persistent.untangle.invertedAfter < out.untangle.invertedAfter)
-      out = std::move(persistent);
-  }
-  if (out.untangle.invertedAfter == 0 || options.stretchRounds == 0)
-    return out;
-  // A spread boundary map asks more of the harmonic interior, and untangling can fail where it
-  // succeeds with the mean-value map (ref. [20]), which is then kept.
+  // The stretch-minimized boundary map asks more of the harmonic interior, and untangling can
+  // fail where it succeeds with the mean-value map (ref. [20]); the persistent untangling
+  // costs far more (penguin: 30-50 s failing on the stretched map). So the tries, in order:
+  // stretched, mean-value, stretched persistently, mean-value persistently; the first that
+  // leaves no tet inverted is kept, else the one that leaves the fewest.
   VolumeParameterizationOptions meanValue = options;
   meanValue.stretchRounds = 0;
-  VolumeParameterization fallback = parameterizeWith(mesh, boundary, segmentation, meanValue, out.persistentRetry);
-  if (fallback.untangle.invertedAfter >= out.untangle.invertedAfter)
-    return out;
-  fallback.meanValueFallback = true;
-  fallback.persistentRetry = out.persistentRetry;
-  return fallback;
+  std::vector<std::pair<const VolumeParameterizationOptions*, bool>> tries = { { &options, false } };
+  if (options.stretchRounds > 0)
+    tries.push_back({ &meanValue, false });
+  if (options.persistentRetry)
+  {
+    tries.push_back({ &options, true });
+    if (options.stretchRounds > 0)
+      tries.push_back({ &meanValue, true });
+  }
+  VolumeParameterization out;
+  for (size_t t = 0; t < tries.size(); ++t)
+  {
+    VolumeParameterization p = parameterizeWith(mesh, boundary, segmentation, *tries[t].first, tries[t].second);
+    p.persistentRetry = tries[t].second;
+    p.meanValueFallback = tries[t].first == &meanValue;
+    if (t == 0 || p.untangle.invertedAfter < out.untangle.invertedAfter)
+      out = std::move(p);
+    if (out.untangle.invertedAfter == 0)
+      break;
+  }
+  return out;
 }
 
 } // namespace pillow

@@ -54,8 +54,9 @@ struct VolumeParameterizationOptions
   /// Beyond ref. [20]: rounds of stretch-minimizing reweighting of each patch's mean-value map
   /// (StretchMinimizingMap.h), which spreads protrusions the mean-value map crowds into a
   /// corner of the face. 0: the mean-value map (ref. [20]). Where the untangling then leaves
-  /// tets inverted, the mean-value map is tried and kept if it leaves fewer.
-  int stretchRounds = 0;
+  /// tets inverted, the mean-value map is tried, then (persistentRetry) both persistently:
+  /// the first try that leaves none is kept, else the one that leaves the fewest.
+  int stretchRounds = 10;
   /// Beyond ref. [20]: L-BFGS iterations per solve lowering the distortion of the untangled
   /// map (FoldoverFreeMap.h's shape + volume energy against the physical tets, started from
   /// the valid map, kept only if valid again), the boundary sliding as in untangling. Why: a

@@ -63,7 +63,8 @@ public:
   vtkGetMacro(RefineRounds, int);
 
   /// Rounds of stretch-minimizing reweighting of each patch's mean-value map onto its cube
-  /// face (pillow::stretchMinimizingMap; e.g. 10; default 0: the mean-value map of ref. [20]).
+  /// face (pillow::stretchMinimizingMap; default 10; where it leaves tets inverted the mean-value
+  /// map is kept; 0: the mean-value map of ref. [20]).
   vtkSetClampMacro(StretchRounds, int, 0, 100);
   vtkGetMacro(StretchRounds, int);
 
@@ -102,7 +103,7 @@ protected:
   bool SplitConstrainedEdges = true;
   bool SlideBoundary = true;
   bool GlobalUntangle = true;
-  int StretchRounds = 0;
+  int StretchRounds = 10;
   int DistortionIterations = 0;
   int RefineRounds = 8;
   int MaxUntangleSweeps = 200;

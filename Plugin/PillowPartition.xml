@@ -144,13 +144,15 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="StretchRounds" command="SetStretchRounds"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="10">
         <IntRangeDomain name="range" min="0" max="100" />
         <Documentation>
           Rounds of stretch-minimizing reweighting (Yoshizawa et al. 2004) of each patch's
           mean-value map onto its cube face, kept while the L2 stretch falls: spreads
           protrusions (fingers, wings) the mean-value map crowds into a corner of the face,
-          so the solids' knot spans cover them. 0: the mean-value map (ref. [20]).
+          so the solids' knot spans cover them. Where the untangling then leaves tets
+          inverted, the mean-value map is tried and kept if it leaves fewer (field data
+          MeanValueFallback). 0: the mean-value map (ref. [20]).
         </Documentation>
       </IntVectorProperty>
 

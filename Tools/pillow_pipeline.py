@@ -69,7 +69,7 @@ def parse_run_args(argv):
     p.add_argument("--validity", choices=["paper", "certified"], default="certified")
     p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
     p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
-    p.add_argument("--stretch-rounds", type=int, default=0)
+    p.add_argument("--stretch-rounds", type=int, default=10)
     p.add_argument("--distortion-iterations", type=int, default=0)
     p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
     p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
@@ -343,6 +343,8 @@ def _run_chain_into(opts, work):
         "surface_hold": opts.surface_hold,
         "correction_reach": opts.correction_reach,
         "corners_relocated": bool(relocate),
+        "stretch_rounds": opts.stretch_rounds,
+        "boundary_map": _boundary_map(partition, opts.stretch_rounds),
     }
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,
@@ -465,6 +467,14 @@ def _boundary_distance(solids):
         return None
     sides["max"] = max(sides["mesh_to_solid_max"], sides["solid_to_mesh_max"])
     return sides
+
+
+def _boundary_map(partition, stretch_rounds):
+    """Which map of the patches onto the cube faces the partition kept (PillowPartition's
+    StretchRounds, falling back to the mean-value map where the stretched one fails)."""
+    blocks = partition.GetClientSideObject().GetOutputDataObject(0)
+    fallback = _field(blocks, "MeanValueFallback", 0)
+    return "stretch-minimized" if stretch_rounds > 0 and not fallback else "mean-value"
 
 
 def _field_json(data, name, default):

@@ -29,6 +29,8 @@ check(q["certified_positive"] and q["uncertified_elements"] == 0, "certified")
 check(r["parameter_correction"] == 2, "parameter correction rounds %s" % r.get("parameter_correction"))
 check(r["surface_hold"] == 1, "surface hold %s" % r.get("surface_hold"))
 check(r["correction_reach"] == 0.005, "correction reach %s" % r.get("correction_reach"))
+check(r["stretch_rounds"] == 10 and r["boundary_map"] == "stretch-minimized",
+      "stretch rounds %s, boundary map %s" % (r.get("stretch_rounds"), r.get("boundary_map")))
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
 # The two-sided boundary distance: the coarse sample polyhedron (74 vertices) against the smooth

@@ -175,7 +175,9 @@ def test_bent_capsule_untangled_persistently():
     # A solid never tuned on, 8.4k surface vertices, its corners relocated (run's first try):
     # the harmonic map inverts 190 tets and untangling with refinement leaves 6, then 5, and
     # 40 (feeding on itself); untangled again keeping each run's fewest inverted and refining
-    # on through a round that leaves a few more (4, 5, 0), none. (As labelled, 8 stay.)
+    # on through a round that leaves a few more (4, 5, 0), none. (As labelled, 8 stay.) The
+    # stretch-minimized boundary map (StretchRounds, default 10) fails first, plainly and
+    # persistently; the fourth try, the mean-value map untangled persistently, is kept.
     from pillow_test_meshes import implicit_surface
     out = os.environ.get("PILLOW_TEST_OUT", "/tmp")
     os.makedirs(out, exist_ok=True)
@@ -192,6 +194,8 @@ def test_bent_capsule_untangled_persistently():
     field = blocks.GetFieldData()
     assert field.GetArray("InvertedHarmonic").GetValue(0) > 100
     assert field.GetArray("PersistentUntangle").GetValue(0) == 1
+    assert field.GetArray("MeanValueFallback").GetValue(0) == 1
+    assert field.GetArray("FaceStretch").GetValue(0) == field.GetArray("FaceStretchMeanValue").GetValue(0)
     assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
     assert block_coords_folds(blocks) == [0] * 7
 

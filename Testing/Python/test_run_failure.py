@@ -182,6 +182,8 @@ def test_partition_variants_are_checked_and_run():
     assert (r.returncode, r.stderr) == (2, "pillow: --correction-reach must be in 0.0001..1, got 0\n")
     r = run(out, small_cube_mesh(), "--surface-hold", "2000")
     assert (r.returncode, r.stderr) == (2, "pillow: --surface-hold must be in 0..1000, got 2000\n")
+    r = run(out, small_cube_mesh(), "--stretch-rounds", "101")
+    assert (r.returncode, r.stderr) == (2, "pillow: --stretch-rounds must be in 0..100, got 101\n")
     r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
             "--persistent-untangle", "off")
     assert r.returncode == 0, r.stderr
