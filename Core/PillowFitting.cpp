@@ -794,11 +794,14 @@ void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
   }
   const auto holdBlocks = std::make_shared<const std::vector<Eigen::Matrix3d>>(
     hold ? hold->curvature(holdMu) : std::vector<Eigen::Matrix3d>());
-  // Else the outer points slide in the surface: their gradients and directions are projected
-  // into the tangent plane (normal of the first outer face that has them, from its control net).
-  std::vector<Eigen::Vector3d> normal(fit.topology.numGlobal, Eigen::Vector3d::Zero());
+  // Else (SurfaceHold 0) the outer points slide in the surface: their gradients and directions
+  // are projected into the tangent plane (normal of the first outer face that has them, from its
+  // control net). Held or fixed, there is nothing to project and `normal` stays empty.
+  std::vector<Eigen::Vector3d> normal;
+  if (options.jacobianMovesBoundary && !hold)
+    normal.assign(fit.topology.numGlobal, Eigen::Vector3d::Zero());
   for (const PillowEntity& f : fit.topology.faces)
-    if (f.outer && options.jacobianMovesBoundary && !hold)
+    if (f.outer && !normal.empty())
     {
       const int n0 = f.sizes[0], n1 = f.sizes[1];
       auto at = [&](int a, int b) { return Eigen::Vector3d(X.row(f.globalIds[a + n0 * b])); };
@@ -813,9 +816,12 @@ void pillowRaiseJacobian(PillowFit& fit, const PillowFitOptions& options)
         }
     }
   auto tangential = [normal](ControlPoints& M) {
-    for (Eigen::Index i = 0; i < M.rows(); ++i)
+    for (size_t i = 0; i < normal.size(); ++i)
       if (normal[i].squaredNorm() > 0)
-        M.row(i) -= M.row(i).dot(normal[i].transpose()) * normal[i].transpose();
+      {
+        const auto row = static_cast<Eigen::Index>(i);
+        M.row(row) -= M.row(row).dot(normal[i].transpose()) * normal[i].transpose();
+      }
   };
   p.energy = [&sp, tangential](const ControlPoints& Y, ControlPoints* grad) {
     double e = 0;
