@@ -8,6 +8,7 @@
 #include "SurfaceRepair.h"
 #include "SurfaceTopology.h"
 
+#include <functional>
 #include <stdexcept>
 
 namespace pillow
@@ -279,7 +280,12 @@ CubeSegmentation segmentationFromLabels(const TriMesh& surface, const SurfaceTop
   return checkLabels(surface, topo, labels);
 }
 
-CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptions& options)
+namespace
+{
+// The constructions segmentBoundary tries, in its order; each that passes checkLabels is handed
+// to keep (improved first), which returns true to stop. Returns the last error message.
+std::string forEachSegmentation(const TriMesh& surface, const SegmentationOptions& options,
+  const std::function<bool(CubeSegmentation)>& keep)
 {
   const long nv = surface.vertices.rows(), nt = surface.triangles.rows();
   if (nt < 6)
@@ -305,7 +311,8 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       {
         CubeSegmentation seg = checkLabels(surface, topo, polycubeLabels(surface, topo, frame, attempt));
         seg.method = "normals";
-        return improved(seg);
+        if (keep(improved(seg)))
+          return {};
       }
       catch (const std::runtime_error& e)
       {
@@ -313,7 +320,7 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       }
     }
     if (options.method == SegmentationMethod::NormalLabels)
-      fail("the normal labelling cannot be cleaned into six cube-like patches: " + lastError);
+      return "the normal labelling cannot be cleaned into six cube-like patches: " + lastError;
   }
   for (int axis = 0; axis < 3; ++axis)
     for (double capScale : { 1.0, 0.6, 0.35 })
@@ -322,14 +329,43 @@ CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptio
       {
         CubeSegmentation seg = checkLabels(surface, topo, cubeCutLabels(surface, topo, frame, axis, capScale));
         seg.method = "cut-graph";
-        return improved(seg);
+        if (keep(improved(seg)))
+          return {};
       }
       catch (const std::runtime_error& e)
       {
         lastError = e.what();
       }
     }
-  fail("cannot segment the boundary into six cube-like patches: " + lastError);
+  return "cannot segment the boundary into six cube-like patches: " + lastError;
+}
+} // namespace
+
+CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptions& options)
+{
+  CubeSegmentation first;
+  const std::string error = forEachSegmentation(surface, options, [&](CubeSegmentation seg) {
+    first = std::move(seg);
+    return true;
+  });
+  if (!error.empty())
+    fail(error);
+  return first;
+}
+
+std::vector<CubeSegmentation> segmentationCandidates(const TriMesh& surface, const SegmentationOptions& options)
+{
+  std::vector<CubeSegmentation> all;
+  const std::string error = forEachSegmentation(surface, options, [&](CubeSegmentation seg) {
+    for (const CubeSegmentation& other : all)
+      if (other.patchOfTriangle == seg.patchOfTriangle)
+        return false;
+    all.push_back(std::move(seg));
+    return false;
+  });
+  if (all.empty())
+    fail(error);
+  return all;
 }
 
 } // namespace pillow

@@ -63,6 +63,10 @@ struct SegmentationOptions
 /// not a sphere, oriented inward, or too few triangles for four disjoint side curves).
 CubeSegmentation segmentBoundary(const TriMesh& surface, const SegmentationOptions& options = {});
 
+/// Every segmentation segmentBoundary would try that is six cube-like patches, in its order
+/// (the first is segmentBoundary's), labels distinct. Throws as segmentBoundary if none is.
+std::vector<CubeSegmentation> segmentationCandidates(const TriMesh& surface, const SegmentationOptions& options = {});
+
 /// Checks user labels (PatchId 0..5 per triangle): six disks meeting like the faces of a cube,
 /// in a right-handed arrangement; returns the corners and edge chains, or throws
 /// std::runtime_error naming the problem (e.g. "patch 3 has 2 components").

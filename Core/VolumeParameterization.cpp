@@ -342,6 +342,22 @@ double minVolumeRatio(const TetMesh& mesh, const Eigen::MatrixX3d& u)
   return ratio;
 }
 
+// Share of the physical volume in tets whose parameter volume is below `below` of their share
+// of the cube's volume 1 (inverted ones too).
+double crushedShare(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below)
+{
+  const Eigen::Index nt = mesh.tets.rows();
+  Eigen::VectorXd physical(nt);
+  for (Eigen::Index t = 0; t < nt; ++t)
+    physical[t] = signedTetVolume(mesh.vertices, mesh.tets, t);
+  const double total = physical.sum();
+  double crushed = 0;
+  for (Eigen::Index t = 0; t < nt; ++t)
+    if (signedTetVolume(u, mesh.tets, t) < below * physical[t] / total)
+      crushed += physical[t];
+  return crushed / total;
+}
+
 // The boundary triangles, each in the plane of its cube face.
 std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabels& labels)
 {
@@ -359,8 +375,10 @@ namespace
 {
 // persistent: each local untangling returns its state with the fewest inverted tets, and
 // refinement goes on through a round that leaves a few more than the best one so far.
+// harmonicOnly: stop after the harmonic map, measured (crushedVolumeShare).
 VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& boundary,
-  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options, bool persistent)
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options, bool persistent,
+  bool harmonicOnly = false)
 {
   const auto nf = boundary.surface.triangles.rows();
   if (static_cast<Eigen::Index>(segmentation.patchOfTriangle.size()) != nf)
@@ -413,6 +431,9 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     onBoundary[v] = mask[v] != 0;
   harmonicInterior(out.mesh, onBoundary, out.cubeCoords);
   out.invertedHarmonic = countInvertedTets(out.cubeCoords, out.mesh.tets);
+  out.crushedShare = crushedShare(out.mesh, out.cubeCoords, options.crushedBelow);
+  if (harmonicOnly)
+    return out;
 
   // Untangling, and where it stalls, more freedom: the inner edges of the tets left inverted
   // are split (the midpoints are free) and untangling resumes, a few rounds at most.
@@ -518,12 +539,20 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
     VolumeParameterization p = parameterizeWith(mesh, boundary, segmentation, *tries[t].first, tries[t].second);
     p.persistentRetry = tries[t].second;
     p.meanValueFallback = tries[t].first == &meanValue;
+    const double firstCrushed = t ? out.crushedShare : p.crushedShare;
     if (t == 0 || p.untangle.invertedAfter < out.untangle.invertedAfter)
       out = std::move(p);
+    out.crushedShare = firstCrushed;
     if (out.untangle.invertedAfter == 0)
       break;
   }
   return out;
+}
+
+double crushedVolumeShare(const TetMesh& mesh, const TetBoundary& boundary,
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
+{
+  return parameterizeWith(mesh, boundary, segmentation, options, false, true).crushedShare;
 }
 
 } // namespace pillow

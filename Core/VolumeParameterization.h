@@ -69,6 +69,9 @@ struct VolumeParameterizationOptions
   /// is below this share of their physical one: on the hand that is nearly all, on mannequin a
   /// third of the vertices (its run 2.6 s instead of 12 s over all, HUGE_VAL).
   double distortionBelow = 0.1;
+  /// A tet is crushed where its parameter volume is below this share of its physical one
+  /// (the cube's volume 1 spread like the physical volume); VolumeParameterization::crushedShare.
+  double crushedBelow = 1e-3;
   UntangleOptions untangle;
   FoldoverFreeOptions foldoverFreeOptions;
 };
@@ -88,6 +91,10 @@ struct VolumeParameterization
   bool meanValueFallback = false;   // stretchRounds > 0 left tets inverted, the mean-value
                                     // map did better and is kept
   int invertedHarmonic = 0;         // tets with parameter volume <= 0 after the harmonic map
+  double crushedShare = 0;          // share of the physical volume in tets the first try's
+                                    // harmonic map crushes (crushedBelow) or inverts: a
+                                    // protrusion all on one cube face decays to a sheet there
+                                    // (penguin's head, as first segmented: 0.17)
   UntangleReport untangle;          // the last local untangling; invertedAfter after the
                                     // global one if kept: 0 is a bijection onto the cube
   int untangleRounds = 0;           // untangling runs (1 + refinement rounds used)
@@ -104,6 +111,11 @@ struct VolumeParameterization
 /// boundary.surface (CubeSegmentation.h). Throws std::runtime_error with a one-line message if
 /// the segmentation does not fit the mesh.
 VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
+  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options = {});
+
+/// VolumeParameterization::crushedShare of parameterizeVolume's first try, without the
+/// untangling: what the harmonic map makes of a segmentation, for choosing among several.
+double crushedVolumeShare(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options = {});
 
 /// Signed volume of tet t with vertex positions x (rows).

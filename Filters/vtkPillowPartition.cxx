@@ -7,6 +7,7 @@
 #include "PillowMeshConversion.h"
 #include "PillowPartition.h"
 #include "PillowPartitionData.h"
+#include "SegmentationChoice.h"
 #include "SurfaceTopology.h"
 #include "TriangleLabels.h"
 #include "VolumeParameterization.h"
@@ -25,9 +26,12 @@
 #include <vtkOutputWindow.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,6 +59,13 @@ void addField(vtkDataObject* data, const char* name, T value)
   a->SetName(name);
   a->InsertNextValue(value);
   data->GetFieldData()->AddArray(a);
+}
+
+std::string percent(double share)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f%%", 100 * share);
+  return text;
 }
 
 // PatchId of the boundary triangles of `boundary` from a labelled surface whose points are the
@@ -135,18 +146,6 @@ int vtkPillowPartition::RequestData(
     const pillow::TetBoundary boundary = pillow::boundaryOfTetMesh(mesh);
     stage("validation", 0.05);
 
-    pillow::CubeSegmentation segmentation;
-    if (patches)
-      segmentation = pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary));
-    else
-    {
-      pillow::SegmentationOptions options;
-      options.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
-      options.relocateCorners = this->RelocateCorners;
-      segmentation = pillow::segmentBoundary(boundary.surface, options);
-    }
-    stage("segmentation", 0.2);
-
     pillow::VolumeParameterizationOptions options;
     options.splitConstrainedEdges = this->SplitConstrainedEdges;
     options.slideBoundary = this->SlideBoundary;
@@ -156,8 +155,33 @@ int vtkPillowPartition::RequestData(
     options.stretchRounds = this->StretchRounds;
     options.distortionIterations = this->DistortionIterations;
     options.persistentRetry = this->PersistentUntangle;
-    const pillow::VolumeParameterization param =
-      pillow::parameterizeVolume(mesh, boundary, segmentation, options);
+    pillow::ChosenParameterization chosen;
+    if (patches)
+    {
+      chosen.segmentation = pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary));
+      stage("segmentation", 0.2);
+      chosen.param = pillow::parameterizeVolume(mesh, boundary, chosen.segmentation, options);
+      chosen.crushedFirst = chosen.param.crushedShare;
+    }
+    else
+    {
+      pillow::SegmentationOptions segmentationOptions;
+      segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
+      segmentationOptions.relocateCorners = this->RelocateCorners;
+      // Its seconds count in the parameterization's stage: the choice measures segmentations by
+      // their harmonic maps.
+      pillow::SegmentationChoiceOptions choice;
+      if (!this->ChooseSegmentation)
+        choice.measureAbove = HUGE_VAL;
+      chosen = pillow::parameterizeChoosingSegmentation(mesh, boundary, segmentationOptions, options, choice);
+      if (chosen.candidate > 0)
+        vtkOutputWindowDisplayText(("PillowPartition: the first segmentation's harmonic map crushes " +
+          percent(chosen.crushedFirst) + " of the volume; kept candidate " + std::to_string(chosen.candidate) +
+          " of " + std::to_string(chosen.candidates) + " (" + chosen.segmentation.method + "), which crushes " +
+          percent(chosen.param.crushedShare) + "\n").c_str());
+    }
+    const pillow::CubeSegmentation& segmentation = chosen.segmentation;
+    const pillow::VolumeParameterization& param = chosen.param;
     if (param.meanValueFallback)
       vtkOutputWindowDisplayText("PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map\n");
     if (param.persistentRetry)
@@ -193,6 +217,11 @@ int vtkPillowPartition::RequestData(
     addField<vtkDoubleArray>(blocks, "FaceStretchMeanValue", param.faceStretchMeanValue);
     addField<vtkDoubleArray>(blocks, "FaceStretch", param.faceStretch);
     addField<vtkIntArray>(blocks, "MeanValueFallback", param.meanValueFallback);
+    addField<vtkDoubleArray>(blocks, "CrushedShareFirst", chosen.crushedFirst);
+    addField<vtkDoubleArray>(blocks, "CrushedShare", param.crushedShare);
+    addField<vtkIntArray>(blocks, "SegmentationCandidate", chosen.candidate);
+    addField<vtkIntArray>(blocks, "SegmentationCandidates", chosen.candidates);
+    addField<vtkStringArray>(blocks, "SegmentationMethod", segmentation.method);
     addField<vtkDoubleArray>(blocks, "MinVolumeRatioUntangled", param.minVolumeRatioBefore);
     addField<vtkDoubleArray>(blocks, "MinVolumeRatio", param.minVolumeRatio);
     addField<vtkIntArray>(blocks, "DistortionLowered", param.distortionLowered);
@@ -237,6 +266,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "SegmentationMethod: " << this->SegmentationMethod << "\n";
   os << indent << "RelocateCorners: " << this->RelocateCorners << "\n";
+  os << indent << "ChooseSegmentation: " << this->ChooseSegmentation << "\n";
   os << indent << "SplitConstrainedEdges: " << this->SplitConstrainedEdges << "\n";
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "StretchRounds: " << this->StretchRounds << "\n";

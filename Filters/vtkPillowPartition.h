@@ -40,6 +40,13 @@ public:
   vtkGetMacro(RelocateCorners, bool);
   vtkBooleanMacro(RelocateCorners, bool);
 
+  /// Automatic segmentation: where the first segmentation's harmonic map crushes over 5% of
+  /// the volume, measure every candidate and keep the least crushed
+  /// (pillow::parameterizeChoosingSegmentation; default on; off: the first, as before).
+  vtkSetMacro(ChooseSegmentation, bool);
+  vtkGetMacro(ChooseSegmentation, bool);
+  vtkBooleanMacro(ChooseSegmentation, bool);
+
   /// Split the edges no valid cube map can have (VolumeParameterizationOptions).
   vtkSetMacro(SplitConstrainedEdges, bool);
   vtkGetMacro(SplitConstrainedEdges, bool);
@@ -100,6 +107,7 @@ protected:
 
   int SegmentationMethod = 0;
   bool RelocateCorners = false;
+  bool ChooseSegmentation = true;
   bool SplitConstrainedEdges = true;
   bool SlideBoundary = true;
   bool GlobalUntangle = true;

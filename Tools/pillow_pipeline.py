@@ -69,6 +69,7 @@ def parse_run_args(argv):
     p.add_argument("--validity", choices=["paper", "certified"], default="certified")
     p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
     p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
+    p.add_argument("--segmentation-choice", choices=["least-crushed", "first"], default="least-crushed")
     p.add_argument("--stretch-rounds", type=int, default=10)
     p.add_argument("--distortion-iterations", type=int, default=0)
     p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
@@ -268,7 +269,8 @@ def _run_chain_into(opts, work):
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
                       "DistortionIterations": opts.distortion_iterations,
                       "PersistentUntangle": int(opts.persistent_untangle == "on"),
-                      "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes]}
+                      "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes],
+                      "ChooseSegmentation": int(opts.segmentation_choice == "least-crushed")}
     if patches:
         partition_args["Patches"] = patches
     # Every fitting stage has its own constraint settings; grid and degree are the first's.
@@ -345,6 +347,7 @@ def _run_chain_into(opts, work):
         "corners_relocated": bool(relocate),
         "stretch_rounds": opts.stretch_rounds,
         "boundary_map": _boundary_map(partition, opts.stretch_rounds),
+        "segmentation": _segmentation(partition, opts.segmentation_choice),
     }
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,
@@ -475,6 +478,17 @@ def _boundary_map(partition, stretch_rounds):
     blocks = partition.GetClientSideObject().GetOutputDataObject(0)
     fallback = _field(blocks, "MeanValueFallback", 0)
     return "stretch-minimized" if stretch_rounds > 0 and not fallback else "mean-value"
+
+
+def _segmentation(partition, choice):
+    """How the boundary was segmented: the construction kept, and what the harmonic map crushes
+    (PillowPartition's ChooseSegmentation)."""
+    blocks = partition.GetClientSideObject().GetOutputDataObject(0)
+    return {"method": _field(blocks, "SegmentationMethod"), "choice": choice,
+            "candidate": int(_field(blocks, "SegmentationCandidate", 0)),
+            "candidates_measured": int(_field(blocks, "SegmentationCandidates", 1)),
+            "crushed_share_first": _field(blocks, "CrushedShareFirst"),
+            "crushed_share": _field(blocks, "CrushedShare")}
 
 
 def _field_json(data, name, default):

@@ -323,6 +323,35 @@ TEST(CubeSegmentation, CutGraphConstructionIsValidOnEveryShape)
   }
 }
 
+TEST(CubeSegmentation, CandidatesStartWithSegmentBoundarysAndAreDistinct)
+{
+  const std::vector<std::pair<std::string, TriMesh>> shapes = { { "box", boxSurface(6, { 3.0, 2.0, 1.0 }) },
+    { "dumbbell", dumbbell() }, { "C shape", cShape() } };
+  for (const auto& [name, s] : shapes)
+  {
+    SCOPED_TRACE(name);
+    const std::vector<CubeSegmentation> all = segmentationCandidates(s);
+    ASSERT_FALSE(all.empty());
+    const CubeSegmentation first = segmentBoundary(s);
+    EXPECT_EQ(all[0].patchOfTriangle, first.patchOfTriangle);
+    EXPECT_EQ(all[0].cornerVertex, first.cornerVertex);
+    EXPECT_EQ(all[0].method, first.method);
+    for (size_t a = 0; a < all.size(); ++a)
+    {
+      expectValid(s, all[a]);
+      for (size_t b = 0; b < a; ++b)
+        EXPECT_NE(all[a].patchOfTriangle, all[b].patchOfTriangle) << a << " repeats " << b;
+    }
+    // The cut-graph constructions come after the normal labellings: three axes, three cap sizes.
+    EXPECT_GE(all.size(), 2u);
+    EXPECT_LE(all.size(), 12u);
+    EXPECT_EQ(all.back().method, "cut-graph");
+  }
+  // Cut graph only: every candidate is one.
+  for (const CubeSegmentation& c : segmentationCandidates(dumbbell(), { SegmentationMethod::CutGraph }))
+    EXPECT_EQ(c.method, "cut-graph");
+}
+
 TEST(CubeSegmentation, EveryModelSegmentsValidly)
 {
   const std::string dir = std::string(PILLOW_SHARED_DIR) + "/data/models/";

@@ -126,6 +126,29 @@ TEST(VolumeParameterization, WarpedCubeIsABijection)
   }
 }
 
+TEST(VolumeParameterization, CrushedShareCountsTheVolumeTheHarmonicMapCompresses)
+{
+  // On the cube the map is the identity: every tet holds exactly its share, none is crushed;
+  // with the threshold above 1 every tet counts, the whole volume.
+  const Parameterized cube = parameterizeBox(test::unitCubeTetMesh(4), 4);
+  EXPECT_EQ(cube.param.crushedShare, 0.0);
+  VolumeParameterizationOptions all;
+  all.crushedBelow = 1.5;
+  EXPECT_NEAR(parameterizeBox(test::unitCubeTetMesh(4), 4, all).param.crushedShare, 1.0, 1e-12);
+
+  // The measure without untangling is the first try's: the same number on a warped cube,
+  // where the tets' shares vary (a threshold between the smallest and largest ratio).
+  const TetMesh warped = test::warpedCubeTetMesh(6);
+  const TetBoundary boundary = boundaryOfTetMesh(warped);
+  const CubeSegmentation seg = test::referenceCubeSegmentation(boundary, test::unitCubeTetMesh(6).vertices);
+  VolumeParameterizationOptions some;
+  some.crushedBelow = 0.9;
+  const VolumeParameterization p = parameterizeVolume(warped, boundary, seg, some);
+  EXPECT_GT(p.crushedShare, 0.0);
+  EXPECT_LT(p.crushedShare, 1.0);
+  EXPECT_EQ(crushedVolumeShare(warped, boundary, seg, some), p.crushedShare);
+}
+
 TEST(VolumeParameterization, EllipsoidIsABijection)
 {
   const Parameterized r = parameterizeBox(test::ellipsoidTetMesh(8), 8);

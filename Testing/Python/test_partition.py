@@ -224,21 +224,67 @@ def test_needle_rich_dumbbell_partitions_once_relaxed():
     assert block_coords_folds(blocks) == [0] * 7
 
 
-def test_corner_relocation_keeps_the_partition_sound():
-    # The penguin's labelled corners include two close together (a curve 0.03 of the mean of
-    # its parallel curves; without the det J untangling of CurveFit no valid solid starts
-    # there). Relocated: seven sound blocks, and the curves stage starts and fits.
+def partition_penguin(with_curves=False, **props):
+    """The penguin's TetGen mesh partitioned as run does (corners relocated), blocks checked:
+    its field data."""
     path = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models", "penguin.obj")
-    mesh = TetGenMesh(Input=simple.OpenDataFile(path))
+    mesh = TetGenMesh(Input=simple.OpenDataFile(path))  # noqa: F821 (added by LoadPlugin)
     mesh.UpdatePipeline()
     points, cells = tets_of(sm.Fetch(mesh))
-    part = PillowPartition(Input=mesh, RelocateCorners=1)
-    curves = CurveFit(Input=part, Degree=3)
-    curves.UpdatePipeline()
+    part = PillowPartition(Input=mesh, RelocateCorners=1, **props)  # noqa: F821
+    (CurveFit(Input=part, Degree=3) if with_curves else part).UpdatePipeline()  # noqa: F821
     blocks = sm.Fetch(part)
     check_blocks(blocks, tet_volumes(points, cells).sum())
     assert block_coords_folds(blocks) == [0] * 7
-    assert curves.GetDataInformation().GetNumberOfPoints() > 0
+    return blocks
+
+
+def head_shares(blocks):
+    """The penguin's head (y > 0.5): its share of the physical volume and of the cube's."""
+    physical = parameter = total = 0.0
+    for b in range(7):
+        grid = blocks.GetBlock(b)
+        points, cells = tets_of(grid)
+        cube = np.asarray(dsa.WrapDataObject(grid).PointData["CubeCoords"])
+        vol, cube_vol = tet_volumes(points, cells), tet_volumes(cube, cells)
+        head = points[cells].mean(axis=1)[:, 1] > 0.5
+        physical, parameter, total = physical + vol[head].sum(), parameter + cube_vol[head].sum(), total + vol.sum()
+    return physical / total, parameter
+
+
+def test_corner_relocation_keeps_the_partition_sound():
+    # The penguin's labelled corners include two close together (a curve 0.03 of the mean of
+    # its parallel curves; without the det J untangling of CurveFit no valid solid starts
+    # there). Relocated: seven sound blocks, and the curves stage starts and fits. (The
+    # normal labelling's segmentation, ChooseSegmentation off: the next test's first.)
+    blocks = partition_penguin(with_curves=True, ChooseSegmentation=0)
+    field = blocks.GetFieldData()
+    assert field.GetAbstractArray("SegmentationMethod").GetValue(0) == "normals"
+    assert field.GetArray("SegmentationCandidates").GetValue(0) == 1
+    assert field.GetArray("CrushedShare").GetValue(0) == field.GetArray("CrushedShareFirst").GetValue(0)
+    # Its head, with the back in one patch, is a bulb on a neck: the harmonic map leaves it
+    # under a tenth of its share of the cube (the solids then miss it: volume error 16%).
+    physical, parameter = head_shares(blocks)
+    assert physical == pytest.approx(0.117, abs=0.002)
+    assert parameter < physical / 5
+
+
+def test_segmentation_choice_gives_the_penguins_head_its_share():
+    # As run partitions it (corners relocated, ChooseSegmentation on by default): the normal
+    # labelling's harmonic map crushes 17% of the volume (tets under 1/1000 of their share);
+    # of the 9 segmentations the automatic construction can make, the fourth (cut graph, the
+    # height as polar axis, small caps) crushes 8%, and the head gets more than its share.
+    blocks = partition_penguin()
+    field = blocks.GetFieldData()
+    assert field.GetAbstractArray("SegmentationMethod").GetValue(0) == "cut-graph"
+    assert field.GetArray("SegmentationCandidates").GetValue(0) == 9
+    assert field.GetArray("SegmentationCandidate").GetValue(0) == 3
+    first, kept = field.GetArray("CrushedShareFirst").GetValue(0), field.GetArray("CrushedShare").GetValue(0)
+    assert first == pytest.approx(0.174, abs=0.003)
+    assert kept == pytest.approx(0.079, abs=0.003)
+    assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
+    physical, parameter = head_shares(blocks)
+    assert parameter > physical
 
 
 def test_bad_input_gives_empty_output():
