@@ -283,7 +283,8 @@ CubeSegmentation segmentationFromLabels(const TriMesh& surface, const SurfaceTop
 namespace
 {
 // The constructions segmentBoundary tries, in its order; each that passes checkLabels is handed
-// to keep (improved first), which returns true to stop. Returns the last error message.
+// to keep (improved first), which returns true to stop. Returns "" if keep stopped it, else
+// segmentBoundary's failure message.
 std::string forEachSegmentation(const TriMesh& surface, const SegmentationOptions& options,
   const std::function<bool(CubeSegmentation)>& keep)
 {

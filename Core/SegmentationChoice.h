@@ -6,8 +6,8 @@
 // volume, every candidate (segmentationCandidates) is measured (crushedVolumeShare, one
 // harmonic solve each) and the least crushed is parameterized instead.
 //
-//   ChosenParameterization c = parameterizeChoosingSegmentation(mesh, boundary, {}, {});
-//   c.segmentation, c.param as segmentBoundary + parameterizeVolume would give them
+//   ChosenParameterization c = parameterizeChoosingSegmentation(mesh, boundary,
+//     segmentBoundary(boundary.surface), {}, {});   // c.segmentation, c.param
 #pragma once
 
 #include "CubeSegmentation.h"
@@ -32,15 +32,16 @@ struct ChosenParameterization
 {
   CubeSegmentation segmentation;
   VolumeParameterization param;
-  int candidate = 0;         // index of the kept one among segmentationCandidates (0: the first)
+  int candidate = 0;         // index of the kept one in segmentationCandidates (0: the first)
   int candidates = 1;        // candidates measured (1: only the first)
   double crushedFirst = 0;   // the first's crushedShare
 };
 
-/// mesh, boundary as parameterizeVolume; segmentBoundary's options for the candidates. Throws
-/// as segmentBoundary and parameterizeVolume do.
+/// mesh, boundary as parameterizeVolume; first = segmentBoundary(boundary.surface, segmentation)
+/// (or given labels, with choice.measureAbove = HUGE_VAL). Throws as parameterizeVolume does on
+/// the first; a candidate that throws is skipped.
 ChosenParameterization parameterizeChoosingSegmentation(const TetMesh& mesh, const TetBoundary& boundary,
-  const SegmentationOptions& segmentation, const VolumeParameterizationOptions& volume,
-  const SegmentationChoiceOptions& choice = {});
+  const CubeSegmentation& first, const SegmentationOptions& segmentation,
+  const VolumeParameterizationOptions& volume, const SegmentationChoiceOptions& choice = {});
 
 } // namespace pillow

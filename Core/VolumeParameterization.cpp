@@ -344,7 +344,7 @@ double minVolumeRatio(const TetMesh& mesh, const Eigen::MatrixX3d& u)
 
 // Share of the physical volume in tets whose parameter volume is below `below` of their share
 // of the cube's volume 1 (inverted ones too).
-double crushedShare(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below)
+double shareBelow(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below)
 {
   const Eigen::Index nt = mesh.tets.rows();
   Eigen::VectorXd physical(nt);
@@ -431,7 +431,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     onBoundary[v] = mask[v] != 0;
   harmonicInterior(out.mesh, onBoundary, out.cubeCoords);
   out.invertedHarmonic = countInvertedTets(out.cubeCoords, out.mesh.tets);
-  out.crushedShare = crushedShare(out.mesh, out.cubeCoords, options.crushedBelow);
+  out.crushedShare = shareBelow(out.mesh, out.cubeCoords, options.crushedBelow);
   if (harmonicOnly)
     return out;
 
@@ -534,18 +534,20 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
       tries.push_back({ &meanValue, true });
   }
   VolumeParameterization out;
+  double firstCrushed = 0;
   for (size_t t = 0; t < tries.size(); ++t)
   {
     VolumeParameterization p = parameterizeWith(mesh, boundary, segmentation, *tries[t].first, tries[t].second);
     p.persistentRetry = tries[t].second;
     p.meanValueFallback = tries[t].first == &meanValue;
-    const double firstCrushed = t ? out.crushedShare : p.crushedShare;
+    if (t == 0)
+      firstCrushed = p.crushedShare;
     if (t == 0 || p.untangle.invertedAfter < out.untangle.invertedAfter)
       out = std::move(p);
-    out.crushedShare = firstCrushed;
     if (out.untangle.invertedAfter == 0)
       break;
   }
+  out.crushedShare = firstCrushed;
   return out;
 }
 

@@ -94,7 +94,7 @@ struct VolumeParameterization
   double crushedShare = 0;          // share of the physical volume in tets the first try's
                                     // harmonic map crushes (crushedBelow) or inverts: a
                                     // protrusion all on one cube face decays to a sheet there
-                                    // (penguin's head, as first segmented: 0.17)
+                                    // (penguin as first segmented: 0.17, mostly its head)
   UntangleReport untangle;          // the last local untangling; invertedAfter after the
                                     // global one if kept: 0 is a bijection onto the cube
   int untangleRounds = 0;           // untangling runs (1 + refinement rounds used)

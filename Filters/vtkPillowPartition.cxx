@@ -155,31 +155,24 @@ int vtkPillowPartition::RequestData(
     options.stretchRounds = this->StretchRounds;
     options.distortionIterations = this->DistortionIterations;
     options.persistentRetry = this->PersistentUntangle;
-    pillow::ChosenParameterization chosen;
-    if (patches)
-    {
-      chosen.segmentation = pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary));
-      stage("segmentation", 0.2);
-      chosen.param = pillow::parameterizeVolume(mesh, boundary, chosen.segmentation, options);
-      chosen.crushedFirst = chosen.param.crushedShare;
-    }
-    else
-    {
-      pillow::SegmentationOptions segmentationOptions;
-      segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
-      segmentationOptions.relocateCorners = this->RelocateCorners;
-      // Its seconds count in the parameterization's stage: the choice measures segmentations by
-      // their harmonic maps.
-      pillow::SegmentationChoiceOptions choice;
-      if (!this->ChooseSegmentation)
-        choice.measureAbove = HUGE_VAL;
-      chosen = pillow::parameterizeChoosingSegmentation(mesh, boundary, segmentationOptions, options, choice);
-      if (chosen.candidate > 0)
-        vtkOutputWindowDisplayText(("PillowPartition: the first segmentation's harmonic map crushes " +
-          percent(chosen.crushedFirst) + " of the volume; kept candidate " + std::to_string(chosen.candidate) +
-          " of " + std::to_string(chosen.candidates) + " (" + chosen.segmentation.method + "), which crushes " +
-          percent(chosen.param.crushedShare) + "\n").c_str());
-    }
+    pillow::SegmentationOptions segmentationOptions;
+    segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
+    segmentationOptions.relocateCorners = this->RelocateCorners;
+    const pillow::CubeSegmentation first = patches
+      ? pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary))
+      : pillow::segmentBoundary(boundary.surface, segmentationOptions);
+    stage("segmentation", 0.2);
+
+    pillow::SegmentationChoiceOptions choice; // given labels stand as given
+    if (patches || !this->ChooseSegmentation)
+      choice.measureAbove = HUGE_VAL;
+    const pillow::ChosenParameterization chosen =
+      pillow::parameterizeChoosingSegmentation(mesh, boundary, first, segmentationOptions, options, choice);
+    if (chosen.candidate > 0)
+      vtkOutputWindowDisplayText(("PillowPartition: the first segmentation's harmonic map crushes " +
+        percent(chosen.crushedFirst) + " of the volume; kept candidate " + std::to_string(chosen.candidate + 1) +
+        " of " + std::to_string(chosen.candidates) + " (" + chosen.segmentation.method + "), which crushes " +
+        percent(chosen.param.crushedShare) + "\n").c_str());
     const pillow::CubeSegmentation& segmentation = chosen.segmentation;
     const pillow::VolumeParameterization& param = chosen.param;
     if (param.meanValueFallback)

@@ -347,7 +347,7 @@ def _run_chain_into(opts, work):
         "corners_relocated": bool(relocate),
         "stretch_rounds": opts.stretch_rounds,
         "boundary_map": _boundary_map(partition, opts.stretch_rounds),
-        "segmentation": _segmentation(partition, opts.segmentation_choice),
+        "segmentation": _segmentation(partition, "given" if patches else opts.segmentation_choice),
     }
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,

@@ -31,6 +31,10 @@ check(r["surface_hold"] == 1, "surface hold %s" % r.get("surface_hold"))
 check(r["correction_reach"] == 0.005, "correction reach %s" % r.get("correction_reach"))
 check(r["stretch_rounds"] == 10 and r["boundary_map"] == "stretch-minimized",
       "stretch rounds %s, boundary map %s" % (r.get("stretch_rounds"), r.get("boundary_map")))
+s = r["segmentation"]  # the sample's first segmentation crushes nothing: no other is measured
+check(s["choice"] == "least-crushed" and s["candidate"] == 0 and s["candidates_measured"] == 1
+      and s["crushed_share"] == s["crushed_share_first"] < 0.05 and s["method"] in ("normals", "cut-graph"),
+      "segmentation %s" % s)
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
 # The two-sided boundary distance: the coarse sample polyhedron (74 vertices) against the smooth

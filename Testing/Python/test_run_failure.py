@@ -2,6 +2,7 @@
 a failure: stale results of an earlier run are gone after a run on bad input, and a run that
 dies half-way (pvbatch aborts when it renders jacobian.png without an X display on Debian's
 VTK) leaves either all of its files or none of them."""
+import json
 import os
 import subprocess
 
@@ -184,10 +185,16 @@ def test_partition_variants_are_checked_and_run():
     assert (r.returncode, r.stderr) == (2, "pillow: --surface-hold must be in 0..1000, got 2000\n")
     r = run(out, small_cube_mesh(), "--stretch-rounds", "101")
     assert (r.returncode, r.stderr) == (2, "pillow: --stretch-rounds must be in 0..100, got 101\n")
+    r = run(out, small_cube_mesh(), "--segmentation-choice", "best")
+    assert (r.returncode, r.stderr) == (2, "pillow: argument --segmentation-choice: invalid choice: 'best'"
+                                           " (choose from 'least-crushed', 'first')\n")
     r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
-            "--persistent-untangle", "off")
+            "--persistent-untangle", "off", "--segmentation-choice", "first")
     assert r.returncode == 0, r.stderr
     assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+    with open(os.path.join(out, "report.json")) as f:
+        seg = json.load(f)["segmentation"]
+    assert (seg["choice"], seg["candidate"], seg["candidates_measured"]) == ("first", 0, 1)
     reader = vtkXMLMultiBlockDataReader()
     reader.SetFileName(os.path.join(out, "partition.vtm"))
     reader.Update()
