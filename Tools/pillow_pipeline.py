@@ -269,8 +269,7 @@ def _run_chain_into(opts, work):
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
                       "DistortionIterations": opts.distortion_iterations,
                       "PersistentUntangle": int(opts.persistent_untangle == "on"),
-                      "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes],
-                      "ChooseSegmentation": int(opts.segmentation_choice == "least-crushed")}
+                      "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes]}
     if patches:
         partition_args["Patches"] = patches
     # Every fitting stage has its own constraint settings; grid and degree are the first's.
@@ -313,17 +312,29 @@ def _run_chain_into(opts, work):
     relocations = {"auto": [1, 0], "always": [1], "never": [0]}[opts.relocate_corners]
     if opts.patches:
         relocations = [0]
-    errors = []
-    for relocate in relocations:
-        partition = ns["PillowPartition"](RelocateCorners=relocate, **partition_args)
+    # A segmentation chosen by its harmonic map (ChooseSegmentation) whose initial solids fail is
+    # followed by the first segmentation, with the same corners, before the corners change.
+    choices = [1, 0] if opts.segmentation_choice == "least-crushed" and not patches else [0]
+    errors, switched = [], False
+    for relocate, choose in [(r, c) for r in relocations for c in choices]:
+        if choose == 0 and len(choices) == 2 and not switched:
+            continue  # the chosen one was the first: the same partition again
+        partition = ns["PillowPartition"](RelocateCorners=relocate, ChooseSegmentation=choose,
+                                          **partition_args)
         curves = stage_proxy(*chain[0], partition) if fits_pillow else None
+        switched = False
         try:
             timed("partition", lambda: _update(partition, messages, "partition failed"))
+            blocks = partition.GetClientSideObject().GetOutputDataObject(0)
+            switched = _field(blocks, "SegmentationCandidate", 0) > 0
             if curves:
                 run_stage("curves", curves)
             break
         except PillowError as e:
             errors.append(str(e))
+            if switched:
+                print("pillow: the chosen segmentation's initial solids failed; trying the first one",
+                      file=sys.stderr)
             for proxy in (curves, partition):
                 if proxy:
                     pv.Delete(proxy)
@@ -347,7 +358,8 @@ def _run_chain_into(opts, work):
         "corners_relocated": bool(relocate),
         "stretch_rounds": opts.stretch_rounds,
         "boundary_map": _boundary_map(partition, opts.stretch_rounds),
-        "segmentation": _segmentation(partition, "given" if patches else opts.segmentation_choice),
+        "segmentation": _segmentation(partition, "given" if patches else
+                                      ("least-crushed" if choose else "first")),
     }
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,

@@ -211,3 +211,18 @@ def test_a_run_dying_half_way_leaves_all_files_or_none():
     # The next run clears what a crash left.
     r = run(out, os.path.join(SRC, "Testing", "Data", "bad", "torus.vtu"))
     assert r.returncode == 2 and results_in(out) == [] and work_folders_in(out) == []
+
+
+def test_a_chosen_segmentation_that_fails_is_followed_by_the_first():
+    # The penguin with the paper's Prop. 3 as validity: no initial solids pass with either
+    # segmentation. The one chosen by its harmonic map fails first, then the first segmentation
+    # with the same (relocated) corners is tried, then the corners as segmented; one failure.
+    out = stale_results("choice_fallback")
+    penguin = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models", "penguin.obj")
+    r = run(out, penguin, "--until", "curves", "--validity", "paper")
+    assert r.returncode == 2
+    lines = r.stderr.splitlines()
+    assert lines.count("pillow: the chosen segmentation's initial solids failed; trying the first one") == 1
+    assert lines[-1].startswith("pillow: curves stage failed: curves stage: no valid initial solids: ")
+    assert " sub-grids fail Proposition 3" in lines[-1] and "as labelled (with relocated corners: " in lines[-1]
+    assert results_in(out) == []
