@@ -331,31 +331,43 @@ std::vector<char> untangleFreedom(const std::vector<unsigned>& mask, bool slide)
   return freedom;
 }
 
+// Per tet: its share of the physical volume (the cube's volume 1 spread like it) and its
+// parameter volume over that share.
+struct VolumeShares
+{
+  Eigen::VectorXd share, ratio;
+};
+VolumeShares volumeShares(const TetMesh& mesh, const Eigen::MatrixX3d& u)
+{
+  const Eigen::Index nt = mesh.tets.rows();
+  VolumeShares v{ Eigen::VectorXd(nt), Eigen::VectorXd(nt) };
+  double total = 0;
+  for (Eigen::Index t = 0; t < nt; ++t)
+    total += v.share[t] = signedTetVolume(mesh.vertices, mesh.tets, t);
+  for (Eigen::Index t = 0; t < nt; ++t)
+  {
+    v.share[t] /= total;
+    v.ratio[t] = signedTetVolume(u, mesh.tets, t) / v.share[t];
+  }
+  return v;
+}
+
 // Min over the tets of the parameter volume over the tet's share of the cube's volume 1.
 double minVolumeRatio(const TetMesh& mesh, const Eigen::MatrixX3d& u)
 {
-  double total = 0, ratio = HUGE_VAL;
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-    total += signedTetVolume(mesh.vertices, mesh.tets, t);
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-    ratio = std::min(ratio, signedTetVolume(u, mesh.tets, t) / (signedTetVolume(mesh.vertices, mesh.tets, t) / total));
-  return ratio;
+  return volumeShares(mesh, u).ratio.minCoeff();
 }
 
 // Share of the physical volume in tets whose parameter volume is below `below` of their share
 // of the cube's volume 1 (inverted ones too).
 double shareBelow(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below)
 {
-  const Eigen::Index nt = mesh.tets.rows();
-  Eigen::VectorXd physical(nt);
-  for (Eigen::Index t = 0; t < nt; ++t)
-    physical[t] = signedTetVolume(mesh.vertices, mesh.tets, t);
-  const double total = physical.sum();
+  const VolumeShares v = volumeShares(mesh, u);
   double crushed = 0;
-  for (Eigen::Index t = 0; t < nt; ++t)
-    if (signedTetVolume(u, mesh.tets, t) < below * physical[t] / total)
-      crushed += physical[t];
-  return crushed / total;
+  for (Eigen::Index t = 0; t < v.ratio.size(); ++t)
+    if (v.ratio[t] < below)
+      crushed += v.share[t];
+  return crushed;
 }
 
 // The boundary triangles, each in the plane of its cube face.

@@ -80,8 +80,9 @@
           Automatic segmentation: where the first segmentation's harmonic map crushes over 5% of
           the volume (tets left with under 1/1000 of their share of the cube), measure every
           segmentation the automatic construction can make and keep the least crushed, if it
-          crushes under two thirds as much and its untangling leaves no more tets inverted (a bulb on a neck held by one patch, like a penguin's
-          head, decays to a sheet in the harmonic map and the solids miss it). Field data
+          crushes under two thirds as much and its untangling leaves no more tets inverted (a
+          bulb on a neck held by one patch, like a penguin's head, decays to a sheet in the
+          harmonic map and the solids miss it). Field data
           SegmentationMethod, SegmentationCandidate (0: the first), SegmentationCandidates,
           CrushedShareFirst, CrushedShare. Off: the first segmentation, as before.
         </Documentation>
