@@ -160,6 +160,7 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
     if (!accepted)
     {
       r.converged = true; // no feasible descent left: a constrained stationary point
+      r.heldByValidity = validity != nullptr;
       r.stopReason = "no feasible descent step";
       break;
     }

@@ -62,6 +62,7 @@ struct GFDResult
   double initialEnergy = 0, energy = 0;
   int iterations = 0;
   bool converged = false;      // (12) reached
+  bool heldByValidity = false; // stopped where every descent step breaks the validity constraint
   int relaxedConditions = 0;   // conditions violated by the start, not enforced
   int violatedConditions = 0;  // conditions violated by the result (relaxed ones only)
   std::string stopReason;

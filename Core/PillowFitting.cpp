@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <numeric>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -367,7 +368,7 @@ int smoothInvalidElements(PillowFit& fit, const PillowFitOptions& options,
     }
     std::vector<BSplineSolid> trial = fit.solids;
     scatterGlobal(fit.topology, Y, trial);
-    PillowFit probe{ fit.topology, trial, {} };
+    PillowFit probe{ fit.topology, trial, {}, {} };
     const int now = invalidCount(probe, options, Y);
     if (now < bad)
     {
@@ -437,7 +438,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
     // then the same repair from there; the better of the two is kept.
     ControlPoints Y = sampledX;
     const CornerSpreadReport spread = spreadCorners(fit.topology, neighbours, Y);
-    PillowFit trial{ fit.topology, sampled, {} };
+    PillowFit trial{ fit.topology, sampled, {}, {} };
     scatterGlobal(fit.topology, Y, trial.solids);
     int trialRounds = 0;
     const int left = spread.spread
@@ -551,8 +552,9 @@ int correctEntityParameters(const PillowFit& fit, const PillowEntity& e, const C
 /// §5.3.1-5.3.2: the entities (curves or faces) one by one, each a GFD problem on its inner
 /// control points; `terms` adds the stage's energy for the entity's data and sets the
 /// characteristic length. With parameter correction, each entity is fitted again from its
-/// result, its data's parameters moved to their foot points, as many rounds as asked.
-void fitEntities(PillowFit& fit, const PillowFitOptions& options,
+/// result, its data's parameters moved to their foot points, as many rounds as asked. Returns
+/// per entity whether the validity constraint held one of its fits (GFDResult::heldByValidity).
+std::vector<char> fitEntities(PillowFit& fit, const PillowFitOptions& options,
   const std::vector<PillowEntity>& entities, double epsilon, const char* name,
   const std::function<FitData(const PillowEntity&)>& dataOf,
   const std::function<void(StageProblem&, const ControlGrid&, const PillowEntity&, const FitData&,
@@ -561,6 +563,7 @@ void fitEntities(PillowFit& fit, const PillowFitOptions& options,
   ControlPoints X = gatherGlobal(fit.topology, fit.solids);
   auto validity = solidsConstraint(fit, options);
   int done = 0, iterations = 0, corrected = 0;
+  std::vector<char> held(entities.size(), 0);
   for (const PillowEntity& e : entities)
   {
     const ControlGrid g = entityGrid(fit.topology, e);
@@ -575,7 +578,9 @@ void fitEntities(PillowFit& fit, const PillowFitOptions& options,
       terms(sp, g, e, data, X);
       if (sp.terms.empty())
         break;
-      iterations += solve(sp, X, validity.get(), gfdOptions(options, epsilon)).iterations;
+      const GFDResult r = solve(sp, X, validity.get(), gfdOptions(options, epsilon));
+      iterations += r.iterations;
+      held[done] |= r.heldByValidity;
       corrected += round > 0;
     }
     report(options.progress, double(++done) / entities.size());
@@ -586,6 +591,7 @@ void fitEntities(PillowFit& fit, const PillowFitOptions& options,
     (options.parameterCorrection > 0
         ? ", " + std::to_string(corrected) + " refits after parameter correction"
         : std::string()));
+  return held;
 }
 } // namespace
 
@@ -603,10 +609,18 @@ void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, con
     });
 }
 
-void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+namespace
 {
+/// Eq. 20 on the faces `which` (topology.faces indices), in their order; returns those the
+/// validity constraint held.
+std::vector<int> fitFaces(PillowFit& fit, const PillowPartitionResult& partition,
+  const PillowFitOptions& options, const std::vector<int>& which, const char* name)
+{
+  std::vector<PillowEntity> faces;
+  for (int f : which)
+    faces.push_back(fit.topology.faces[f]);
   const double ls = options.weights.lambdaS, ms = options.weights.muS;
-  fitEntities(fit, options, fit.topology.faces, 1e-5, "surfaces",
+  const std::vector<char> held = fitEntities(fit, options, faces, 1e-5, name,
     [&](const PillowEntity& f) { return faceData(f, partition); },
     [&](StageProblem& sp, const ControlGrid& g, const PillowEntity& f, const FitData& data,
       const ControlPoints& X) {
@@ -617,9 +631,31 @@ void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, c
       addPerpendicular(sp, eu, ev, ms);
       sp.length = 0.5 * (meanEdgeLength(X, eu) + meanEdgeLength(X, ev));
     });
+  std::vector<int> heldFaces;
+  for (size_t i = 0; i < which.size(); ++i)
+    if (held[i])
+      heldFaces.push_back(which[i]);
+  return heldFaces;
+}
+} // namespace
+
+void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  std::vector<int> all(fit.topology.faces.size());
+  std::iota(all.begin(), all.end(), 0);
+  SurfaceStageRecord& record = fit.surfaceStage;
+  record.heldFaces = fitFaces(fit, partition, options, all, "surfaces");
+  record.lambdaS = options.weights.lambdaS;
+  record.muS = options.weights.muS;
+  record.parameterCorrection = options.parameterCorrection;
+  record.correctionReach = options.correctionReach;
 }
 
-void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+namespace
+{
+/// Eq. 24 on the solids `which` (block indices), side by side; returns the GFD iterations.
+int fitBlocks(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options,
+  const std::vector<int>& which)
 {
   const ControlPoints X0 = gatherGlobal(fit.topology, fit.solids);
   const double lh = options.weights.lambdaH, mh = options.weights.muH;
@@ -633,7 +669,8 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
   std::vector<std::string> errors(kPillowBlocks);
   std::atomic<int> done{ 0 };
   WorkerPool pool;
-  pool.run(kPillowBlocks, [&](int worker, int b) {
+  pool.run(static_cast<int>(which.size()), [&](int worker, int task) {
+    const int b = which[task];
     try
     {
       ControlPoints X = X0;
@@ -664,21 +701,75 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
     }
     ++done;
     if (worker == 0) // progress observers run on the calling thread only
-      report(options.progress, double(done) / kPillowBlocks);
+      report(options.progress, double(done) / which.size());
   });
   for (const std::string& e : errors)
     if (!e.empty())
       throw std::runtime_error(e);
   ControlPoints X = X0;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b : which)
     for (Eigen::Index row = 0; row < X.rows(); ++row)
       if (!fixed[b][row])
         X.row(row) = fitted[b].row(row);
   scatterGlobal(fit.topology, X, fit.solids);
-  int total = 0;
-  for (int n : iterations)
-    total += n;
-  logLine(fit, "solids: 7 fitted, " + std::to_string(total) + " GFD iterations");
+  return std::accumulate(iterations.begin(), iterations.end(), 0);
+}
+
+/// The blocks whose control nets hold an inner control point of one of the faces (the points
+/// eq. 20 moves; the face's boundary curves stay).
+std::vector<int> blocksOfFaces(const PillowTopology& topology, const std::vector<int>& faces)
+{
+  std::vector<char> onFace(topology.numGlobal, 0);
+  for (int f : faces)
+  {
+    const PillowEntity& e = topology.faces[f];
+    for (int b = 1; b + 1 < e.sizes[1]; ++b)
+      for (int a = 1; a + 1 < e.sizes[0]; ++a)
+        onFace[e.globalIds[a + e.sizes[0] * b]] = 1;
+  }
+  std::vector<int> blocks;
+  for (int b = 0; b < kPillowBlocks; ++b)
+    if (std::any_of(topology.globalId[b].begin(), topology.globalId[b].end(),
+          [&](int id) { return onFace[id] != 0; }))
+      blocks.push_back(b);
+  return blocks;
+}
+
+/// Options scaled to report the progress of [from, to] of the stage.
+PillowFitOptions progressPart(const PillowFitOptions& options, double from, double to)
+{
+  PillowFitOptions o = options;
+  if (options.progress)
+    o.progress = [p = options.progress, from, to](double f) { p(from + (to - from) * f); };
+  return o;
+}
+} // namespace
+
+void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  const std::vector<int> held = options.surfaceRefit ? fit.surfaceStage.heldFaces : std::vector<int>{};
+  const double split = held.empty() ? 1.0 : 0.5;
+  std::vector<int> all(kPillowBlocks);
+  std::iota(all.begin(), all.end(), 0);
+  const int iterations = fitBlocks(fit, partition, progressPart(options, 0, split), all);
+  logLine(fit, "solids: 7 fitted, " + std::to_string(iterations) + " GFD iterations");
+  if (held.empty())
+    return;
+  // The surfaces stage moved each face only as far as the sampled interior behind it stayed
+  // valid; the fitted interior leaves it room (blub: boundary distance 2.89% -> 2.24%, but the
+  // face then flattens the elements of its thin fin: min scaled Jacobian 0.056 -> 0.001).
+  PillowFitOptions o = progressPart(options, split, 0.75);
+  const SurfaceStageRecord& record = fit.surfaceStage;
+  o.weights.lambdaS = record.lambdaS;
+  o.weights.muS = record.muS;
+  o.parameterCorrection = record.parameterCorrection;
+  o.correctionReach = record.correctionReach;
+  fit.surfaceStage.heldFaces =
+    fitFaces(fit, partition, o, held, "surfaces held by the sampled interior, fitted again");
+  const std::vector<int> blocks = blocksOfFaces(fit.topology, held);
+  const int again = fitBlocks(fit, partition, progressPart(options, 0.75, 1), blocks);
+  logLine(fit, "solids: the " + std::to_string(blocks.size()) + " holding them fitted again, " +
+    std::to_string(again) + " GFD iterations");
 }
 
 void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)

@@ -73,6 +73,11 @@ struct PillowFitOptions
   // 0: they slide in their tangent planes instead, whose straight moves leave a curved surface
   // outwards (hand's volume +2.7% in the pass, blub's +0.68%).
   double jacobianSurfaceHold = 1;
+  // Beyond the paper: after the 7 solids, the faces the surfaces stage's validity held (its
+  // GFD stopped with no feasible descent step: the sampled interior behind them would fold)
+  // are fitted again against the fitted interior, then the solids that hold them. false: the
+  // paper's one pass of each stage; measured in the README (TBSFit SurfaceRefit), not the default.
+  bool surfaceRefit = false;
   std::function<void(double)> progress;    // fraction of the stage done
 };
 
@@ -87,19 +92,31 @@ std::array<int, 4> defaultPillowGrid(Eigen::Index vertices, int degree);
 /// the same resolution.
 std::array<int, 3> singleSolidSizes(const std::array<int, 4>& grid);
 
+/// What the surfaces stage did and with which settings, for the solids stage's refit.
+struct SurfaceStageRecord
+{
+  std::vector<int> heldFaces; // topology.faces indices whose fit the validity constraint held
+  double lambdaS = PillowWeights{}.lambdaS, muS = PillowWeights{}.muS;
+  int parameterCorrection = PillowFitOptions{}.parameterCorrection;
+  double correctionReach = PillowFitOptions{}.correctionReach;
+};
+
 /// The state handed from stage to stage.
 struct PillowFit
 {
   PillowTopology topology;
   std::vector<BSplineSolid> solids; // 7, PillowLayout.h block order
   std::string log;                  // what each stage did (one line per event)
+  SurfaceStageRecord surfaceStage;
 };
 
 /// §5.2: samples the initial solids; repairs those failing the validity condition (say how in
 /// log). Throws std::runtime_error when no valid start can be found.
 PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options);
 
-/// §5.3.1-5.3.4: one stage each, in this order.
+/// §5.3.1-5.3.4: one stage each, in this order. pillowFitSurfaces records the faces its
+/// validity held (fit.surfaceStage); pillowFitSolids, with options.surfaceRefit, fits those again
+/// after the 7 solids, with the surfaces stage's settings, then the solids that hold them.
 void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
 void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
 void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);

@@ -24,6 +24,46 @@
 
 namespace
 {
+// The surfaces stage's record (pillow::SurfaceStageRecord) as field data: HeldFaces (face
+// indices) and SurfaceFitSettings (λs, μs, correction rounds, correction reach).
+void setSurfaceStage(vtkDataObject* d, const pillow::SurfaceStageRecord& r)
+{
+  vtkNew<vtkIntArray> held;
+  held->SetName("HeldFaces");
+  for (int f : r.heldFaces)
+    held->InsertNextValue(f);
+  d->GetFieldData()->AddArray(held);
+  vtkNew<vtkDoubleArray> settings;
+  settings->SetName("SurfaceFitSettings");
+  settings->SetNumberOfComponents(4);
+  settings->InsertNextTuple4(r.lambdaS, r.muS, r.parameterCorrection, r.correctionReach);
+  d->GetFieldData()->AddArray(settings);
+}
+
+pillow::SurfaceStageRecord surfaceStage(vtkDataObject* d, int faces)
+{
+  pillow::SurfaceStageRecord r;
+  vtkDataArray* held = d->GetFieldData()->GetArray("HeldFaces");
+  for (vtkIdType i = 0; held && i < held->GetNumberOfTuples(); ++i)
+  {
+    const int f = static_cast<int>(held->GetTuple1(i));
+    if (f < 0 || f >= faces)
+      throw std::runtime_error("field data HeldFaces names face " + std::to_string(f) + " of " +
+        std::to_string(faces));
+    r.heldFaces.push_back(f);
+  }
+  vtkDataArray* settings = d->GetFieldData()->GetArray("SurfaceFitSettings");
+  if (settings && settings->GetNumberOfComponents() == 4 && settings->GetNumberOfTuples() == 1)
+  {
+    const double* v = settings->GetTuple4(0);
+    r.lambdaS = v[0];
+    r.muS = v[1];
+    r.parameterCorrection = static_cast<int>(v[2]);
+    r.correctionReach = v[3];
+  }
+  return r;
+}
+
 std::string fieldString(vtkDataObject* d, const char* name)
 {
   auto* a = d ? vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray(name)) : nullptr;
@@ -127,6 +167,7 @@ int vtkPillowFitFilter::RequestData(
         throw std::runtime_error(error);
       fit.topology = pillow::topologyOfSolids(fit.solids);
       fit.log = fieldString(solidsData, "Log");
+      fit.surfaceStage = surfaceStage(solidsData, static_cast<int>(fit.topology.faces.size()));
       options.grid = fit.topology.grid;
       options.degree = fit.topology.degree;
     }
@@ -150,6 +191,7 @@ int vtkPillowFitFilter::RequestData(
     setString(solids, "Stage", stage);
     setString(solids, "StageSeconds", seconds);
     setString(solids, "Log", fit.log);
+    setSurfaceStage(solids, fit.surfaceStage);
     std::ostringstream w;
     w.precision(17);
     const auto& o = options.weights;

@@ -9,7 +9,9 @@
  * (degrees), BoundaryDistanceMeshToSolid / BoundaryDistanceSolidToMesh (max) /
  * BoundaryDistanceSolidToMeshRMS (the two sides of the outer boundary's distance to the input's,
  * relative to its bbox diagonal; pillow::pillowBoundaryDistance) and BoundaryDistanceSeconds
- * (their cost, summed over the stages). Errors: vtkErrorMacro and an empty output.
+ * (their cost, summed over the stages), HeldFaces and SurfaceFitSettings (the faces the
+ * surfaces stage's validity held and its λs, μs, correction rounds and reach, for TBSFit's
+ * SurfaceRefit). Errors: vtkErrorMacro and an empty output.
  */
 #pragma once
 

@@ -10,6 +10,7 @@ void vtkTBSFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.weights.lambdaH = this->LambdaH;
   options.weights.muH = this->MuH;
+  options.surfaceRefit = this->SurfaceRefit;
 }
 
 void vtkTBSFit::RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
@@ -23,4 +24,5 @@ void vtkTBSFit::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "LambdaH: " << this->LambdaH << "\n";
   os << indent << "MuH: " << this->MuH << "\n";
+  os << indent << "SurfaceRefit: " << this->SurfaceRefit << "\n";
 }

@@ -19,6 +19,13 @@ public:
   vtkSetClampMacro(MuH, double, 0.0, 1.0);
   vtkGetMacro(MuH, double);
 
+  /// Beyond the paper: after the 7 solids, fit the faces the surfaces stage's validity held
+  /// (HeldFaces) again against the fitted interior, then the solids holding them (default off:
+  /// the paper's one pass).
+  vtkSetMacro(SurfaceRefit, bool);
+  vtkGetMacro(SurfaceRefit, bool);
+  vtkBooleanMacro(SurfaceRefit, bool);
+
 protected:
   vtkTBSFit() = default;
   ~vtkTBSFit() override = default;
@@ -31,6 +38,7 @@ protected:
 
   double LambdaH = 1e-4;
   double MuH = 1e-4;
+  bool SurfaceRefit = false;
 
 private:
   vtkTBSFit(const vtkTBSFit&) = delete;

@@ -79,6 +79,7 @@ def parse_run_args(argv):
     p.add_argument("--parameter-correction", type=int, default=2)
     p.add_argument("--surface-hold", type=float, default=1)
     p.add_argument("--correction-reach", type=float, default=0.005)
+    p.add_argument("--surface-refit", choices=["on", "off"], default="off")
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -290,18 +291,22 @@ def _run_chain_into(opts, work):
     def stage_proxy(stage, proxy_name, weights, upstream):
         props = dict(stage_props, **(fit_props if stage == "curves" else {}),
                      **(correction_props if stage in ("curves", "surfaces") else {}),
-                     **({"SurfaceHold": opts.surface_hold} if stage == "smooth" else {}))
+                     **({"SurfaceHold": opts.surface_hold} if stage == "smooth" else {}),
+                     **({"SurfaceRefit": int(opts.surface_refit == "on")} if stage == "solids" else {}))
         for w in weights:
             if w in opts.weights:
                 props[weight_props[w]] = opts.weights[w]
         return ns[proxy_name](Input=upstream, **props)
 
     kinks = {}  # stage -> [mean, max] G1 kink angle after it (the smoothing must lower them)
+    held = {}   # stage -> faces whose fit the validity held (SurfaceFit; TBSFit: still held)
 
     def run_stage(stage, proxy):
         timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage))
         solids = proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
         kinks[stage] = [_field(solids, "G1KinkMean"), _field(solids, "G1KinkMax")]
+        faces = solids.GetFieldData().GetArray("HeldFaces")
+        held[stage] = [int(faces.GetTuple1(i)) for i in range(faces.GetNumberOfTuples())] if faces else []
         return proxy
 
     # Corners relocated first (PillowPartition.RelocateCorners): measured on every shared model,
@@ -413,6 +418,8 @@ def _run_chain_into(opts, work):
         "g1_kink_mean_deg": _field(solids_block, "G1KinkMean"),
         "g1_kink_max_deg": _field(solids_block, "G1KinkMax"),
         "g1_kink_by_stage": kinks,
+        "surface_refit": {"mode": opts.surface_refit, "held_faces": held.get("surfaces", []),
+                          "held_after_refit": held.get("solids")},
         "solver_seconds": _field_json(solids_block, "StageSeconds", {}),
     })
     if report["grid"] is not None:

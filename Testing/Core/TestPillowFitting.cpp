@@ -27,24 +27,34 @@ double rms(const PillowFit& fit, const PillowPartitionResult& p)
 {
   return pillowFittingError(fit.solids, p).rmsRel;
 }
+
+PillowFitOptions coarseOptions()
+{
+  PillowFitOptions o;
+  o.grid = { 5, 5, 5, 4 };
+  o.maxIterations = 40;
+  return o;
+}
+
+/// Certified, of volume close to 1 (the warp keeps it), 7 patches with 18 interfaces.
+void expectSound(const std::vector<BSplineSolid>& solids, const char* stage)
+{
+  const QualityReport q = assessQuality(solids);
+  EXPECT_TRUE(q.certifiedPositive) << stage;
+  EXPECT_NEAR(q.volume, 1.0, 0.05) << stage;
+  const MultiPatch mp = computeTopology(solids);
+  EXPECT_EQ(mp.interfaces.size(), 18u) << stage;
+  EXPECT_EQ(mp.boundaries.size(), 6u) << stage;
+}
 } // namespace
 
 TEST(PillowFitting, EveryStageKeepsTheSolidsCertifiedAndConforming)
 {
   const PillowPartitionResult p = warpedPartition(8);
-  PillowFitOptions o;
-  o.grid = { 5, 5, 5, 4 };
-  o.maxIterations = 40;
+  const PillowFitOptions o = coarseOptions();
   PillowFit fit = pillowInitialSolids(p, o);
   const double e0 = rms(fit, p);
-  auto check = [&](const char* stage) {
-    const QualityReport q = assessQuality(fit.solids);
-    EXPECT_TRUE(q.certifiedPositive) << stage;
-    EXPECT_NEAR(q.volume, 1.0, 0.05) << stage; // the warp keeps the volume close to 1
-    const MultiPatch mp = computeTopology(fit.solids);
-    EXPECT_EQ(mp.interfaces.size(), 18u) << stage;
-    EXPECT_EQ(mp.boundaries.size(), 6u) << stage;
-  };
+  auto check = [&](const char* stage) { expectSound(fit.solids, stage); };
   check("initial");
   pillowFitCurves(fit, p, o);
   check("curves");
@@ -63,4 +73,44 @@ TEST(PillowFitting, EveryStageKeepsTheSolidsCertifiedAndConforming)
   std::cout << "rms initial " << e0 << " solids " << e3 << " smooth " << rms(fit, p) << "; kink mean "
             << before.meanDeg << " -> " << after.meanDeg << "\n"
             << fit.log;
+}
+
+// TBSFit's SurfaceRefit (beyond the paper): the faces the surfaces stage's validity held are
+// fitted again after the 7 solids, then the solids holding their inner control points; the
+// others stay bit-identical, and the solids stay certified and conforming.
+TEST(PillowFitting, SurfaceRefitFitsTheHeldFacesAgainAndOnlyTheirSolids)
+{
+  const PillowPartitionResult p = warpedPartition(8);
+  PillowFitOptions o = coarseOptions();
+  PillowFit fit = pillowInitialSolids(p, o);
+  pillowFitCurves(fit, p, o);
+  pillowFitSurfaces(fit, p, o);
+  EXPECT_EQ(fit.surfaceStage.parameterCorrection, o.parameterCorrection);
+  EXPECT_EQ(fit.surfaceStage.correctionReach, o.correctionReach);
+  for (int f : fit.surfaceStage.heldFaces)
+    EXPECT_TRUE(f >= 0 && f < static_cast<int>(fit.topology.faces.size()));
+  // Whatever the warp held, hand the refit one outer face (of block 1) as held.
+  int outer = -1;
+  for (size_t f = 0; f < fit.topology.faces.size() && outer < 0; ++f)
+    if (fit.topology.faces[f].outer && fit.topology.faces[f].block == 1)
+      outer = static_cast<int>(f);
+  ASSERT_GE(outer, 0);
+  fit.surfaceStage.heldFaces = { outer };
+
+  PillowFit once = fit, refit = fit;
+  pillowFitSolids(once, p, o);
+  o.surfaceRefit = true;
+  pillowFitSolids(refit, p, o);
+  EXPECT_NE(refit.log.find("surfaces held by the sampled interior, fitted again: 1 fitted"), std::string::npos)
+    << refit.log;
+  EXPECT_NE(refit.log.find("solids: the 1 holding them fitted again"), std::string::npos) << refit.log;
+  EXPECT_EQ(once.log.find("fitted again"), std::string::npos);
+  for (int b = 0; b < kPillowBlocks; ++b)
+    if (b != 1)
+      EXPECT_EQ(refit.solids[b].coefs, once.solids[b].coefs) << "block " << b;
+  EXPECT_NE(refit.solids[1].coefs, once.solids[1].coefs);
+  expectSound(refit.solids, "refit");
+  // The face starts from where the first pass left it, so its block fits the data no worse.
+  EXPECT_LE(rms(refit, p), rms(once, p) * 1.01);
+  std::cout << "rms one pass " << rms(once, p) << ", with the refit " << rms(refit, p) << "\n";
 }

@@ -41,6 +41,9 @@ check(4.6 < q["volume"] < 5.03, "volume %s" % q["volume"])
 check(4.5 < r["input_volume"] < q["volume"], "input volume %s" % r["input_volume"])
 check(r["volume_rel_error"] == abs(q["volume"] - r["input_volume"]) / r["input_volume"],
       "volume error %s" % r["volume_rel_error"])
+refit = r["surface_refit"]  # off by default: TBSFit hands on SurfaceFit's held faces as they were
+check(refit["mode"] == "off" and refit["held_after_refit"] == refit["held_faces"]
+      and set(refit["held_faces"]) <= set(range(24)), "surface_refit %s" % refit)
 xml = open(os.path.join(out, "a", "solids.xml"), encoding="utf-8").read()
 check(xml.count('type="TensorBSpline3"') == 7, "7 patches")
 interfaces = xml.split("<interfaces>")[1].split("</interfaces>")[0].strip().splitlines()

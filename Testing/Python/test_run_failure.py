@@ -188,6 +188,9 @@ def test_partition_variants_are_checked_and_run():
     r = run(out, small_cube_mesh(), "--segmentation-choice", "best")
     assert (r.returncode, r.stderr) == (2, "pillow: argument --segmentation-choice: invalid choice: 'best'"
                                            " (choose from 'least-crushed', 'first')\n")
+    r = run(out, small_cube_mesh(), "--surface-refit", "yes")
+    assert (r.returncode, r.stderr) == (2, "pillow: argument --surface-refit: invalid choice: 'yes'"
+                                           " (choose from 'on', 'off')\n")
     r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
             "--persistent-untangle", "off", "--segmentation-choice", "first")
     assert r.returncode == 0, r.stderr
