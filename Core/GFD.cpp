@@ -116,6 +116,7 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
     if (o.direction == GFDDirection::Preconditioned && problem.precondition)
       tries.insert(waitPreconditioned > 0 ? tries.end() : tries.begin(), GFDDirection::Preconditioned);
     bool accepted = false;
+    bool refusedByValidity = false; // a descent step this iteration that only validity refused
     GFDDirection acceptedDirection = GFDDirection::Gradient;
     ControlPoints Xt;
     double Et = E;
@@ -132,8 +133,12 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
       zeroFixed(D, fixed);
       if (!D.allFinite())
         continue;
+      const double unweighted = cosine(-(D.array() * g.array()).sum(), D.squaredNorm(), g.norm());
       if (feasibleWeights(D, r.X, g, fixed, validity, o) <= o.deltaD)
+      {
+        refusedByValidity |= validity && unweighted > o.deltaD; // the weights τ_i broke the angle
         continue;
+      }
       // Algorithm 1, lines 8-9: Armijo step, backtracked also while the combined move of all
       // points breaks validity.
       const double slope = (g.array() * D.array()).sum();
@@ -142,7 +147,9 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
       {
         Xt = r.X + alpha * D;
         Et = problem.energy(Xt, nullptr);
-        accepted = Et <= E + o.armijoSigma * alpha * slope && (!validity || validity->trySetReference(Xt));
+        const bool decreases = Et <= E + o.armijoSigma * alpha * slope;
+        accepted = decreases && (!validity || validity->trySetReference(Xt));
+        refusedByValidity |= decreases && !accepted;
       }
       if (accepted)
       {
@@ -160,7 +167,7 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
     if (!accepted)
     {
       r.converged = true; // no feasible descent left: a constrained stationary point
-      r.heldByValidity = validity != nullptr;
+      r.heldByValidity = refusedByValidity;
       r.stopReason = "no feasible descent step";
       break;
     }

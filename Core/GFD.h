@@ -62,7 +62,9 @@ struct GFDResult
   double initialEnergy = 0, energy = 0;
   int iterations = 0;
   bool converged = false;      // (12) reached
-  bool heldByValidity = false; // stopped where every descent step breaks the validity constraint
+  bool heldByValidity = false; // stopped with no feasible descent step, and in that last
+                               // iteration the validity constraint refused one that descends
+                               // (an Armijo step, or the angle of the unweighted direction)
   int relaxedConditions = 0;   // conditions violated by the start, not enforced
   int violatedConditions = 0;  // conditions violated by the result (relaxed ones only)
   std::string stopReason;

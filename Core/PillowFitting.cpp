@@ -660,7 +660,7 @@ int fitBlocks(PillowFit& fit, const PillowPartitionResult& partition, const Pill
   const ControlPoints X0 = gatherGlobal(fit.topology, fit.solids);
   const double lh = options.weights.lambdaH, mh = options.weights.muH;
   const auto grids = solidGrids(fit.topology);
-  // The 7 problems are independent: each moves the inner points of its block only, whose
+  // The problems are independent: each moves the inner points of its block only, whose
   // energy terms and elements are the block's own. So they run side by side, each with the
   // validity constraint of its own solid, and the result does not depend on the schedule.
   std::vector<ControlPoints> fitted(kPillowBlocks);
@@ -723,9 +723,9 @@ std::vector<int> blocksOfFaces(const PillowTopology& topology, const std::vector
   for (int f : faces)
   {
     const PillowEntity& e = topology.faces[f];
-    for (int b = 1; b + 1 < e.sizes[1]; ++b)
-      for (int a = 1; a + 1 < e.sizes[0]; ++a)
-        onFace[e.globalIds[a + e.sizes[0] * b]] = 1;
+    for (int v = 1; v + 1 < e.sizes[1]; ++v)
+      for (int u = 1; u + 1 < e.sizes[0]; ++u)
+        onFace[e.globalIds[u + e.sizes[0] * v]] = 1;
   }
   std::vector<int> blocks;
   for (int b = 0; b < kPillowBlocks; ++b)

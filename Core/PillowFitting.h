@@ -95,7 +95,8 @@ std::array<int, 3> singleSolidSizes(const std::array<int, 4>& grid);
 /// What the surfaces stage did and with which settings, for the solids stage's refit.
 struct SurfaceStageRecord
 {
-  std::vector<int> heldFaces; // topology.faces indices whose fit the validity constraint held
+  std::vector<int> heldFaces; // topology.faces indices whose last fit the validity held (after
+                              // pillowFitSolids' refit: those it still held)
   double lambdaS = PillowWeights{}.lambdaS, muS = PillowWeights{}.muS;
   int parameterCorrection = PillowFitOptions{}.parameterCorrection;
   double correctionReach = PillowFitOptions{}.correctionReach;
@@ -116,7 +117,9 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
 
 /// §5.3.1-5.3.4: one stage each, in this order. pillowFitSurfaces records the faces its
 /// validity held (fit.surfaceStage); pillowFitSolids, with options.surfaceRefit, fits those again
-/// after the 7 solids, with the surfaces stage's settings, then the solids that hold them.
+/// after the 7 solids (the surfaces stage's λs, μs and parameter correction, from the map's
+/// parameters; options' validity and iterations), then the solids holding their inner points,
+/// and records the faces still held.
 void pillowFitCurves(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
 void pillowFitSurfaces(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);
 void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options);

@@ -18,12 +18,16 @@
 #include <vtkNew.h>
 #include <vtkStringArray.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <exception>
 #include <sstream>
 
 namespace
 {
+std::string number(double v);
+
 // The surfaces stage's record (pillow::SurfaceStageRecord) as field data: HeldFaces (face
 // indices) and SurfaceFitSettings (λs, μs, correction rounds, correction reach).
 void setSurfaceStage(vtkDataObject* d, const pillow::SurfaceStageRecord& r)
@@ -43,19 +47,30 @@ void setSurfaceStage(vtkDataObject* d, const pillow::SurfaceStageRecord& r)
 pillow::SurfaceStageRecord surfaceStage(vtkDataObject* d, int faces)
 {
   pillow::SurfaceStageRecord r;
-  vtkDataArray* held = d->GetFieldData()->GetArray("HeldFaces");
-  for (vtkIdType i = 0; held && i < held->GetNumberOfTuples(); ++i)
+  auto bad = [](const std::string& what) { throw std::runtime_error("field data " + what); };
+  if (vtkDataArray* held = d->GetFieldData()->GetArray("HeldFaces"))
   {
-    const int f = static_cast<int>(held->GetTuple1(i));
-    if (f < 0 || f >= faces)
-      throw std::runtime_error("field data HeldFaces names face " + std::to_string(f) + " of " +
-        std::to_string(faces));
-    r.heldFaces.push_back(f);
+    if (held->GetNumberOfComponents() != 1)
+      bad("HeldFaces must have one component");
+    for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+    {
+      const double f = held->GetTuple1(i);
+      if (!(f >= 0 && f < faces && f == std::floor(f)))
+        bad("HeldFaces names face " + number(f) + ", not one of 0.." + std::to_string(faces - 1));
+      r.heldFaces.push_back(static_cast<int>(f));
+    }
+    std::sort(r.heldFaces.begin(), r.heldFaces.end());
+    r.heldFaces.erase(std::unique(r.heldFaces.begin(), r.heldFaces.end()), r.heldFaces.end());
   }
-  vtkDataArray* settings = d->GetFieldData()->GetArray("SurfaceFitSettings");
-  if (settings && settings->GetNumberOfComponents() == 4 && settings->GetNumberOfTuples() == 1)
+  if (vtkDataArray* settings = d->GetFieldData()->GetArray("SurfaceFitSettings"))
   {
+    if (settings->GetNumberOfComponents() != 4 || settings->GetNumberOfTuples() != 1)
+      bad("SurfaceFitSettings must be one tuple of 4 (λs, μs, correction rounds, reach)");
     const double* v = settings->GetTuple4(0);
+    // SurfaceFit's own ranges (its property clamps).
+    if (!(v[0] >= 0 && v[0] <= 1 && v[1] >= 0 && v[1] <= 1 && v[2] >= 0 && v[2] <= 10 &&
+          v[2] == std::floor(v[2]) && v[3] >= 1e-4 && v[3] <= 1))
+      bad("SurfaceFitSettings out of SurfaceFit's ranges");
     r.lambdaS = v[0];
     r.muS = v[1];
     r.parameterCorrection = static_cast<int>(v[2]);

@@ -112,7 +112,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="SurfaceRefit" command="SetSurfaceRefit" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Beyond the paper: SurfaceFit moves each face only as far as the solids stay valid with the interior still as sampled, so a face whose fit that held (its GFD found no feasible descent step; field data HeldFaces) stops short of its data. With this on, after the 7 solids are fitted those faces are fitted again against the fitted interior, with SurfaceFit's weights and parameter correction, then the solids holding them. Nothing is refitted where no face was held. Off: the paper's single pass of each stage.</Documentation>
+        <Documentation>Beyond the paper: SurfaceFit moves each face only as far as the solids stay valid with the interior still as sampled, so a face whose fit that held (its GFD found no feasible descent step; field data HeldFaces) stops short of its data. With this on, after the 7 solids are fitted those faces are fitted again against the fitted interior (with SurfaceFit's λs, μs and parameter correction, from the map's parameters, and this filter's validity and iterations), then the solids holding their inner control points; HeldFaces then lists the faces still held. Nothing is refitted where no face was held. Off: the paper's single pass of each stage.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">

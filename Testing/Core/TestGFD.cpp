@@ -197,3 +197,65 @@ TEST(Validity, PointsOfViolationsAreThoseOfTheBrokenSpans)
   EXPECT_FALSE(marked[0] || marked[9]);
   EXPECT_EQ(v.pointsOfViolations(c.coefs), std::vector<char>(10, 0));
 }
+
+namespace
+{
+// Accepts the points with x <= bound only (one condition per point).
+struct HalfSpace final : ValidityConstraint
+{
+  double bound = 1;
+  ControlPoints reference;
+  bool holds(const ControlPoints& X) const { return (X.col(0).array() <= bound).all(); }
+  bool trySetReference(const ControlPoints& X) override
+  {
+    if (!holds(X))
+      return false;
+    reference = X;
+    return true;
+  }
+  bool accepts(const ControlPoints& X) override { return holds(X); }
+  int relaxViolated(const ControlPoints& X) override
+  {
+    reference = X;
+    return 0;
+  }
+  bool acceptsMove(int, const Eigen::Vector3d& p) override { return p.x() <= bound; }
+  int countViolations(const ControlPoints& X) override
+  {
+    return static_cast<int>((X.col(0).array() > bound).count());
+  }
+  int numConditions() const override { return static_cast<int>(reference.rows()); }
+};
+} // namespace
+
+TEST(GFD, HeldByValiditySaysTheConstraintStoppedTheDescent)
+{
+  Quadratic q;
+  q.C = ControlPoints::Zero(2, 3);
+  q.C.row(0) << 2, 0, 0; // beyond the bound x <= 1
+  q.C.row(1) << 0.5, 1, 0; // inside it
+  q.w = Eigen::VectorXd::Ones(2);
+  GFDProblem p;
+  p.energy = q;
+  p.precondition = [](const ControlPoints& r) { return ControlPoints(0.5 * r); };
+  HalfSpace h;
+  p.validity = &h;
+  GFDOptions o;
+  o.epsilon = 1e-14;
+  const GFDResult held = minimizeGFD(p, ControlPoints::Zero(2, 3), o);
+  EXPECT_EQ(held.stopReason, "no feasible descent step");
+  EXPECT_TRUE(held.heldByValidity);
+  EXPECT_LE(held.X(0, 0), 1.0);
+  EXPECT_GT(held.X(0, 0), 0.9);
+  // The inner target alone: reached, nothing held.
+  q.C.row(0) << 0.5, 0, 0;
+  p.energy = q;
+  const GFDResult free = minimizeGFD(p, ControlPoints::Zero(2, 3), o);
+  EXPECT_FALSE(free.heldByValidity);
+  EXPECT_LT((free.X - q.C).cwiseAbs().maxCoeff(), 1e-6);
+  // Without a constraint nothing can hold it.
+  p.validity = nullptr;
+  q.C.row(0) << 2, 0, 0;
+  p.energy = q;
+  EXPECT_FALSE(minimizeGFD(p, ControlPoints::Zero(2, 3), o).heldByValidity);
+}

@@ -84,9 +84,15 @@ TEST(PillowFitting, SurfaceRefitFitsTheHeldFacesAgainAndOnlyTheirSolids)
   PillowFitOptions o = coarseOptions();
   PillowFit fit = pillowInitialSolids(p, o);
   pillowFitCurves(fit, p, o);
-  pillowFitSurfaces(fit, p, o);
-  EXPECT_EQ(fit.surfaceStage.parameterCorrection, o.parameterCorrection);
-  EXPECT_EQ(fit.surfaceStage.correctionReach, o.correctionReach);
+  PillowFitOptions surfaces = o; // settings unlike the defaults the record starts from
+  surfaces.parameterCorrection = 1;
+  surfaces.correctionReach = 0.01;
+  surfaces.weights.lambdaS = 3e-4;
+  pillowFitSurfaces(fit, p, surfaces);
+  EXPECT_EQ(fit.surfaceStage.parameterCorrection, 1);
+  EXPECT_EQ(fit.surfaceStage.correctionReach, 0.01);
+  EXPECT_EQ(fit.surfaceStage.lambdaS, 3e-4);
+  EXPECT_EQ(fit.surfaceStage.muS, o.weights.muS);
   for (int f : fit.surfaceStage.heldFaces)
     EXPECT_TRUE(f >= 0 && f < static_cast<int>(fit.topology.faces.size()));
   // Whatever the warp held, hand the refit one outer face (of block 1) as held.
@@ -110,7 +116,7 @@ TEST(PillowFitting, SurfaceRefitFitsTheHeldFacesAgainAndOnlyTheirSolids)
       EXPECT_EQ(refit.solids[b].coefs, once.solids[b].coefs) << "block " << b;
   EXPECT_NE(refit.solids[1].coefs, once.solids[1].coefs);
   expectSound(refit.solids, "refit");
-  // The face starts from where the first pass left it, so its block fits the data no worse.
+  // The face starts from where the first pass left it: its block fits the data within 1%.
   EXPECT_LE(rms(refit, p), rms(once, p) * 1.01);
   std::cout << "rms one pass " << rms(once, p) << ", with the refit " << rms(refit, p) << "\n";
 }
