@@ -23,10 +23,16 @@ double cosine(double dot, double normD2, double normG)
   return normD2 > 0 && normG > 0 ? dot / (std::sqrt(normD2) * normG) : -1;
 }
 
+struct WeightedDirection
+{
+  double cosine;            // of the final D with −∇E
+  bool cutByValidity;       // the full move met the angle, so only the validity cut τ
+};
+
 // Algorithm 1, lines 4-7: the largest τ_i keeping requirement 1) (validity with P_i alone
 // moved to P_i + τ_i D_i) and 2) (the angle of D with −∇E), points in order, τ_j = 1 for the
-// points not yet visited. Returns the cosine of the final D.
-double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPoints& g,
+// points not yet visited.
+WeightedDirection feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPoints& g,
   const std::vector<char>& fixed, ValidityConstraint* validity, const GFDOptions& o)
 {
   const double gn = g.norm();
@@ -37,19 +43,20 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
   // part: it re-tests every condition around the point) is kept for the points of the
   // conditions the full move violates; every point still gets requirement 2).
   std::vector<char> search(static_cast<size_t>(D.rows()), validity ? 1 : 0);
+  bool angleHolds = false;
   if (validity)
   {
     const ControlPoints full = X + D;
-    const bool angleHolds = cosine(dot, nn, gn) > o.deltaD;
+    angleHolds = cosine(dot, nn, gn) > o.deltaD;
     if (o.weightSearch == GFDWeightSearch::ViolatingPoints)
     {
       // One full check: it tells both whether the whole move is valid and where it is not.
       search = validity->pointsOfViolations(full);
       if (angleHolds && std::find(search.begin(), search.end(), 1) == search.end())
-        return cosine(dot, nn, gn);
+        return { cosine(dot, nn, gn), false };
     }
     else if (angleHolds && validity->accepts(full))
-      return cosine(dot, nn, gn);
+      return { cosine(dot, nn, gn), false };
   }
   const int n = o.tauSteps;
   std::vector<double> taus; // the weights keeping requirement 2), largest first
@@ -77,7 +84,7 @@ double feasibleWeights(ControlPoints& D, const ControlPoints& X, const ControlPo
       D.row(i) *= chosen;
     }
   }
-  return cosine(dot, nn, gn);
+  return { cosine(dot, nn, gn), angleHolds };
 }
 
 } // namespace
@@ -133,10 +140,10 @@ GFDResult minimizeGFD(const GFDProblem& problem, const ControlPoints& X0, const 
       zeroFixed(D, fixed);
       if (!D.allFinite())
         continue;
-      const double unweighted = cosine(-(D.array() * g.array()).sum(), D.squaredNorm(), g.norm());
-      if (feasibleWeights(D, r.X, g, fixed, validity, o) <= o.deltaD)
+      const WeightedDirection w = feasibleWeights(D, r.X, g, fixed, validity, o);
+      if (w.cosine <= o.deltaD)
       {
-        refusedByValidity |= validity && unweighted > o.deltaD; // the weights τ_i broke the angle
+        refusedByValidity |= w.cutByValidity;
         continue;
       }
       // Algorithm 1, lines 8-9: Armijo step, backtracked also while the combined move of all

@@ -169,28 +169,22 @@ def test_distortion_option_is_checked_and_runs():
 
 def test_partition_variants_are_checked_and_run():
     out = stale_results("variants")
-    r = run(out, small_cube_mesh(), "--snap-to-cut-planes", "sometimes")
-    assert (r.returncode, r.stderr) == (2, "pillow: argument --snap-to-cut-planes: invalid choice: 'sometimes'"
-                                           " (choose from 'never', 'where-folded', 'always')\n")
-    r = run(out, small_cube_mesh(), "--surface-relaxation", "often")
-    assert (r.returncode, r.stderr) == (2, "pillow: argument --surface-relaxation: invalid choice: 'often'"
-                                           " (choose from 'never', 'where-needles', 'always')\n")
-    r = run(out, small_cube_mesh(), "--short-edge-share", "0.9")
-    assert (r.returncode, r.stderr) == (2, "pillow: --short-edge-share must be in 0..0.5, got 0.9\n")
-    r = run(out, small_cube_mesh(), "--parameter-correction", "11")
-    assert (r.returncode, r.stderr) == (2, "pillow: --parameter-correction must be in 0..10, got 11\n")
-    r = run(out, small_cube_mesh(), "--correction-reach", "0")
-    assert (r.returncode, r.stderr) == (2, "pillow: --correction-reach must be in 0.0001..1, got 0\n")
-    r = run(out, small_cube_mesh(), "--surface-hold", "2000")
-    assert (r.returncode, r.stderr) == (2, "pillow: --surface-hold must be in 0..1000, got 2000\n")
-    r = run(out, small_cube_mesh(), "--stretch-rounds", "101")
-    assert (r.returncode, r.stderr) == (2, "pillow: --stretch-rounds must be in 0..100, got 101\n")
-    r = run(out, small_cube_mesh(), "--segmentation-choice", "best")
-    assert (r.returncode, r.stderr) == (2, "pillow: argument --segmentation-choice: invalid choice: 'best'"
-                                           " (choose from 'least-crushed', 'first')\n")
-    r = run(out, small_cube_mesh(), "--surface-refit", "yes")
-    assert (r.returncode, r.stderr) == (2, "pillow: argument --surface-refit: invalid choice: 'yes'"
-                                           " (choose from 'on', 'off')\n")
+    for args, message in [
+            (("--snap-to-cut-planes", "sometimes"), "argument --snap-to-cut-planes: invalid choice: 'sometimes'"
+                                                    " (choose from 'never', 'where-folded', 'always')"),
+            (("--surface-relaxation", "often"), "argument --surface-relaxation: invalid choice: 'often'"
+                                                " (choose from 'never', 'where-needles', 'always')"),
+            (("--short-edge-share", "0.9"), "--short-edge-share must be in 0..0.5, got 0.9"),
+            (("--parameter-correction", "11"), "--parameter-correction must be in 0..10, got 11"),
+            (("--correction-reach", "0"), "--correction-reach must be in 0.0001..1, got 0"),
+            (("--surface-hold", "2000"), "--surface-hold must be in 0..1000, got 2000"),
+            (("--stretch-rounds", "101"), "--stretch-rounds must be in 0..100, got 101"),
+            (("--segmentation-choice", "best"), "argument --segmentation-choice: invalid choice: 'best'"
+                                                " (choose from 'least-crushed', 'first')"),
+            (("--surface-refit", "yes"), "argument --surface-refit: invalid choice: 'yes'"
+                                         " (choose from 'on', 'off')")]:
+        r = run(out, small_cube_mesh(), *args)
+        assert (r.returncode, r.stderr) == (2, "pillow: %s\n" % message), args
     r = run(out, small_cube_mesh(), "--until", "partition", "--snap-to-cut-planes", "always",
             "--persistent-untangle", "off", "--segmentation-choice", "first")
     assert r.returncode == 0, r.stderr
