@@ -325,12 +325,24 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
 {
   // Both sides over the input's diagonal: relativeFitError divides by the diagonal of the
   // points it is given, here always the surface's vertices.
-  const FitError solidSide =
-    relativeFitError(SurfaceDistance(surface).distances(boundarySamples(mp)), surface.vertices);
+  const Eigen::MatrixX3d samples = boundarySamples(mp);
+  const Eigen::VectorXd solidToMesh = SurfaceDistance(surface).distances(samples);
+  const FitError solidSide = relativeFitError(solidToMesh, surface.vertices);
   TwoSidedDistance d;
   d.meshToSolidMax = relativeFitError(meshToSolid, surface.vertices).maxRel;
   d.solidToMeshMax = solidSide.maxRel;
   d.solidToMeshRms = solidSide.rmsRel;
+  Eigen::Index far = 0;
+  if (meshToSolid.size() > 0 && meshToSolid.size() == surface.vertices.rows())
+  {
+    meshToSolid.maxCoeff(&far);
+    d.meshToSolidAt = surface.vertices.row(far).transpose();
+  }
+  if (solidToMesh.size() > 0)
+  {
+    solidToMesh.maxCoeff(&far);
+    d.solidToMeshAt = samples.row(far).transpose();
+  }
   return d;
 }
 

@@ -41,6 +41,9 @@ struct TwoSidedDistance
   double meshToSolidMax = 0; // over the surface's vertices, distance to the solids' boundary
   double solidToMeshMax = 0; // over boundarySamples, distance to the surface's triangles
   double solidToMeshRms = 0;
+  /// Where each side's max is reached: the surface vertex farthest from the solids' boundary,
+  /// the boundary sample farthest from the surface (the first such in their order; input units).
+  Eigen::Vector3d meshToSolidAt = Eigen::Vector3d::Zero(), solidToMeshAt = Eigen::Vector3d::Zero();
   /// Estimate of the Hausdorff distance of the two surfaces (both sides sampled).
   double max() const { return std::max(meshToSolidMax, solidToMeshMax); }
 };

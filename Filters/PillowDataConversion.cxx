@@ -340,5 +340,22 @@ void addScaledJacobian(vtkUnstructuredGrid* ug)
   ug->GetPointData()->SetActiveScalars("ScaledJacobian");
 }
 
+void addBoundaryDistance(vtkDataObject* d, const TwoSidedDistance& distance, double seconds)
+{
+  auto add = [d](const char* name, const double* values, int components) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    a->InsertNextTuple(values);
+    d->GetFieldData()->AddArray(a);
+  };
+  add("BoundaryDistanceMeshToSolid", &distance.meshToSolidMax, 1);
+  add("BoundaryDistanceSolidToMesh", &distance.solidToMeshMax, 1);
+  add("BoundaryDistanceSolidToMeshRMS", &distance.solidToMeshRms, 1);
+  add("BoundaryDistanceMeshToSolidAt", distance.meshToSolidAt.data(), 3);
+  add("BoundaryDistanceSolidToMeshAt", distance.solidToMeshAt.data(), 3);
+  add("BoundaryDistanceSeconds", &seconds, 1);
+}
+
 } // namespace vtk
 } // namespace pillow

@@ -7,6 +7,7 @@
 //    and the knot lines (element edges) as vtkPolyData lines.
 #pragma once
 
+#include "BoundaryDistance.h"
 #include "MultiPatch.h"
 
 #include <vtkSmartPointer.h>
@@ -53,6 +54,12 @@ vtkSmartPointer<vtkPolyData> toKnotLines(const std::vector<BSplineSolid>& patche
 /// C0 element boundaries. Points shared by several cells keep the value of the last cell;
 /// points of other cells (or of cells without HigherOrderDegrees) get 0.
 void addScaledJacobian(vtkUnstructuredGrid* bezierHexahedra);
+
+/// The fit filters' boundary-distance field data on d: BoundaryDistanceMeshToSolid,
+/// BoundaryDistanceSolidToMesh, BoundaryDistanceSolidToMeshRMS (over the input's diagonal),
+/// BoundaryDistanceMeshToSolidAt and BoundaryDistanceSolidToMeshAt (3 components: where each
+/// side's max is reached) and BoundaryDistanceSeconds.
+void addBoundaryDistance(vtkDataObject* d, const TwoSidedDistance& distance, double seconds);
 
 } // namespace vtk
 } // namespace pillow

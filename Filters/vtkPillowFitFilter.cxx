@@ -224,10 +224,7 @@ int vtkPillowFitFilter::RequestData(
     setDouble(solids, "FittingErrorMax", fe.maxRel);
     setDouble(solids, "G1KinkMean", kinks.meanDeg);
     setDouble(solids, "G1KinkMax", kinks.maxDeg);
-    setDouble(solids, "BoundaryDistanceMeshToSolid", boundary.meshToSolidMax);
-    setDouble(solids, "BoundaryDistanceSolidToMesh", boundary.solidToMeshMax);
-    setDouble(solids, "BoundaryDistanceSolidToMeshRMS", boundary.solidToMeshRms);
-    setDouble(solids, "BoundaryDistanceSeconds", distanceSeconds);
+    pillow::vtk::addBoundaryDistance(solids, boundary, distanceSeconds);
 
     output->SetNumberOfBlocks(2);
     output->SetBlock(0, solids);

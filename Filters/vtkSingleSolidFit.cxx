@@ -94,10 +94,7 @@ int vtkSingleSolidFit::RequestData(
     addDouble("FittingErrorMax", fe.maxRel);
     addDouble("G1KinkMean", 0.0);
     addDouble("G1KinkMax", 0.0);
-    addDouble("BoundaryDistanceMeshToSolid", boundary.meshToSolidMax);
-    addDouble("BoundaryDistanceSolidToMesh", boundary.solidToMeshMax);
-    addDouble("BoundaryDistanceSolidToMeshRMS", boundary.solidToMeshRms);
-    addDouble("BoundaryDistanceSeconds", distanceSeconds);
+    pillow::vtk::addBoundaryDistance(solids, boundary, distanceSeconds);
     addDouble("Degree", this->Degree);
     vtkNew<vtkIntArray> g;
     g->SetName("Grid");

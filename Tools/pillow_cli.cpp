@@ -32,7 +32,9 @@ const char* const kHelp =
   "  divided by the mesh's bounding-box diagonal, and fitting_error_points (their number);\n"
   "  and boundary_distance_rel {mesh_to_solid_max (the same max), solid_to_mesh_max and\n"
   "  solid_to_mesh_rms (samples of the solids' outer boundary to the mesh's boundary\n"
-  "  triangles), max (the two-sided estimate)}, over the same diagonal.\n";
+  "  triangles), max (the two-sided estimate)}, over the same diagonal; and\n"
+  "  boundary_distance_at {mesh_to_solid, solid_to_mesh}: where each side's max is\n"
+  "  reached (the mesh vertex, the sample of the solids' boundary; mesh coordinates).\n";
 
 int usage(const std::string& problem)
 {
@@ -53,6 +55,11 @@ std::string withFields(std::string object, const std::string& fields)
   return object;
 }
 
+std::string jsonPoint(const Eigen::Vector3d& x)
+{
+  return "[" + pillow::jsonNumber(x[0]) + "," + pillow::jsonNumber(x[1]) + "," + pillow::jsonNumber(x[2]) + "]";
+}
+
 // Both sides against the mesh's boundary surface; the mesh side by exact projection of its
 // vertices (distancesToBoundary), which `run` replaces by a cheaper upper bound.
 std::string meshDistanceFields(const pillow::MultiPatch& mp, const pillow::TriMesh& boundary)
@@ -66,7 +73,9 @@ std::string meshDistanceFields(const pillow::MultiPatch& mp, const pillow::TriMe
     ",\"boundary_distance_rel\":{\"mesh_to_solid_max\":" + pillow::jsonNumber(two.meshToSolidMax) +
     ",\"solid_to_mesh_max\":" + pillow::jsonNumber(two.solidToMeshMax) +
     ",\"solid_to_mesh_rms\":" + pillow::jsonNumber(two.solidToMeshRms) +
-    ",\"max\":" + pillow::jsonNumber(two.max()) + "}";
+    ",\"max\":" + pillow::jsonNumber(two.max()) + "}" +
+    ",\"boundary_distance_at\":{\"mesh_to_solid\":" + jsonPoint(two.meshToSolidAt) +
+    ",\"solid_to_mesh\":" + jsonPoint(two.solidToMeshAt) + "}";
 }
 
 int check(int argc, char** argv)

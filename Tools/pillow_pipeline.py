@@ -414,6 +414,7 @@ def _run_chain_into(opts, work):
         "volume_rel_error": (abs(quality.get("Volume") - input_volume) / input_volume
                              if input_volume and quality.get("Volume") is not None else None),
         "boundary_distance_rel": _boundary_distance(solids_block),
+        "boundary_distance_at": _boundary_distance_at(solids_block),
         "boundary_distance_seconds": _field(solids_block, "BoundaryDistanceSeconds"),
         "g1_kink_mean_deg": _field(solids_block, "G1KinkMean"),
         "g1_kink_max_deg": _field(solids_block, "G1KinkMax"),
@@ -489,6 +490,15 @@ def _boundary_distance(solids):
         return None
     sides["max"] = max(sides["mesh_to_solid_max"], sides["solid_to_mesh_max"])
     return sides
+
+
+def _boundary_distance_at(solids):
+    """Where each side's max is reached, in the input's coordinates: the input boundary vertex
+    farthest from the solids' boundary and the sample of the solids' boundary farthest from the
+    input's boundary triangles (BoundaryDistance.h)."""
+    at = {"mesh_to_solid": _field(solids, "BoundaryDistanceMeshToSolidAt"),
+          "solid_to_mesh": _field(solids, "BoundaryDistanceSolidToMeshAt")}
+    return None if None in at.values() else at
 
 
 def _boundary_map(partition, stretch_rounds):

@@ -166,6 +166,8 @@ TEST(SurfaceDistance, PillowPartitionOfTheGrownCube)
   EXPECT_NEAR(d.meshToSolidMax, kOffset * std::sqrt(3.0) / diag, 1e-12);
   EXPECT_NEAR(d.solidToMeshMax, kOffset / diag, 1e-12);
   EXPECT_NEAR(d.solidToMeshRms, kOffset / diag, 1e-12);
+  for (int c = 0; c < 3; ++c) // the farthest vertex: a corner of the grown cube
+    EXPECT_NEAR(std::abs(d.meshToSolidAt[c] - 0.5), 0.505, 1e-12);
   // One solid over the whole cube: the unit cube's own trilinear map.
   const BSplineSolid identity = affineSolid(mp.patches[0].basis, Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero());
   const TwoSidedDistance single = singleBoundaryDistance(computeTopology({ identity }), grown, cube.vertices);
@@ -239,6 +241,10 @@ TEST(SurfaceDistance, PillowBoundAcrossAFaceEdge)
   });
   const double diag = std::sqrt(2.0 + 1.01 * 1.01);
   ASSERT_NEAR(outerDiagonal(p), diag, 1e-15);
-  EXPECT_NEAR(pillowBoundaryDistance(mp, p).meshToSolidMax, 0.01 / diag, 1e-12);
+  const TwoSidedDistance d = pillowBoundaryDistance(mp, p);
+  EXPECT_NEAR(d.meshToSolidMax, 0.01 / diag, 1e-12);
   EXPECT_NEAR(parameterBound(mp, p), std::sqrt(0.2 * 0.2 + 0.2 * 0.2 + 0.01 * 0.01), 1e-12);
+  // Where: the moved vertex, and on the solids' side their corner the mesh cut off.
+  EXPECT_EQ(d.meshToSolidAt, moved);
+  EXPECT_EQ(d.solidToMeshAt, Eigen::Vector3d(1, 1, 1));
 }

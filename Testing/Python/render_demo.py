@@ -1,8 +1,9 @@
 """`./pillow demo` as users meet it: the whole chain on the bundled sample surface writes every
 contract file, certified, with the fitting error, boundary distance and quality of the small
 ellipsoid (pvbatch under Xvfb: it renders jacobian.png; its script namespace has numpy's max,
-hence sorted() below)."""
+hence sorted() and math below)."""
 import json
+import math
 import os
 import sys
 
@@ -43,5 +44,22 @@ b = r["boundary_distance_rel"]
 check(0 < b["solid_to_mesh_rms"] < b["solid_to_mesh_max"] and 0 < b["mesh_to_solid_max"]
       and b["max"] == sorted([b["mesh_to_solid_max"], b["solid_to_mesh_max"]])[-1] < 0.05,
       "boundary distance %s" % b)
+# Where the mesh side's max is reached: a vertex of the partition (its outer triangles are the
+# input's boundary the distance is measured against).
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkDataSet  # noqa: E402
+at = r["boundary_distance_at"]
+reader = vtkXMLMultiBlockDataReader()
+reader.SetFileName(os.path.join(out, "partition.vtm"))
+reader.Update()
+it = reader.GetOutput().NewIterator()
+it.InitTraversal()
+nearest = float("inf")
+while not it.IsDoneWithTraversal():
+    block = vtkDataSet.SafeDownCast(it.GetCurrentDataObject())
+    for i in range(block.GetNumberOfPoints()):
+        nearest = sorted([nearest, math.dist(block.GetPoint(i), at["mesh_to_solid"])])[0]
+    it.GoToNextItem()
+check(nearest < 1e-12 and len(at["solid_to_mesh"]) == 3, "boundary distance at %s (%g from a vertex)" % (at, nearest))
 check(r["boundary_distance_seconds"] > 0, "boundary distance seconds %s" % r["boundary_distance_seconds"])
 print("demo ok:", r["fitting_error_rms_rel"], q["avg_scaled_jacobian"], b["max"])

@@ -1,6 +1,6 @@
 """`pillow-cli check SOLIDS.xml --mesh MESH`: the fitting error of the solids against a mesh's
 boundary vertices (distance to the solids' boundary over the mesh's bounding-box diagonal) and
-the two-sided boundary distance,
+the two-sided boundary distance and where each side's max is reached,
 checked on the pillowed unit cube against meshes of the cube and of a cube scaled about its
 centre (exact distances), from a tet mesh and from a closed surface; bad meshes give one line.
 Quality and fitting error do not change when solids and mesh are scaled or moved far away.
@@ -113,6 +113,13 @@ def test_two_sided_boundary_distance_against_a_scaled_cube(scale, solid_to_mesh)
     else:
         assert 0.05 / diag < b["solid_to_mesh_rms"] < b["solid_to_mesh_max"]
     assert b["max"] == max(b["mesh_to_solid_max"], b["solid_to_mesh_max"])
+    # Where: outside the unit cube, the larger cube's corners are the farthest vertices; inside
+    # the smaller one, the unit cube's corners the farthest samples.
+    at = q["boundary_distance_at"]
+    if scale == 1.1:
+        assert [abs(c - 0.5) for c in at["mesh_to_solid"]] == pytest.approx([0.55] * 3, abs=1e-12)
+    if scale == 0.9:
+        assert all(c in (0.0, 1.0) for c in at["solid_to_mesh"])
 
 
 @pytest.mark.parametrize("name,problem", [
