@@ -191,12 +191,15 @@ struct ParameterBoundedSurface
   std::vector<Eigen::Vector3d> vertices;
   std::vector<double> bounds;
   std::vector<std::array<int, 3>> triangles;
+  std::vector<std::pair<int, int>> origin; // per vertex: (mesh index in add order, its vertex there)
+  int meshes = 0;
 
   // The triangles (vertex ids of mesh) of a mesh; bound(v, x) is the upper bound of its vertex v
   // at position x.
   template <typename Bound>
   void add(const TetMesh& mesh, const std::vector<std::array<int, 3>>& meshTriangles, Bound&& bound)
   {
+    const int m = meshes++;
     std::vector<int> id(static_cast<size_t>(mesh.vertices.rows()), -1);
     for (const std::array<int, 3>& t : meshTriangles)
     {
@@ -209,6 +212,7 @@ struct ParameterBoundedSurface
           id[v] = static_cast<int>(vertices.size());
           vertices.push_back(mesh.vertices.row(v).transpose());
           bounds.push_back(bound(v, vertices.back()));
+          origin.push_back({ m, v });
         }
         tri[k] = id[v];
       }
@@ -216,7 +220,10 @@ struct ParameterBoundedSurface
     }
   }
 
-  TwoSidedDistance measure(const MultiPatch& mp) const
+  // With vertexDistance, also the mesh side per vertex of each mesh added (sizes: their vertex
+  // counts), NaN at vertices off the triangles.
+  TwoSidedDistance measure(const MultiPatch& mp, const std::vector<Eigen::Index>& meshSizes = {},
+    std::vector<Eigen::VectorXd>* vertexDistance = nullptr) const
   {
     TriMesh surface;
     surface.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
@@ -225,7 +232,16 @@ struct ParameterBoundedSurface
     surface.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
     for (size_t t = 0; t < triangles.size(); ++t)
       surface.triangles.row(static_cast<Eigen::Index>(t)) << triangles[t][0], triangles[t][1], triangles[t][2];
-    return twoSidedBoundaryDistance(mp, surface, tightenLargest(mp, surface.vertices));
+    const Eigen::VectorXd meshToSolid = tightenLargest(mp, surface.vertices);
+    if (vertexDistance)
+    {
+      vertexDistance->clear();
+      for (Eigen::Index n : meshSizes)
+        vertexDistance->push_back(Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN()));
+      for (size_t i = 0; i < origin.size(); ++i)
+        (*vertexDistance)[origin[i].first][origin[i].second] = meshToSolid[static_cast<Eigen::Index>(i)];
+    }
+    return twoSidedBoundaryDistance(mp, surface, meshToSolid);
   }
 
   // The bounds are loose where the fitted boundary slid far along the surface against the
@@ -346,7 +362,8 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
   return d;
 }
 
-TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition)
+TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition,
+  std::vector<Eigen::VectorXd>* vertexDistance)
 {
   // Frustum b's outer face is the solid's side w = 0 (front, 5) on cube face b - 1, its (a, b)
   // the cube's coordinates along frustumFaceAxes (PillowLayout.h).
@@ -367,7 +384,14 @@ TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartit
         return faces.bound(x, blockToCube(b, block.blockCoords.row(v).transpose()), b - 1);
       });
   }
-  return outer.measure(mp);
+  std::vector<Eigen::Index> sizes;
+  for (int b = 1; b < kPillowBlocks; ++b)
+    sizes.push_back(partition.blocks[b].mesh.vertices.rows());
+  const TwoSidedDistance d = outer.measure(mp, sizes, vertexDistance);
+  if (vertexDistance) // the core block has no outer face
+    vertexDistance->insert(vertexDistance->begin(),
+      Eigen::VectorXd::Constant(partition.blocks[0].mesh.vertices.rows(), std::numeric_limits<double>::quiet_NaN()));
+  return d;
 }
 
 TwoSidedDistance singleBoundaryDistance(const MultiPatch& mp, const TetMesh& mesh,

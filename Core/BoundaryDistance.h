@@ -62,8 +62,11 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
 /// ‖H_b(u_i) − V_i‖, never below the distance, and equal to it where the closest point is the
 /// nearest local one on those faces (the steps stop at rounding level when they converge).
 /// The largest bounds are then replaced by distancesToBoundary until none left exceeds the
-/// largest of those, so the side's max is distancesToBoundary's.
-TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition);
+/// largest of those, so the side's max is distancesToBoundary's. With vertexDistance, also that
+/// side per vertex of each partition block (in input units: the bound, or the distance where it
+/// was tightened), NaN at vertices not on an outer block face (the core block's all).
+TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition,
+  std::vector<Eigen::VectorXd>* vertexDistance = nullptr);
 
 /// The same for one solid over the whole cube (the `single` method): the tet mesh's boundary,
 /// the mesh side from each boundary vertex's cube parameters on the cube face they lie on.

@@ -9,6 +9,7 @@
 
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
+#include <vtkDataSet.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -16,6 +17,7 @@
 #include <vtkIntArray.h>
 #include <vtkMultiBlockDataSet.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkStringArray.h>
 
 #include <algorithm>
@@ -105,6 +107,33 @@ void setDouble(vtkDataObject* d, const char* name, double value)
   a->SetName(name);
   a->InsertNextValue(value);
   d->GetFieldData()->AddArray(a);
+}
+
+// The partition handed on, each block a shallow copy (the input's stays as it was) with point
+// data BoundaryDistance: per vertex of an outer block face its distance to the solids' outer
+// boundary (input units, BoundaryDistance.h), NaN elsewhere; colour by it to see the misses.
+vtkSmartPointer<vtkMultiBlockDataSet> withBoundaryDistance(vtkMultiBlockDataSet* partition,
+  const std::vector<Eigen::VectorXd>& vertexDistance)
+{
+  auto passed = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  passed->ShallowCopy(partition);
+  for (unsigned b = 0; b < partition->GetNumberOfBlocks() && b < vertexDistance.size(); ++b)
+  {
+    auto* grid = vtkDataSet::SafeDownCast(partition->GetBlock(b));
+    if (!grid || grid->GetNumberOfPoints() != vertexDistance[b].size())
+      continue;
+    vtkSmartPointer<vtkDataSet> copy;
+    copy.TakeReference(grid->NewInstance());
+    copy->ShallowCopy(grid);
+    vtkNew<vtkDoubleArray> d;
+    d->SetName("BoundaryDistance");
+    d->SetNumberOfValues(vertexDistance[b].size());
+    for (vtkIdType i = 0; i < d->GetNumberOfValues(); ++i)
+      d->SetValue(i, vertexDistance[b][i]);
+    copy->GetPointData()->AddArray(d);
+    passed->SetBlock(b, copy);
+  }
+  return passed;
 }
 
 // Appends "key": value to a JSON object held as text ("{}" when empty).
@@ -198,7 +227,8 @@ int vtkPillowFitFilter::RequestData(
     // The mesh side is the parametric upper bound (BoundaryDistance.h), the price of measuring
     // it after every stage; its seconds add up over the stages for the report.
     const auto distanceStart = std::chrono::steady_clock::now();
-    const pillow::TwoSidedDistance boundary = pillow::pillowBoundaryDistance(topology, partition);
+    std::vector<Eigen::VectorXd> vertexDistance;
+    const pillow::TwoSidedDistance boundary = pillow::pillowBoundaryDistance(topology, partition, &vertexDistance);
     const double distanceSeconds = fieldDouble(solidsData, "BoundaryDistanceSeconds") +
       std::chrono::duration<double>(std::chrono::steady_clock::now() - distanceStart).count();
 
@@ -229,9 +259,7 @@ int vtkPillowFitFilter::RequestData(
     output->SetNumberOfBlocks(2);
     output->SetBlock(0, solids);
     output->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Solids");
-    auto passed = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-    passed->ShallowCopy(partitionData);
-    output->SetBlock(1, passed);
+    output->SetBlock(1, withBoundaryDistance(vtkMultiBlockDataSet::SafeDownCast(partitionData), vertexDistance));
     output->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "Partition");
   }
   catch (const std::exception& e)

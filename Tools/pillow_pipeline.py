@@ -394,6 +394,8 @@ def _run_chain_into(opts, work):
 
     fit_data = sm.Fetch(last)
     solids_block = fit_data.GetBlock(0) if fit_data.IsA("vtkMultiBlockDataSet") else fit_data
+    if fit_data.IsA("vtkMultiBlockDataSet") and fit_data.GetNumberOfBlocks() > 1:
+        _write_partition(fit_data.GetBlock(1), os.path.join(work, "partition.vtm"))
     stats = sm.Fetch(sj, idx=1)
     quality = _table_row(stats)
     report.update({
@@ -528,6 +530,22 @@ def _field_json(data, name, default):
         except ValueError:
             return default
     return default if value is None else value
+
+
+def _write_partition(blocks, path):
+    """The last fitting stage's partition in place of the one saved before the fit: the same
+    sub-volumes with point data BoundaryDistance (each outer vertex's distance to the solids'
+    boundary; NaN inside), so partition.vtm coloured by it shows where the fit misses."""
+    from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter
+    pieces = os.path.splitext(path)[0]
+    if os.path.isdir(pieces):
+        shutil.rmtree(pieces)
+    w = vtkXMLMultiBlockDataWriter()
+    w.SetFileName(path)
+    w.SetInputData(blocks)
+    w.SetDataModeToBinary()
+    if not w.Write():
+        raise PillowError("cannot write %s" % path)
 
 
 def _write_vtu(grid, path):

@@ -241,10 +241,33 @@ TEST(SurfaceDistance, PillowBoundAcrossAFaceEdge)
   });
   const double diag = std::sqrt(2.0 + 1.01 * 1.01);
   ASSERT_NEAR(outerDiagonal(p), diag, 1e-15);
-  const TwoSidedDistance d = pillowBoundaryDistance(mp, p);
+  std::vector<Eigen::VectorXd> perVertex;
+  const TwoSidedDistance d = pillowBoundaryDistance(mp, p, &perVertex);
   EXPECT_NEAR(d.meshToSolidMax, 0.01 / diag, 1e-12);
   EXPECT_NEAR(parameterBound(mp, p), std::sqrt(0.2 * 0.2 + 0.2 * 0.2 + 0.01 * 0.01), 1e-12);
   // Where: the moved vertex, and on the solids' side their corner the mesh cut off.
   EXPECT_EQ(d.meshToSolidAt, moved);
   EXPECT_EQ(d.solidToMeshAt, Eigen::Vector3d(1, 1, 1));
+  // Per vertex: 0.01 at the moved one in each of the three frusta that hold it, 0 on the rest of
+  // the outer faces (on the cube, at their own parameters), NaN inside and in the core block.
+  ASSERT_EQ(perVertex.size(), static_cast<size_t>(kPillowBlocks));
+  int moves = 0, onFaces = 0;
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    const PillowSubVolume& block = p.blocks[b];
+    ASSERT_EQ(perVertex[b].size(), block.mesh.vertices.rows());
+    for (Eigen::Index v = 0; v < block.mesh.vertices.rows(); ++v)
+    {
+      const bool outer = b > 0 && block.blockCoords(v, 2) == 0.0;
+      EXPECT_EQ(std::isnan(perVertex[b][v]), !outer) << "block " << b << " vertex " << v;
+      if (!outer)
+        continue;
+      const bool isMoved = block.mesh.vertices.row(v) == moved.transpose();
+      EXPECT_NEAR(perVertex[b][v], isMoved ? 0.01 : 0.0, 1e-12);
+      moves += isMoved;
+      ++onFaces;
+    }
+  }
+  EXPECT_EQ(moves, 3);
+  EXPECT_GT(onFaces, 6 * 16);
 }

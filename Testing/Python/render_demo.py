@@ -54,12 +54,22 @@ reader.SetFileName(os.path.join(out, "partition.vtm"))
 reader.Update()
 it = reader.GetOutput().NewIterator()
 it.InitTraversal()
-nearest = float("inf")
+nearest, farthest, outer = float("inf"), 0.0, []
 while not it.IsDoneWithTraversal():
     block = vtkDataSet.SafeDownCast(it.GetCurrentDataObject())
+    d = block.GetPointData().GetArray("BoundaryDistance")
+    check(d is not None and d.GetNumberOfTuples() == block.GetNumberOfPoints(), "BoundaryDistance on every block")
     for i in range(block.GetNumberOfPoints()):
         nearest = sorted([nearest, math.dist(block.GetPoint(i), at["mesh_to_solid"])])[0]
+        if not math.isnan(d.GetValue(i)):
+            farthest = sorted([farthest, d.GetValue(i)])[-1]
+            outer.append(block.GetPoint(i))
     it.GoToNextItem()
 check(nearest < 1e-12 and len(at["solid_to_mesh"]) == 3, "boundary distance at %s (%g from a vertex)" % (at, nearest))
+# partition.vtm carries the mesh side per outer vertex (NaN inside): its largest value over the
+# outer vertices' diagonal is the report's mesh_to_solid_max.
+diag = math.dist([sorted(c)[0] for c in zip(*outer)], [sorted(c)[-1] for c in zip(*outer)])
+check(abs(farthest / diag - b["mesh_to_solid_max"]) < 1e-12 * b["mesh_to_solid_max"],
+      "BoundaryDistance max %g over diagonal %g, report %g" % (farthest, diag, b["mesh_to_solid_max"]))
 check(r["boundary_distance_seconds"] > 0, "boundary distance seconds %s" % r["boundary_distance_seconds"])
 print("demo ok:", r["fitting_error_rms_rel"], q["avg_scaled_jacobian"], b["max"])
