@@ -12,6 +12,7 @@ from paraview import servermanager as sm
 from paraview import simple
 
 import pvserver_session
+from pillow_test_meshes import small_ellipsoid
 
 SOURCE = os.environ["PILLOW_SOURCE_DIR"]
 
@@ -52,9 +53,7 @@ def test_scaled_jacobian_of_the_pillowed_cube_on_the_server(remote):
 
 
 def test_fitting_chain_on_the_server(remote):
-    surface = simple.Transform(Input=simple.Sphere(ThetaResolution=12, PhiResolution=8, Radius=1.0))
-    surface.Transform.Scale = [1.5, 1.0, 0.8]
-    mesh = remote["TetGenMesh"](Input=simple.Triangulate(Input=surface))
+    mesh = remote["TetGenMesh"](Input=small_ellipsoid(simple))
     part = remote["PillowPartition"](Input=mesh)
     curves = remote["CurveFit"](Input=part, Degree=3, Grid=[5, 5, 5, 4])
     solids = remote["TBSFit"](Input=remote["SurfaceFit"](Input=curves))

@@ -1,5 +1,6 @@
-"""Meshes the pvpython tests build: the unit cube in Kuhn-split cells, a .vtu writer, and
-closed surfaces of implicit solids (the level set f = 0, written as binary STL)."""
+"""Meshes the pvpython tests build: the unit cube in Kuhn-split cells, a .vtu writer, closed
+surfaces of implicit solids (the level set f = 0, written as binary STL), and the small
+ellipsoid the pipeline tests fit."""
 import itertools
 
 import numpy as np
@@ -11,6 +12,13 @@ from vtkmodules.vtkIOGeometry import vtkSTLWriter
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import VTK_TETRA, vtkUnstructuredGrid
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
+
+
+def small_ellipsoid(simple):
+    """A 1.5 x 1.0 x 0.8 ellipsoid as a triangulated 12 x 8 sphere (paraview.simple proxies)."""
+    s = simple.Transform(Input=simple.Sphere(ThetaResolution=12, PhiResolution=8, Radius=1.0))
+    s.Transform.Scale = [1.5, 1.0, 0.8]
+    return simple.Triangulate(Input=s)
 
 
 def kuhn_cube_grid(n, coordinate=lambda x: x):

@@ -9,15 +9,15 @@ import pytest
 from paraview import servermanager as sm
 from paraview import simple
 
+from pillow_test_meshes import small_ellipsoid
+
 simple.LoadPlugin(os.environ["PILLOW_PLUGIN"], remote=False, ns=globals())
 OUTER_FACE = 23  # PillowTopology's last face is on the outer boundary (the +Z frustum's)
 
 
 @pytest.fixture(scope="module")
 def surfaces():
-    s = simple.Transform(Input=simple.Sphere(ThetaResolution=12, PhiResolution=8, Radius=1.0))
-    s.Transform.Scale = [1.5, 1.0, 0.8]
-    mesh = TetGenMesh(Input=simple.Triangulate(Input=s))  # noqa: F821 (added by LoadPlugin)
+    mesh = TetGenMesh(Input=small_ellipsoid(simple))  # noqa: F821 (added by LoadPlugin)
     part = PillowPartition(Input=mesh)  # noqa: F821
     curves = CurveFit(Input=part, Grid=[5, 5, 5, 4])  # noqa: F821
     fit = SurfaceFit(Input=curves, LambdaS=2e-4, ParameterCorrection=1, CorrectionReach=0.01)  # noqa: F821
