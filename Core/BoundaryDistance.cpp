@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 namespace pillow
 {
@@ -192,14 +193,15 @@ struct ParameterBoundedSurface
   std::vector<double> bounds;
   std::vector<std::array<int, 3>> triangles;
   std::vector<std::pair<int, int>> origin; // per vertex: (mesh index in add order, its vertex there)
-  int meshes = 0;
+  std::vector<Eigen::Index> meshSizes;     // per mesh added, its vertex count
 
   // The triangles (vertex ids of mesh) of a mesh; bound(v, x) is the upper bound of its vertex v
   // at position x.
   template <typename Bound>
   void add(const TetMesh& mesh, const std::vector<std::array<int, 3>>& meshTriangles, Bound&& bound)
   {
-    const int m = meshes++;
+    const int m = static_cast<int>(meshSizes.size());
+    meshSizes.push_back(mesh.vertices.rows());
     std::vector<int> id(static_cast<size_t>(mesh.vertices.rows()), -1);
     for (const std::array<int, 3>& t : meshTriangles)
     {
@@ -220,10 +222,9 @@ struct ParameterBoundedSurface
     }
   }
 
-  // With vertexDistance, also the mesh side per vertex of each mesh added (sizes: their vertex
-  // counts), NaN at vertices off the triangles.
-  TwoSidedDistance measure(const MultiPatch& mp, const std::vector<Eigen::Index>& meshSizes = {},
-    std::vector<Eigen::VectorXd>* vertexDistance = nullptr) const
+  // With vertexDistance, also the mesh side per vertex of each mesh added, NaN at vertices off
+  // the triangles.
+  TwoSidedDistance measure(const MultiPatch& mp, std::vector<Eigen::VectorXd>* vertexDistance = nullptr) const
   {
     TriMesh surface;
     surface.vertices.resize(static_cast<Eigen::Index>(vertices.size()), 3);
@@ -232,7 +233,7 @@ struct ParameterBoundedSurface
     surface.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
     for (size_t t = 0; t < triangles.size(); ++t)
       surface.triangles.row(static_cast<Eigen::Index>(t)) << triangles[t][0], triangles[t][1], triangles[t][2];
-    const Eigen::VectorXd meshToSolid = tightenLargest(mp, surface.vertices);
+    const Eigen::VectorXd meshToSolid = leastOverCopies(tightenLargest(mp, surface.vertices));
     if (vertexDistance)
     {
       vertexDistance->clear();
@@ -242,6 +243,30 @@ struct ParameterBoundedSurface
         (*vertexDistance)[origin[i].first][origin[i].second] = meshToSolid[static_cast<Eigen::Index>(i)];
     }
     return twoSidedBoundaryDistance(mp, surface, meshToSolid);
+  }
+
+  // A point on a block edge is a vertex of two or three blocks' meshes, each copy bounded from
+  // its own block's face: every copy gets the least of them (still an upper bound, and the
+  // max unchanged, as tightenLargest leaves no bound above the largest distance).
+  Eigen::VectorXd leastOverCopies(Eigen::VectorXd d) const
+  {
+    std::vector<Eigen::Index> order(vertices.size());
+    std::iota(order.begin(), order.end(), Eigen::Index(0));
+    auto key = [&](Eigen::Index i) {
+      const Eigen::Vector3d& x = vertices[static_cast<size_t>(i)];
+      return std::make_tuple(x[0], x[1], x[2]);
+    };
+    std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) { return key(a) < key(b); });
+    for (size_t i = 0; i < order.size();)
+    {
+      size_t j = i;
+      double least = d[order[i]];
+      while (j < order.size() && key(order[j]) == key(order[i]))
+        least = std::min(least, d[order[j++]]);
+      for (; i < j; ++i)
+        d[order[i]] = least;
+    }
+    return d;
   }
 
   // The bounds are loose where the fitted boundary slid far along the surface against the
@@ -384,10 +409,7 @@ TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartit
         return faces.bound(x, blockToCube(b, block.blockCoords.row(v).transpose()), b - 1);
       });
   }
-  std::vector<Eigen::Index> sizes;
-  for (int b = 1; b < kPillowBlocks; ++b)
-    sizes.push_back(partition.blocks[b].mesh.vertices.rows());
-  const TwoSidedDistance d = outer.measure(mp, sizes, vertexDistance);
+  const TwoSidedDistance d = outer.measure(mp, vertexDistance);
   if (vertexDistance) // the core block has no outer face
     vertexDistance->insert(vertexDistance->begin(),
       Eigen::VectorXd::Constant(partition.blocks[0].mesh.vertices.rows(), std::numeric_limits<double>::quiet_NaN()));

@@ -10,6 +10,7 @@
 #include "TetMesh.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace pillow
 {
@@ -43,7 +44,9 @@ struct TwoSidedDistance
   double solidToMeshRms = 0;
   /// Where each side's max is reached: the surface vertex farthest from the solids' boundary,
   /// the boundary sample farthest from the surface (the first such in their order; input units).
-  Eigen::Vector3d meshToSolidAt = Eigen::Vector3d::Zero(), solidToMeshAt = Eigen::Vector3d::Zero();
+  /// NaN where a side has no points.
+  Eigen::Vector3d meshToSolidAt = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d solidToMeshAt = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   /// Estimate of the Hausdorff distance of the two surfaces (both sides sampled).
   double max() const { return std::max(meshToSolidMax, solidToMeshMax); }
 };
@@ -64,7 +67,8 @@ TwoSidedDistance twoSidedBoundaryDistance(const MultiPatch& mp, const TriMesh& s
 /// The largest bounds are then replaced by distancesToBoundary until none left exceeds the
 /// largest of those, so the side's max is distancesToBoundary's. With vertexDistance, also that
 /// side per vertex of each partition block (in input units: the bound, or the distance where it
-/// was tightened), NaN at vertices not on an outer block face (the core block's all).
+/// was tightened; a point in several blocks gets the least of its copies' values), NaN at
+/// vertices not on an outer block face (the core block's all).
 TwoSidedDistance pillowBoundaryDistance(const MultiPatch& mp, const PillowPartitionResult& partition,
   std::vector<Eigen::VectorXd>* vertexDistance = nullptr);
 

@@ -109,29 +109,26 @@ void setDouble(vtkDataObject* d, const char* name, double value)
   d->GetFieldData()->AddArray(a);
 }
 
-// The partition handed on, each block a shallow copy (the input's stays as it was) with point
-// data BoundaryDistance: per vertex of an outer block face its distance to the solids' outer
-// boundary (input units, BoundaryDistance.h), NaN elsewhere; colour by it to see the misses.
+// The partition handed on (ShallowCopy copies every block down to its array pointers, so the
+// input's stays as it was) with point data BoundaryDistance: per vertex of an outer block face
+// its distance to the solids' outer boundary (input units, BoundaryDistance.h), NaN elsewhere;
+// colour by it to see the misses.
 vtkSmartPointer<vtkMultiBlockDataSet> withBoundaryDistance(vtkMultiBlockDataSet* partition,
   const std::vector<Eigen::VectorXd>& vertexDistance)
 {
   auto passed = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   passed->ShallowCopy(partition);
-  for (unsigned b = 0; b < partition->GetNumberOfBlocks() && b < vertexDistance.size(); ++b)
+  for (unsigned b = 0; b < passed->GetNumberOfBlocks() && b < vertexDistance.size(); ++b)
   {
-    auto* grid = vtkDataSet::SafeDownCast(partition->GetBlock(b));
+    auto* grid = vtkDataSet::SafeDownCast(passed->GetBlock(b));
     if (!grid || grid->GetNumberOfPoints() != vertexDistance[b].size())
       continue;
-    vtkSmartPointer<vtkDataSet> copy;
-    copy.TakeReference(grid->NewInstance());
-    copy->ShallowCopy(grid);
     vtkNew<vtkDoubleArray> d;
     d->SetName("BoundaryDistance");
     d->SetNumberOfValues(vertexDistance[b].size());
     for (vtkIdType i = 0; i < d->GetNumberOfValues(); ++i)
       d->SetValue(i, vertexDistance[b][i]);
-    copy->GetPointData()->AddArray(d);
-    passed->SetBlock(b, copy);
+    grid->GetPointData()->AddArray(d);
   }
   return passed;
 }

@@ -500,7 +500,10 @@ def _boundary_distance_at(solids):
     input's boundary triangles (BoundaryDistance.h)."""
     at = {"mesh_to_solid": _field(solids, "BoundaryDistanceMeshToSolidAt"),
           "solid_to_mesh": _field(solids, "BoundaryDistanceSolidToMeshAt")}
-    return None if None in at.values() else at
+    if None in at.values():
+        return None
+    # NaN (a side without points) is not JSON: null instead.
+    return {k: None if any(c != c for c in v) else v for k, v in at.items()}
 
 
 def _boundary_map(partition, stretch_rounds):
@@ -544,6 +547,8 @@ def _write_partition(blocks, path):
     w.SetFileName(path)
     w.SetInputData(blocks)
     w.SetDataModeToBinary()
+    w.SetHeaderTypeToUInt64()  # as pv.SaveData writes the partition before the fit
+    w.SetCompressorTypeToNone()
     if not w.Write():
         raise PillowError("cannot write %s" % path)
 

@@ -1,7 +1,7 @@
 """`./pillow demo` as users meet it: the whole chain on the bundled sample surface writes every
 contract file, certified, with the fitting error, boundary distance and quality of the small
 ellipsoid (pvbatch under Xvfb: it renders jacobian.png; its script namespace has numpy's max,
-hence sorted() and math below)."""
+hence sorted(), math and sets below)."""
 import json
 import math
 import os
@@ -44,8 +44,8 @@ b = r["boundary_distance_rel"]
 check(0 < b["solid_to_mesh_rms"] < b["solid_to_mesh_max"] and 0 < b["mesh_to_solid_max"]
       and b["max"] == sorted([b["mesh_to_solid_max"], b["solid_to_mesh_max"]])[-1] < 0.05,
       "boundary distance %s" % b)
-# Where the mesh side's max is reached: a vertex of the partition (its outer triangles are the
-# input's boundary the distance is measured against).
+# Where the mesh side's max is reached: an outer vertex of the partition (its outer triangles are
+# the input's boundary the distance is measured against).
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader  # noqa: E402
 from vtkmodules.vtkCommonDataModel import vtkDataSet  # noqa: E402
 at = r["boundary_distance_at"]
@@ -54,18 +54,22 @@ reader.SetFileName(os.path.join(out, "partition.vtm"))
 reader.Update()
 it = reader.GetOutput().NewIterator()
 it.InitTraversal()
-nearest, farthest, outer = float("inf"), 0.0, []
+farthest, outer, at_values = 0.0, [], []
 while not it.IsDoneWithTraversal():
     block = vtkDataSet.SafeDownCast(it.GetCurrentDataObject())
     d = block.GetPointData().GetArray("BoundaryDistance")
     check(d is not None and d.GetNumberOfTuples() == block.GetNumberOfPoints(), "BoundaryDistance on every block")
     for i in range(block.GetNumberOfPoints()):
-        nearest = sorted([nearest, math.dist(block.GetPoint(i), at["mesh_to_solid"])])[0]
-        if not math.isnan(d.GetValue(i)):
-            farthest = sorted([farthest, d.GetValue(i)])[-1]
-            outer.append(block.GetPoint(i))
+        if math.isnan(d.GetValue(i)):
+            continue
+        farthest = sorted([farthest, d.GetValue(i)])[-1]
+        outer.append(block.GetPoint(i))
+        if math.dist(block.GetPoint(i), at["mesh_to_solid"]) < 1e-12:
+            at_values.append(d.GetValue(i))
     it.GoToNextItem()
-check(nearest < 1e-12 and len(at["solid_to_mesh"]) == 3, "boundary distance at %s (%g from a vertex)" % (at, nearest))
+# The report's point is an outer vertex, and its value (in every block holding it) the largest.
+check(at_values and set(at_values) == {farthest} and len(at["solid_to_mesh"]) == 3,
+      "boundary distance at %s: values there %s, largest %g" % (at, at_values, farthest))
 # partition.vtm carries the mesh side per outer vertex (NaN inside): its largest value over the
 # outer vertices' diagonal is the report's mesh_to_solid_max.
 diag = math.dist([sorted(c)[0] for c in zip(*outer)], [sorted(c)[-1] for c in zip(*outer)])
