@@ -28,59 +28,6 @@
 
 namespace
 {
-std::string number(double v);
-
-// The surfaces stage's record (pillow::SurfaceStageRecord) as field data: HeldFaces (face
-// indices) and SurfaceFitSettings (λs, μs, correction rounds, correction reach).
-void setSurfaceStage(vtkDataObject* d, const pillow::SurfaceStageRecord& r)
-{
-  vtkNew<vtkIntArray> held;
-  held->SetName("HeldFaces");
-  for (int f : r.heldFaces)
-    held->InsertNextValue(f);
-  d->GetFieldData()->AddArray(held);
-  vtkNew<vtkDoubleArray> settings;
-  settings->SetName("SurfaceFitSettings");
-  settings->SetNumberOfComponents(4);
-  settings->InsertNextTuple4(r.lambdaS, r.muS, r.parameterCorrection, r.correctionReach);
-  d->GetFieldData()->AddArray(settings);
-}
-
-pillow::SurfaceStageRecord surfaceStage(vtkDataObject* d, int faces)
-{
-  pillow::SurfaceStageRecord r;
-  auto bad = [](const std::string& what) { throw std::runtime_error("field data " + what); };
-  if (vtkDataArray* held = d->GetFieldData()->GetArray("HeldFaces"))
-  {
-    if (held->GetNumberOfComponents() != 1)
-      bad("HeldFaces must have one component");
-    for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
-    {
-      const double f = held->GetTuple1(i);
-      if (!(f >= 0 && f < faces && f == std::floor(f)))
-        bad("HeldFaces names face " + number(f) + ", not one of 0.." + std::to_string(faces - 1));
-      r.heldFaces.push_back(static_cast<int>(f));
-    }
-    std::sort(r.heldFaces.begin(), r.heldFaces.end());
-    r.heldFaces.erase(std::unique(r.heldFaces.begin(), r.heldFaces.end()), r.heldFaces.end());
-  }
-  if (vtkDataArray* settings = d->GetFieldData()->GetArray("SurfaceFitSettings"))
-  {
-    if (settings->GetNumberOfComponents() != 4 || settings->GetNumberOfTuples() != 1)
-      bad("SurfaceFitSettings must be one tuple of 4 (λs, μs, correction rounds, reach)");
-    const double* v = settings->GetTuple4(0);
-    // SurfaceFit's own ranges (its property clamps).
-    if (!(v[0] >= 0 && v[0] <= 1 && v[1] >= 0 && v[1] <= 1 && v[2] >= 0 && v[2] <= 10 &&
-          v[2] == std::floor(v[2]) && v[3] >= 1e-4 && v[3] <= 1))
-      bad("SurfaceFitSettings out of SurfaceFit's ranges");
-    r.lambdaS = v[0];
-    r.muS = v[1];
-    r.parameterCorrection = static_cast<int>(v[2]);
-    r.correctionReach = v[3];
-  }
-  return r;
-}
-
 std::string fieldString(vtkDataObject* d, const char* name)
 {
   auto* a = d ? vtkStringArray::SafeDownCast(d->GetFieldData()->GetAbstractArray(name)) : nullptr;
@@ -147,6 +94,58 @@ std::string number(double v)
   s << v;
   return s.str();
 }
+
+// The surfaces stage's record (pillow::SurfaceStageRecord) as field data: HeldFaces (face
+// indices) and SurfaceFitSettings (λs, μs, correction rounds, correction reach).
+void setSurfaceStage(vtkDataObject* d, const pillow::SurfaceStageRecord& r)
+{
+  vtkNew<vtkIntArray> held;
+  held->SetName("HeldFaces");
+  for (int f : r.heldFaces)
+    held->InsertNextValue(f);
+  d->GetFieldData()->AddArray(held);
+  vtkNew<vtkDoubleArray> settings;
+  settings->SetName("SurfaceFitSettings");
+  settings->SetNumberOfComponents(4);
+  settings->InsertNextTuple4(r.lambdaS, r.muS, r.parameterCorrection, r.correctionReach);
+  d->GetFieldData()->AddArray(settings);
+}
+
+pillow::SurfaceStageRecord surfaceStage(vtkDataObject* d, int faces)
+{
+  pillow::SurfaceStageRecord r;
+  auto bad = [](const std::string& what) { throw std::runtime_error("field data " + what); };
+  if (vtkDataArray* held = d->GetFieldData()->GetArray("HeldFaces"))
+  {
+    if (held->GetNumberOfComponents() != 1)
+      bad("HeldFaces must have one component");
+    for (vtkIdType i = 0; i < held->GetNumberOfTuples(); ++i)
+    {
+      const double f = held->GetTuple1(i);
+      if (!(f >= 0 && f < faces && f == std::floor(f)))
+        bad("HeldFaces names face " + number(f) + ", not one of 0.." + std::to_string(faces - 1));
+      r.heldFaces.push_back(static_cast<int>(f));
+    }
+    std::sort(r.heldFaces.begin(), r.heldFaces.end());
+    r.heldFaces.erase(std::unique(r.heldFaces.begin(), r.heldFaces.end()), r.heldFaces.end());
+  }
+  if (vtkDataArray* settings = d->GetFieldData()->GetArray("SurfaceFitSettings"))
+  {
+    if (settings->GetNumberOfComponents() != 4 || settings->GetNumberOfTuples() != 1)
+      bad("SurfaceFitSettings must be one tuple of 4 (λs, μs, correction rounds, reach)");
+    const double* v = settings->GetTuple4(0);
+    // SurfaceFit's own ranges (its property clamps).
+    if (!(v[0] >= 0 && v[0] <= 1 && v[1] >= 0 && v[1] <= 1 && v[2] >= 0 && v[2] <= 10 &&
+          v[2] == std::floor(v[2]) && v[3] >= 1e-4 && v[3] <= 1))
+      bad("SurfaceFitSettings out of SurfaceFit's ranges");
+    r.lambdaS = v[0];
+    r.muS = v[1];
+    r.parameterCorrection = static_cast<int>(v[2]);
+    r.correctionReach = v[3];
+  }
+  return r;
+}
+
 } // namespace
 
 vtkPillowFitFilter::vtkPillowFitFilter()

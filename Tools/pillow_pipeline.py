@@ -550,7 +550,7 @@ def _write_partition(blocks, path):
     w.SetHeaderTypeToUInt64()  # as pv.SaveData writes the partition before the fit
     w.SetCompressorTypeToNone()
     if not w.Write():
-        raise PillowError("cannot write %s" % path)
+        raise PillowError("cannot write '%s'" % path)
 
 
 def _write_vtu(grid, path):
