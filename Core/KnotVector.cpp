@@ -134,12 +134,19 @@ bool KnotVector::isValidClamped() const
 
 KnotVector KnotVector::uniformClamped(int degree, int nCoefs)
 {
+  const int nSpans = nCoefs - degree;
+  std::vector<double> interior;
+  for (int i = 1; i < nSpans; ++i)
+    interior.push_back(static_cast<double>(i) / nSpans);
+  return clamped(degree, interior);
+}
+
+KnotVector KnotVector::clamped(int degree, const std::vector<double>& interior)
+{
   KnotVector kv;
   kv.degree = degree;
-  const int nSpans = nCoefs - degree;
   kv.knots.assign(degree + 1, 0.0);
-  for (int i = 1; i < nSpans; ++i)
-    kv.knots.push_back(static_cast<double>(i) / nSpans);
+  kv.knots.insert(kv.knots.end(), interior.begin(), interior.end());
   kv.knots.insert(kv.knots.end(), degree + 1, 1.0);
   return kv;
 }

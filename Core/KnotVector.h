@@ -40,6 +40,9 @@ struct KnotVector
 
   /// Uniform clamped knot vector on [0,1] with nCoefs basis functions (nCoefs > degree).
   static KnotVector uniformClamped(int degree, int nCoefs);
+
+  /// Clamped knot vector on [0,1] with the given interior knots (increasing, inside (0,1)).
+  static KnotVector clamped(int degree, const std::vector<double>& interior);
 };
 
 /// Boehm knot insertion on a sequence of control points (rows of P, any dimension):

@@ -3,6 +3,7 @@
 #include "BezierExtraction.h"
 #include "CertifiedJacobian.h"
 #include "CornerSpread.h"
+#include "DensityKnots.h"
 #include "ElementUntangle.h"
 #include "FitEnergies.h"
 #include "InitialSolids.h"
@@ -278,14 +279,17 @@ PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids)
 {
   if (solids.size() != static_cast<size_t>(kPillowBlocks))
     throw std::runtime_error("expected the 7 pillow solids, got " + std::to_string(solids.size()));
-  const auto core = solids[0].sizes();
-  const int degree = solids[0].basis[0].degree;
-  PillowTopology topo = buildPillowTopology({ core[0], core[1], core[2], solids[1].sizes()[2] }, degree);
+  const auto& core = solids[0].basis;
+  PillowTopology topo = buildPillowTopology({ core[0], core[1], core[2], solids[1].basis[2] });
   for (int b = 0; b < kPillowBlocks; ++b)
-    if (solids[b].sizes() != topo.sizes[b] || solids[b].degrees() != std::array<int, 3>{ degree, degree, degree })
-      throw std::runtime_error("solid " + std::to_string(b) + " does not fit the pillow layout of grid " +
-        std::to_string(core[0]) + "," + std::to_string(core[1]) + "," + std::to_string(core[2]) + "," +
-        std::to_string(solids[1].sizes()[2]));
+  {
+    const auto expected = blockKnots(topo, b);
+    for (int d = 0; d < 3; ++d)
+      if (solids[b].basis[d].degree != topo.degree || solids[b].basis[d].knots != expected[d].knots)
+        throw std::runtime_error("solid " + std::to_string(b) + " does not fit the pillow layout of grid " +
+          std::to_string(topo.grid[0]) + "," + std::to_string(topo.grid[1]) + "," +
+          std::to_string(topo.grid[2]) + "," + std::to_string(topo.grid[3]) + " (its knot vectors differ)");
+  }
   return topo;
 }
 
@@ -403,10 +407,17 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
     grid = defaultPillowGrid(partition, options.degree);
   fit.topology = buildPillowTopology(grid, options.degree);
+  if (options.knotUniformShare < 1)
+  {
+    const auto axes = densityAxisKnots(partition, grid, options.degree, options.knotUniformShare);
+    fit.topology = buildPillowTopology({ axes[0], axes[1], axes[2], fit.topology.knots[3] });
+  }
   fit.solids = initialSolids(fit.topology, partition);
   std::ostringstream s;
   s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
     << ", degree " << options.degree;
+  if (options.knotUniformShare < 1)
+    s << ", knots by the outer-face data (uniform share " << options.knotUniformShare << ")";
   logLine(fit, s.str());
 
   // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,

@@ -38,6 +38,9 @@ struct PillowFitOptions
 {
   std::array<int, 4> grid{ 0, 0, 0, 0 }; // M,N,K,L control points; 0 = chosen from the mesh
   int degree = 3;
+  // Beyond the paper: the cube axes' knots placed by the outer-face data (DensityKnots.h) with
+  // this share of the uniform density; 1 = the paper's uniform knots. The layer stays uniform.
+  double knotUniformShare = 1;
   PillowWeights weights;
   PillowValidity validity = PillowValidity::Certified;
   int maxIterations = 300;                 // GFD iterations per problem

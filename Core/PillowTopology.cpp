@@ -11,9 +11,10 @@ namespace pillow
 
 std::array<KnotVector, 3> blockKnots(const PillowTopology& topo, int block)
 {
-  const auto& n = topo.sizes[block];
-  return { KnotVector::uniformClamped(topo.degree, n[0]),
-    KnotVector::uniformClamped(topo.degree, n[1]), KnotVector::uniformClamped(topo.degree, n[2]) };
+  if (block == 0)
+    return { topo.knots[0], topo.knots[1], topo.knots[2] };
+  const auto ax = frustumFaceAxes(block);
+  return { topo.knots[ax[0]], topo.knots[ax[1]], topo.knots[3] };
 }
 
 namespace
@@ -44,9 +45,23 @@ PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree)
       throw std::invalid_argument("grid " + std::to_string(grid[0]) + "," +
         std::to_string(grid[1]) + "," + std::to_string(grid[2]) + "," + std::to_string(grid[3]) +
         " is too small for degree " + std::to_string(degree) + " (need at least degree+1 per direction)");
+  std::array<KnotVector, 4> knots;
+  for (int d = 0; d < 4; ++d)
+    knots[d] = KnotVector::uniformClamped(degree, grid[d]);
+  return buildPillowTopology(knots);
+}
+
+PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots)
+{
+  for (const KnotVector& kv : knots)
+    if (!kv.isValidClamped() || kv.degree != knots[0].degree || kv.front() != 0.0 || kv.back() != 1.0)
+      throw std::invalid_argument("pillow knot vectors must be clamped on [0,1] with one degree");
   PillowTopology t;
-  t.degree = degree;
-  t.grid = grid;
+  t.degree = knots[0].degree;
+  t.knots = knots;
+  for (int d = 0; d < 4; ++d)
+    t.grid[d] = knots[d].numBasis();
+  const std::array<int, 4>& grid = t.grid;
   std::map<Key, int> ids;
   for (int b = 0; b < kPillowBlocks; ++b)
   {

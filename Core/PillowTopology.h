@@ -1,10 +1,12 @@
 // The control-net topology of the 7 pillow solids for a grid M,N,K,L and a degree: which
 // control points of different blocks are one and the same (they sample the same cube point),
 // and the 32 block edges (curves) and 24 block faces (surfaces) fitted before the solids
-// (paper §5.2-5.3). Control points are sampled at the Greville abscissae of uniform clamped
-// knot vectors, so shared curves and faces get one shared grid.
+// (paper §5.2-5.3). Control points are sampled at the Greville abscissae of clamped knot
+// vectors, one per cube axis and one across the pillow layer, so shared curves and faces get
+// one shared grid.
 #pragma once
 
+#include "KnotVector.h"
 #include "PillowLayout.h"
 
 #include <array>
@@ -28,6 +30,9 @@ struct PillowTopology
 {
   int degree = 3;
   std::array<int, 4> grid{};
+  // Knot vectors along the cube axes x, y, z and across the pillow layer (the frusta's third
+  // local axis); every block's are among them (blockKnots). Uniform for a grid alone.
+  std::array<KnotVector, 4> knots;
   std::array<std::array<int, 3>, kPillowBlocks> sizes{};
   std::array<std::vector<int>, kPillowBlocks> globalId; // per block: local index -> global id
   int numGlobal = 0;
@@ -35,10 +40,15 @@ struct PillowTopology
   std::vector<PillowEntity> faces;  // the 24 block faces
 };
 
-/// Builds the topology; throws std::invalid_argument for a grid too small for the degree.
+/// Builds the topology on uniform knot vectors; throws std::invalid_argument for a grid too
+/// small for the degree.
 PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree);
 
-/// The uniform clamped knot vectors of a block.
+/// The same on given knot vectors (x, y, z, layer: clamped on [0,1], one degree); throws
+/// std::invalid_argument otherwise.
+PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots);
+
+/// The knot vectors of a block's three local axes, taken from the topology's four.
 std::array<KnotVector, 3> blockKnots(const PillowTopology& topo, int block);
 
 } // namespace pillow

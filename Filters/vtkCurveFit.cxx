@@ -12,6 +12,7 @@ void vtkCurveFit::ConfigureOptions(pillow::PillowFitOptions& options)
   options.correctionReach = this->CorrectionReach;
   options.weights.lambdaC = this->LambdaC;
   options.degree = this->Degree;
+  options.knotUniformShare = this->KnotUniformShare;
   for (int d = 0; d < 4; ++d)
     options.grid[d] = this->Grid[d];
 }
@@ -31,4 +32,5 @@ void vtkCurveFit::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Grid: " << this->Grid[0] << "," << this->Grid[1] << "," << this->Grid[2] << ","
      << this->Grid[3] << "\n";
   os << indent << "Degree: " << this->Degree << "\n";
+  os << indent << "KnotUniformShare: " << this->KnotUniformShare << "\n";
 }

@@ -23,6 +23,11 @@ public:
   vtkSetClampMacro(Degree, int, 1, 5);
   vtkGetMacro(Degree, int);
 
+  /// Beyond the paper: the cube axes' knots placed where the outer-face data are, with this
+  /// share of the uniform density (pillow::densityAxisKnots); 1 = the paper's uniform knots.
+  vtkSetClampMacro(KnotUniformShare, double, 0.01, 1.0);
+  vtkGetMacro(KnotUniformShare, double);
+
   vtkSetClampMacro(LambdaC, double, 0.0, 1.0);
   vtkGetMacro(LambdaC, double);
 
@@ -47,6 +52,7 @@ protected:
 
   int Grid[4] = { 0, 0, 0, 0 };
   int Degree = 3;
+  double KnotUniformShare = 1;
   double LambdaC = 1e-4;
   int ParameterCorrection = 2;
   double CorrectionReach = 0.005;

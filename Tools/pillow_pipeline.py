@@ -80,6 +80,7 @@ def parse_run_args(argv):
     p.add_argument("--surface-hold", type=float, default=1)
     p.add_argument("--correction-reach", type=float, default=0.005)
     p.add_argument("--surface-refit", choices=["on", "off"], default="off")
+    p.add_argument("--knot-uniform-share", type=float, default=1)
     try:
         opts = p.parse_args(argv)
     except SystemExit:
@@ -95,6 +96,8 @@ def parse_run_args(argv):
         raise PillowError("--parameter-correction must be in 0..10, got %d" % opts.parameter_correction)
     if not 0.0001 <= opts.correction_reach <= 1:
         raise PillowError("--correction-reach must be in 0.0001..1, got %g" % opts.correction_reach)
+    if not 0.01 <= opts.knot_uniform_share <= 1:
+        raise PillowError("--knot-uniform-share must be in 0.01..1, got %g" % opts.knot_uniform_share)
     if not 0 <= opts.surface_hold <= 1000:
         raise PillowError("--surface-hold must be in 0..1000, got %g" % opts.surface_hold)
     if not 1 <= opts.degree <= 5:
@@ -276,7 +279,7 @@ def _run_chain_into(opts, work):
     # Every fitting stage has its own constraint settings; grid and degree are the first's.
     stage_props = {"Validity": 1 if opts.validity == "certified" else 0,
                    "WeightSearch": 1 if opts.weight_search == "violations" else 0}
-    fit_props = {"Degree": opts.degree}
+    fit_props = {"Degree": opts.degree, "KnotUniformShare": opts.knot_uniform_share}
     correction_props = {"ParameterCorrection": opts.parameter_correction,
                         "CorrectionReach": opts.correction_reach}
     if opts.grid:
@@ -360,6 +363,7 @@ def _run_chain_into(opts, work):
         "parameter_correction": opts.parameter_correction,
         "surface_hold": opts.surface_hold,
         "correction_reach": opts.correction_reach,
+        "knot_uniform_share": opts.knot_uniform_share,
         "corners_relocated": bool(relocate),
         "stretch_rounds": opts.stretch_rounds,
         "boundary_map": _boundary_map(partition, opts.stretch_rounds),

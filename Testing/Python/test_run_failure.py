@@ -178,6 +178,7 @@ def test_partition_variants_are_checked_and_run():
             (("--parameter-correction", "11"), "--parameter-correction must be in 0..10, got 11"),
             (("--correction-reach", "0"), "--correction-reach must be in 0.0001..1, got 0"),
             (("--surface-hold", "2000"), "--surface-hold must be in 0..1000, got 2000"),
+            (("--knot-uniform-share", "0"), "--knot-uniform-share must be in 0.01..1, got 0"),
             (("--stretch-rounds", "101"), "--stretch-rounds must be in 0..100, got 101"),
             (("--segmentation-choice", "best"), "argument --segmentation-choice: invalid choice: 'best'"
                                                 " (choose from 'least-crushed', 'first')"),
