@@ -151,37 +151,6 @@ struct CubeFaces
   }
 };
 
-// The boundary faces of `mesh` (faces of one tet only) whose three corners v all have
-// onSurface(v). Only those faces are sorted to pair the shared ones, not all four of every tet
-// as boundaryOfTetMesh does: this runs after every fitting stage, on 10^5 tets and more.
-template <typename OnSurface>
-std::vector<std::array<int, 3>> boundaryFacesWhere(const TetMesh& mesh, OnSurface&& onSurface)
-{
-  std::vector<std::array<int, 3>> faces;
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-    for (const int* f : kTetFaces)
-    {
-      std::array<int, 3> face{ mesh.tets(t, f[0]), mesh.tets(t, f[1]), mesh.tets(t, f[2]) };
-      if (onSurface(face[0]) && onSurface(face[1]) && onSurface(face[2]))
-      {
-        std::sort(face.begin(), face.end());
-        faces.push_back(face);
-      }
-    }
-  std::sort(faces.begin(), faces.end());
-  std::vector<std::array<int, 3>> once;
-  for (size_t i = 0; i < faces.size();)
-  {
-    size_t j = i + 1;
-    while (j < faces.size() && faces[j] == faces[i])
-      ++j;
-    if (j == i + 1)
-      once.push_back(faces[i]);
-    i = j;
-  }
-  return once;
-}
-
 // An input's boundary triangles with, per vertex, an upper bound of its distance to the solids'
 // boundary (CubeFaces::bound): from the point at the vertex's own parameters, H(u_i), a few
 // steps suffice where the fitted boundary has slid tangentially against the parameters, which

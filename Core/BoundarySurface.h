@@ -11,6 +11,7 @@
 
 #include "TetMesh.h"
 
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -41,5 +42,37 @@ struct TetFace
   int local; // the face is opposite local vertex `local` of `tet`
 };
 std::vector<TetFace> sortedTetFaces(const TetMesh& mesh);
+
+/// The boundary faces of `mesh` (faces of one tet only) whose three corners v all have
+/// onSurface(v). Only those faces are sorted to pair the shared ones, not all four of every tet
+/// as boundaryOfTetMesh does: the boundary distance takes them after every fitting stage, on
+/// 10^5 tets and more.
+template <typename OnSurface>
+std::vector<std::array<int, 3>> boundaryFacesWhere(const TetMesh& mesh, OnSurface&& onSurface)
+{
+  std::vector<std::array<int, 3>> faces;
+  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
+    for (const int* f : kTetFaces)
+    {
+      std::array<int, 3> face{ mesh.tets(t, f[0]), mesh.tets(t, f[1]), mesh.tets(t, f[2]) };
+      if (onSurface(face[0]) && onSurface(face[1]) && onSurface(face[2]))
+      {
+        std::sort(face.begin(), face.end());
+        faces.push_back(face);
+      }
+    }
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::array<int, 3>> once;
+  for (size_t i = 0; i < faces.size();)
+  {
+    size_t j = i + 1;
+    while (j < faces.size() && faces[j] == faces[i])
+      ++j;
+    if (j == i + 1)
+      once.push_back(faces[i]);
+    i = j;
+  }
+  return once;
+}
 
 } // namespace pillow

@@ -1,17 +1,24 @@
 #include "DensityKnots.h"
 
+#include "BoundarySurface.h"
+
 #include <algorithm>
+#include <numeric>
 #include <stdexcept>
 
 namespace pillow
 {
 
-KnotVector densityKnots(std::vector<double> samples, int nCoefs, int degree, double uniformShare)
+KnotVector densityKnots(const std::vector<double>& samples, const std::vector<double>& weights,
+  int nCoefs, int degree, double uniformShare)
 {
   if (!(uniformShare > 0.0 && uniformShare <= 1.0))
     throw std::invalid_argument("the knots' uniform share must lie in (0,1]");
+  if (samples.size() != weights.size())
+    throw std::invalid_argument("density knots: one weight per sample");
   const int spans = nCoefs - degree;
-  if (samples.empty() || uniformShare == 1.0 || spans < 2)
+  const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
+  if (!(total > 0.0) || uniformShare == 1.0 || spans < 2)
     return KnotVector::uniformClamped(degree, nCoefs);
   // Each sample is a box of one uniform span's width centred on it, so a cluster narrower than
   // a span still gets spans of a bounded width (at most about spans times thinner than uniform),
@@ -19,24 +26,30 @@ KnotVector densityKnots(std::vector<double> samples, int nCoefs, int degree, dou
   // Boxes reaching past an end are folded back (mirror samples), so evenly spread data give
   // uniform knots rather than wider end spans.
   const double h = 1.0 / spans;
-  const size_t count = samples.size();
-  for (size_t i = 0; i < count; ++i)
+  std::vector<std::pair<double, double>> boxes;
+  for (size_t i = 0; i < samples.size(); ++i)
   {
+    boxes.emplace_back(samples[i], weights[i]);
     if (samples[i] < 0.5 * h)
-      samples.push_back(-samples[i]);
+      boxes.emplace_back(-samples[i], weights[i]);
     if (samples[i] > 1.0 - 0.5 * h)
-      samples.push_back(2.0 - samples[i]);
+      boxes.emplace_back(2.0 - samples[i], weights[i]);
   }
-  std::sort(samples.begin(), samples.end());
-  const double n = static_cast<double>(count);
+  std::sort(boxes.begin(), boxes.end());
+  std::vector<double> centre(boxes.size()), before(boxes.size() + 1, 0.0);
+  for (size_t i = 0; i < boxes.size(); ++i)
+  {
+    centre[i] = boxes[i].first;
+    before[i + 1] = before[i] + boxes[i].second;
+  }
   auto dataMass = [&](double x) {
-    // Σ_i clamp((x - s_i)/h + 1/2, 0, 1): samples left of x - h/2 count whole, those within h/2 in part.
-    const auto lo = std::lower_bound(samples.begin(), samples.end(), x - 0.5 * h);
-    const auto hi = std::upper_bound(lo, samples.end(), x + 0.5 * h);
-    double m = static_cast<double>(lo - samples.begin());
-    for (auto it = lo; it != hi; ++it)
-      m += (x - *it) / h + 0.5;
-    return m / n;
+    // Boxes left of x count whole, those over x in part.
+    const size_t lo = std::lower_bound(centre.begin(), centre.end(), x - 0.5 * h) - centre.begin();
+    const size_t hi = std::upper_bound(centre.begin() + lo, centre.end(), x + 0.5 * h) - centre.begin();
+    double m = before[lo];
+    for (size_t i = lo; i < hi; ++i)
+      m += boxes[i].second * ((x - centre[i]) / h + 0.5);
+    return m;
   };
   const double m0 = dataMass(0.0), m1 = dataMass(1.0);
   auto mass = [&](double x) {
@@ -62,23 +75,36 @@ KnotVector densityKnots(std::vector<double> samples, int nCoefs, int degree, dou
 std::array<KnotVector, 3> densityAxisKnots(const PillowPartitionResult& partition,
   const std::array<int, 4>& grid, int degree, double uniformShare)
 {
-  std::array<std::vector<double>, 3> samples;
+  std::array<std::vector<double>, 3> samples, weights;
   for (int b = 1; b < kPillowBlocks; ++b)
   {
     const auto ax = frustumFaceAxes(b);
+    const TetMesh& mesh = partition.blocks[b].mesh;
     const Eigen::MatrixX3d& s = partition.blocks[b].blockCoords;
+    // Area rather than vertex count: the mesh's own grading would otherwise move the knots.
+    Eigen::VectorXd area = Eigen::VectorXd::Zero(s.rows());
+    for (const auto& f : boundaryFacesWhere(mesh, [&](int v) { return s(v, 2) == 0.0; }))
+    {
+      const Eigen::RowVector3d e1 = mesh.vertices.row(f[1]) - mesh.vertices.row(f[0]);
+      const Eigen::RowVector3d e2 = mesh.vertices.row(f[2]) - mesh.vertices.row(f[0]);
+      const double third = e1.cross(e2).norm() / 6.0;
+      for (int v : f)
+        area[v] += third;
+    }
     for (Eigen::Index v = 0; v < s.rows(); ++v)
     {
-      const bool onOuterFace = s(v, 2) == 0.0;
       const bool onFaceEdge = s(v, 0) <= 0.0 || s(v, 0) >= 1.0 || s(v, 1) <= 0.0 || s(v, 1) >= 1.0;
-      if (onOuterFace && !onFaceEdge)
+      if (area[v] > 0.0 && !onFaceEdge)
         for (int l = 0; l < 2; ++l)
+        {
           samples[ax[l]].push_back(s(v, l));
+          weights[ax[l]].push_back(area[v]);
+        }
     }
   }
   std::array<KnotVector, 3> knots;
   for (int a = 0; a < 3; ++a)
-    knots[a] = densityKnots(std::move(samples[a]), grid[a], degree, uniformShare);
+    knots[a] = densityKnots(samples[a], weights[a], grid[a], degree, uniformShare);
   return knots;
 }
 

@@ -417,7 +417,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
     << ", degree " << options.degree;
   if (options.knotUniformShare < 1)
-    s << ", knots by the outer-face data (uniform share " << options.knotUniformShare << ")";
+    s << ", knots by the outer surface's area (uniform share " << options.knotUniformShare << ")";
   logLine(fit, s.str());
 
   // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,

@@ -38,8 +38,9 @@ struct PillowFitOptions
 {
   std::array<int, 4> grid{ 0, 0, 0, 0 }; // M,N,K,L control points; 0 = chosen from the mesh
   int degree = 3;
-  // Beyond the paper: the cube axes' knots placed by the outer-face data (DensityKnots.h) with
-  // this share of the uniform density; 1 = the paper's uniform knots. The layer stays uniform.
+  // Beyond the paper: the cube axes' knots placed by the outer surface's area (DensityKnots.h),
+  // with this share of the uniform density; 1 = the paper's uniform knots. The layer's stay
+  // uniform.
   double knotUniformShare = 1;
   PillowWeights weights;
   PillowValidity validity = PillowValidity::Certified;

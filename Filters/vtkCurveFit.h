@@ -23,8 +23,8 @@ public:
   vtkSetClampMacro(Degree, int, 1, 5);
   vtkGetMacro(Degree, int);
 
-  /// Beyond the paper: the cube axes' knots placed where the outer-face data are, with this
-  /// share of the uniform density (pillow::densityAxisKnots); 1 = the paper's uniform knots.
+  /// Beyond the paper: the cube axes' knots placed by the outer surface's area, with this share
+  /// of the uniform density (pillow::densityAxisKnots); 1 = the paper's uniform knots.
   vtkSetClampMacro(KnotUniformShare, double, 0.01, 1.0);
   vtkGetMacro(KnotUniformShare, double);
 

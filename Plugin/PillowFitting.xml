@@ -16,7 +16,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="KnotUniformShare" command="SetKnotUniformShare" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
-        <Documentation>Beyond the paper: where the knots of the cube's three axes lie. 1: uniform knots, as in the paper. Below 1: each axis's knot spans hold equal shares of a density mixing the uniform one (this share) with where the outer-face vertices lie along that axis, so features that the face maps crowd into a small part of a face (fingers, fins) get narrower spans. The knots across the pillow layer stay uniform; shared curves and faces keep one grid.</Documentation>
+        <Documentation>Beyond the paper: where the knots of the cube's three axes lie. 1: uniform knots, as in the paper. Below 1: each axis's knot spans hold equal shares of a density mixing the uniform one (this share) with the outer surface's area per unit of that axis, so features that the face maps crowd into a small part of a face (fingers, fins) get narrower spans. The knots across the pillow layer stay uniform; shared curves and faces keep one grid.</Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="LambdaC" command="SetLambdaC" number_of_elements="1" default_values="0.0001">
         <DoubleRangeDomain name="range" min="0" max="1"/>

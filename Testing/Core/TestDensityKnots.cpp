@@ -1,5 +1,6 @@
-// Knots placed by the outer-face data (DensityKnots.h): known answers for a cluster, the
-// uniform limit, bounded spans, and a pillow topology and initial solids on such knots.
+// Knots placed by the outer surface's area (DensityKnots.h): known answers for clusters, the
+// uniform limit, bounded spans, area rather than vertex count, and a pillow topology and
+// initial solids on such knots.
 #include "DensityKnots.h"
 #include "InitialSolids.h"
 #include "PillowFitting.h"
@@ -11,6 +12,8 @@ using namespace pillow;
 
 namespace
 {
+std::vector<double> ones(size_t n) { return std::vector<double>(n, 1.0); }
+
 void expectInterior(const KnotVector& kv, const std::vector<double>& interior, double tol)
 {
   ASSERT_TRUE(kv.isValidClamped());
@@ -24,16 +27,26 @@ TEST(DensityKnots, ClusterGetsTheSpansOfItsMass)
 {
   // Every sample at 0.25: its box [0.125, 0.375] holds the data half of the density
   // 0.5 x + 0.5 clamp((x - 0.125)/0.25, 0, 1), whose quarters end at 0.2, 0.3 and 0.5.
-  const KnotVector kv = densityKnots(std::vector<double>(50, 0.25), 7, 3, 0.5);
+  const KnotVector kv = densityKnots(std::vector<double>(50, 0.25), ones(50), 7, 3, 0.5);
   expectInterior(kv, { 0.2, 0.3, 0.5 }, 1e-14);
+}
+
+TEST(DensityKnots, WeightsShareTheMass)
+{
+  // Boxes [0.125, 0.375] with 3/4 of the data mass and [0.625, 0.875] with 1/4: the density
+  // 0.5 + 0.5 * (3 on the first box, 1 on the second) has its quarters end at 7/32, 11/32, 11/16.
+  const KnotVector kv = densityKnots({ 0.25, 0.75 }, { 3, 1 }, 7, 3, 0.5);
+  expectInterior(kv, { 7.0 / 32, 11.0 / 32, 11.0 / 16 }, 1e-14);
 }
 
 TEST(DensityKnots, UniformShareOneAndNoDataGiveUniformKnots)
 {
   const KnotVector u = KnotVector::uniformClamped(3, 9);
-  EXPECT_EQ(densityKnots({ 0.1, 0.1, 0.2 }, 9, 3, 1.0).knots, u.knots);
-  EXPECT_EQ(densityKnots({}, 9, 3, 0.3).knots, u.knots);
-  EXPECT_THROW(densityKnots({ 0.5 }, 9, 3, 0.0), std::invalid_argument);
+  EXPECT_EQ(densityKnots({ 0.1, 0.1, 0.2 }, ones(3), 9, 3, 1.0).knots, u.knots);
+  EXPECT_EQ(densityKnots({}, {}, 9, 3, 0.3).knots, u.knots);
+  EXPECT_EQ(densityKnots({ 0.5 }, { 0.0 }, 9, 3, 0.3).knots, u.knots);
+  EXPECT_THROW(densityKnots({ 0.5 }, ones(1), 9, 3, 0.0), std::invalid_argument);
+  EXPECT_THROW(densityKnots({ 0.5 }, ones(2), 9, 3, 0.5), std::invalid_argument);
 }
 
 TEST(DensityKnots, EvenlySpreadDataGiveNearlyUniformKnots)
@@ -41,7 +54,7 @@ TEST(DensityKnots, EvenlySpreadDataGiveNearlyUniformKnots)
   std::vector<double> s;
   for (int i = 1; i < 1000; ++i)
     s.push_back(i / 1000.0);
-  const KnotVector kv = densityKnots(s, 13, 3, 0.3);
+  const KnotVector kv = densityKnots(s, ones(s.size()), 13, 3, 0.3);
   for (int j = 1; j < 10; ++j)
     EXPECT_NEAR(kv.knots[3 + j], j / 10.0, 2e-3);
   // Symmetric data, symmetric knots.
@@ -55,7 +68,7 @@ TEST(DensityKnots, SpansStayDistinctAndBoundedOnAPointMass)
   // 1 / (spans (a + (1 - a) spans)) however the data cluster.
   const int spans = 10;
   const double a = 0.1;
-  const KnotVector kv = densityKnots(std::vector<double>(1000, 0.6), spans + 3, 3, a);
+  const KnotVector kv = densityKnots(std::vector<double>(1000, 0.6), ones(1000), spans + 3, 3, a);
   ASSERT_TRUE(kv.isValidClamped());
   for (int j = 0; j < spans; ++j)
     EXPECT_GE(kv.knots[4 + j] - kv.knots[3 + j], (1.0 / spans) / (a + (1 - a) * spans) - 1e-12);
@@ -64,8 +77,8 @@ TEST(DensityKnots, SpansStayDistinctAndBoundedOnAPointMass)
 TEST(DensityKnots, AxesTakeTheOuterFacesInnerVertices)
 {
   PillowPartitionResult p = test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) { return c; });
-  // Move every outer-face vertex off the face edges to (0.25, 0.25); the edges' vertices
-  // (at 0 or 1) must not count, so each axis gets the cluster's knots.
+  // Move every outer-face vertex off the face edges to (0.25, 0.25) (their areas stay); the
+  // edges' vertices (at 0 or 1) must not count, so each axis gets the cluster's knots.
   test::forOuterVertices(p, [&](int b, Eigen::Index v) {
     auto s = p.blocks[b].blockCoords.row(v);
     if (s(0) > 0 && s(0) < 1 && s(1) > 0 && s(1) < 1)
@@ -74,6 +87,22 @@ TEST(DensityKnots, AxesTakeTheOuterFacesInnerVertices)
   const auto axes = densityAxisKnots(p, { 7, 7, 7, 5 }, 3, 0.5);
   for (int a = 0; a < 3; ++a)
     expectInterior(axes[a], { 0.2, 0.3, 0.5 }, 1e-14);
+}
+
+TEST(DensityKnots, AxesFollowTheSurfaceAreaNotTheVertexCount)
+{
+  // The physical cube stretched threefold along x below x = 1/2: the outer faces carrying x
+  // have 3/4 of their area there, on half of the vertices. With share 0.3 the density is
+  // 0.3 + 0.7 * 1.5 below 1/2, so the middle knot of x lies near 0.5 / 1.35 = 0.37; y and z,
+  // whose rows of vertices all carry the same area, keep it at 1/2.
+  const PillowPartitionResult p = test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) {
+    return Eigen::Vector3d(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
+  });
+  const auto axes = densityAxisKnots(p, { 7, 7, 7, 5 }, 3, 0.3);
+  EXPECT_GT(axes[0].knots[5], 0.33);
+  EXPECT_LT(axes[0].knots[5], 0.42);
+  EXPECT_NEAR(axes[1].knots[5], 0.5, 1e-9);
+  EXPECT_NEAR(axes[2].knots[5], 0.5, 1e-9);
 }
 
 TEST(DensityKnots, PillowTopologyOnThemIsConformingAndSamplesTheMap)
@@ -138,5 +167,5 @@ TEST(DensityKnots, InitialSolidsOnThemShareTheirGrids)
       else
         EXPECT_EQ(first.row(id), fit.solids[b].coefs.row(l)); // bit-identical where shared
     }
-  EXPECT_NE(fit.log.find("knots by the outer-face data (uniform share 0.3)"), std::string::npos);
+  EXPECT_NE(fit.log.find("knots by the outer surface's area (uniform share 0.3)"), std::string::npos);
 }
