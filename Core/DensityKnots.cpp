@@ -16,15 +16,20 @@ KnotVector densityKnots(const std::vector<double>& samples, const std::vector<do
     throw std::invalid_argument("the knots' uniform share must lie in (0,1]");
   if (samples.size() != weights.size())
     throw std::invalid_argument("density knots: one weight per sample");
+  for (size_t i = 0; i < samples.size(); ++i)
+    if (!(samples[i] >= 0.0 && samples[i] <= 1.0 && weights[i] >= 0.0))
+      throw std::invalid_argument("density knots: samples must lie in [0,1] with weights >= 0");
   const int spans = nCoefs - degree;
   const double total = std::accumulate(weights.begin(), weights.end(), 0.0);
   if (!(total > 0.0) || uniformShare == 1.0 || spans < 2)
     return KnotVector::uniformClamped(degree, nCoefs);
   // Each sample is a box of one uniform span's width centred on it, so a cluster narrower than
-  // a span still gets spans of a bounded width (at most about spans times thinner than uniform),
-  // and the mass function is continuous and strictly increasing: the knots are distinct.
-  // Boxes reaching past an end are folded back (mirror samples), so evenly spread data give
-  // uniform knots rather than wider end spans.
+  // a span still gets spans of a bounded width, and the mass function is continuous and
+  // strictly increasing: the knots are distinct. Boxes reaching past an end are folded back
+  // (mirror samples), so evenly spread data give uniform knots rather than wider end spans.
+  // The data density is then at most spans (2 spans within half a span of an end, where a box
+  // and its mirror overlap), so no span is thinner than 1 / (spans (share + k (1 - share) spans)),
+  // k = 1 inside, 2 at the ends.
   const double h = 1.0 / spans;
   std::vector<std::pair<double, double>> boxes;
   for (size_t i = 0; i < samples.size(); ++i)
@@ -92,15 +97,12 @@ std::array<KnotVector, 3> densityAxisKnots(const PillowPartitionResult& partitio
         area[v] += third;
     }
     for (Eigen::Index v = 0; v < s.rows(); ++v)
-    {
-      const bool onFaceEdge = s(v, 0) <= 0.0 || s(v, 0) >= 1.0 || s(v, 1) <= 0.0 || s(v, 1) >= 1.0;
-      if (area[v] > 0.0 && !onFaceEdge)
+      if (area[v] > 0.0)
         for (int l = 0; l < 2; ++l)
         {
           samples[ax[l]].push_back(s(v, l));
           weights[ax[l]].push_back(area[v]);
         }
-    }
   }
   std::array<KnotVector, 3> knots;
   for (int a = 0; a < 3; ++a)

@@ -15,12 +15,13 @@ namespace pillow
 /// the interior knots split [0,1] into spans of equal mass under the density
 ///   uniformShare * 1 + (1 - uniformShare) * (outer surface area per unit of the axis),
 /// the area from the four outer faces that carry the axis, each outer-face vertex standing for
-/// a third of its triangles' area (vertices on the faces' edges left out). uniformShare in
-/// (0,1]; 1 gives the uniform knots. Axes without such vertices stay uniform.
+/// a third of its triangles' area. uniformShare in (0,1]; 1 gives the uniform knots. Axes
+/// without such vertices stay uniform.
 std::array<KnotVector, 3> densityAxisKnots(const PillowPartitionResult& partition,
   const std::array<int, 4>& grid, int degree, double uniformShare);
 
-/// The same for one axis from parameter samples in [0,1] with weights >= 0 (not all 0).
+/// The same for one axis from parameter samples in [0,1] with weights >= 0 (all 0: uniform
+/// knots); throws std::invalid_argument otherwise.
 KnotVector densityKnots(const std::vector<double>& samples, const std::vector<double>& weights,
   int nCoefs, int degree, double uniformShare);
 

@@ -280,7 +280,15 @@ PillowTopology topologyOfSolids(const std::vector<BSplineSolid>& solids)
   if (solids.size() != static_cast<size_t>(kPillowBlocks))
     throw std::runtime_error("expected the 7 pillow solids, got " + std::to_string(solids.size()));
   const auto& core = solids[0].basis;
-  PillowTopology topo = buildPillowTopology({ core[0], core[1], core[2], solids[1].basis[2] });
+  PillowTopology topo;
+  try
+  {
+    topo = buildPillowTopology({ core[0], core[1], core[2], solids[1].basis[2] });
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::runtime_error(std::string("solids 0 and 1 do not fit the pillow layout: ") + e.what());
+  }
   for (int b = 0; b < kPillowBlocks; ++b)
   {
     const auto expected = blockKnots(topo, b);
@@ -406,12 +414,13 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   std::array<int, 4> grid = options.grid;
   if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
     grid = defaultPillowGrid(partition, options.degree);
-  fit.topology = buildPillowTopology(grid, options.degree);
+  std::array<KnotVector, 4> knots = uniformPillowKnots(grid, options.degree);
   if (options.knotUniformShare < 1)
   {
     const auto axes = densityAxisKnots(partition, grid, options.degree, options.knotUniformShare);
-    fit.topology = buildPillowTopology({ axes[0], axes[1], axes[2], fit.topology.knots[3] });
+    std::copy(axes.begin(), axes.end(), knots.begin());
   }
+  fit.topology = buildPillowTopology(knots);
   fit.solids = initialSolids(fit.topology, partition);
   std::ostringstream s;
   s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]

@@ -41,7 +41,7 @@ struct PillowFitOptions
   // Beyond the paper: the cube axes' knots placed by the outer surface's area (DensityKnots.h),
   // with this share of the uniform density; 1 = the paper's uniform knots. The layer's stay
   // uniform.
-  double knotUniformShare = 1;
+  double knotUniformShare = 0.3;
   PillowWeights weights;
   PillowValidity validity = PillowValidity::Certified;
   int maxIterations = 300;                 // GFD iterations per problem

@@ -38,7 +38,7 @@ void addUnique(std::vector<PillowEntity>& list, std::map<std::vector<int>, int>&
 }
 } // namespace
 
-PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree)
+std::array<KnotVector, 4> uniformPillowKnots(const std::array<int, 4>& grid, int degree)
 {
   for (int g : grid)
     if (g < degree + 1 || degree < 1)
@@ -48,7 +48,12 @@ PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree)
   std::array<KnotVector, 4> knots;
   for (int d = 0; d < 4; ++d)
     knots[d] = KnotVector::uniformClamped(degree, grid[d]);
-  return buildPillowTopology(knots);
+  return knots;
+}
+
+PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree)
+{
+  return buildPillowTopology(uniformPillowKnots(grid, degree));
 }
 
 PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots)

@@ -40,8 +40,11 @@ struct PillowTopology
   std::vector<PillowEntity> faces;  // the 24 block faces
 };
 
-/// Builds the topology on uniform knot vectors; throws std::invalid_argument for a grid too
-/// small for the degree.
+/// Uniform knot vectors for a grid (x, y, z, layer); throws std::invalid_argument for a grid
+/// too small for the degree.
+std::array<KnotVector, 4> uniformPillowKnots(const std::array<int, 4>& grid, int degree);
+
+/// Builds the topology on uniformPillowKnots(grid, degree).
 PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree);
 
 /// The same on given knot vectors (x, y, z, layer: clamped on [0,1], one degree); throws

@@ -52,7 +52,7 @@ protected:
 
   int Grid[4] = { 0, 0, 0, 0 };
   int Degree = 3;
-  double KnotUniformShare = 1;
+  double KnotUniformShare = 0.3;
   double LambdaC = 1e-4;
   int ParameterCorrection = 2;
   double CorrectionReach = 0.005;

@@ -14,7 +14,7 @@
         <IntRangeDomain name="range" min="1" max="5"/>
         <Documentation>Polynomial degree of the B-spline solids in each direction (clamped knot vectors).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="KnotUniformShare" command="SetKnotUniformShare" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="KnotUniformShare" command="SetKnotUniformShare" number_of_elements="1" default_values="0.3">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>Beyond the paper: where the knots of the cube's three axes lie. 1: uniform knots, as in the paper. Below 1: each axis's knot spans hold equal shares of a density mixing the uniform one (this share) with the outer surface's area per unit of that axis, so features that the face maps crowd into a small part of a face (fingers, fins) get narrower spans. The knots across the pillow layer stay uniform; shared curves and faces keep one grid.</Documentation>
       </DoubleVectorProperty>

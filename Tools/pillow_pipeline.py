@@ -80,7 +80,7 @@ def parse_run_args(argv):
     p.add_argument("--surface-hold", type=float, default=1)
     p.add_argument("--correction-reach", type=float, default=0.005)
     p.add_argument("--surface-refit", choices=["on", "off"], default="off")
-    p.add_argument("--knot-uniform-share", type=float, default=1)
+    p.add_argument("--knot-uniform-share", type=float, default=0.3)
     try:
         opts = p.parse_args(argv)
     except SystemExit:

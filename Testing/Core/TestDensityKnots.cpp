@@ -64,45 +64,66 @@ TEST(DensityKnots, EvenlySpreadDataGiveNearlyUniformKnots)
 
 TEST(DensityKnots, SpansStayDistinctAndBoundedOnAPointMass)
 {
-  // The mass function's slope is at most a + (1 - a) * spans, so no span is thinner than
-  // 1 / (spans (a + (1 - a) spans)) however the data cluster.
+  // The data density is at most spans, twice that within half a span of an end (a box and its
+  // mirror), so no span is thinner than 1 / (spans (a + k (1 - a) spans)), k = 1 or 2; a point
+  // mass at an end reaches the bound.
   const int spans = 10;
   const double a = 0.1;
-  const KnotVector kv = densityKnots(std::vector<double>(1000, 0.6), ones(1000), spans + 3, 3, a);
-  ASSERT_TRUE(kv.isValidClamped());
-  for (int j = 0; j < spans; ++j)
-    EXPECT_GE(kv.knots[4 + j] - kv.knots[3 + j], (1.0 / spans) / (a + (1 - a) * spans) - 1e-12);
+  auto narrowest = [&](double at) {
+    const KnotVector kv = densityKnots(std::vector<double>(1000, at), ones(1000), spans + 3, 3, a);
+    EXPECT_TRUE(kv.isValidClamped());
+    double w = 1;
+    for (int j = 0; j < spans; ++j)
+      w = std::min(w, kv.knots[4 + j] - kv.knots[3 + j]);
+    return w;
+  };
+  EXPECT_GE(narrowest(0.6), 1.0 / (spans * (a + (1 - a) * spans)) - 1e-12);
+  EXPECT_NEAR(narrowest(0.001), 1.0 / (spans * (a + 2 * (1 - a) * spans)), 1e-12);
+  EXPECT_THROW(densityKnots({ 1.5 }, ones(1), 9, 3, 0.5), std::invalid_argument);
+  EXPECT_THROW(densityKnots({ 0.5 }, { -1.0 }, 9, 3, 0.5), std::invalid_argument);
 }
 
-TEST(DensityKnots, AxesTakeTheOuterFacesInnerVertices)
+TEST(DensityKnots, AxesTakeEveryOuterFaceVertex)
 {
   PillowPartitionResult p = test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) { return c; });
-  // Move every outer-face vertex off the face edges to (0.25, 0.25) (their areas stay); the
-  // edges' vertices (at 0 or 1) must not count, so each axis gets the cluster's knots.
+  // Every outer-face vertex moved to (0.25, 0.25) in its block (its triangles' areas stay):
+  // each axis gets the cluster's knots.
   test::forOuterVertices(p, [&](int b, Eigen::Index v) {
-    auto s = p.blocks[b].blockCoords.row(v);
-    if (s(0) > 0 && s(0) < 1 && s(1) > 0 && s(1) < 1)
-      s(0) = s(1) = 0.25;
+    p.blocks[b].blockCoords(v, 0) = p.blocks[b].blockCoords(v, 1) = 0.25;
   });
   const auto axes = densityAxisKnots(p, { 7, 7, 7, 5 }, 3, 0.5);
   for (int a = 0; a < 3; ++a)
     expectInterior(axes[a], { 0.2, 0.3, 0.5 }, 1e-14);
+  // As placed, the evenly spread vertices give the uniform knots.
+  const auto even = densityAxisKnots(
+    test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) { return c; }), { 7, 7, 7, 5 }, 3, 0.3);
+  for (int a = 0; a < 3; ++a)
+    expectInterior(even[a], { 0.25, 0.5, 0.75 }, 1e-14);
 }
+
+namespace
+{
+// The physical cube stretched threefold along x below x = 1/2 (a grid line of the meshes).
+PillowPartitionResult stretchedPartition()
+{
+  return test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) {
+    return Eigen::Vector3d(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
+  });
+}
+} // namespace
 
 TEST(DensityKnots, AxesFollowTheSurfaceAreaNotTheVertexCount)
 {
-  // The physical cube stretched threefold along x below x = 1/2: the outer faces carrying x
-  // have 3/4 of their area there, on half of the vertices. With share 0.3 the density is
-  // 0.3 + 0.7 * 1.5 below 1/2, so the middle knot of x lies near 0.5 / 1.35 = 0.37; y and z,
-  // whose rows of vertices all carry the same area, keep it at 1/2.
-  const PillowPartitionResult p = test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) {
-    return Eigen::Vector3d(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
-  });
-  const auto axes = densityAxisKnots(p, { 7, 7, 7, 5 }, 3, 0.3);
-  EXPECT_GT(axes[0].knots[5], 0.33);
-  EXPECT_LT(axes[0].knots[5], 0.42);
-  EXPECT_NEAR(axes[1].knots[5], 0.5, 1e-9);
-  EXPECT_NEAR(axes[2].knots[5], 0.5, 1e-9);
+  // The four faces carrying x have 3/4 of their area below 1/2, on half of the vertices. In a
+  // triangulated grid each column of vertices gets half of the strips beside it, so along x
+  // the columns x = j/6 weigh (1.5, 3, 3, 2, 1, 1, 0.5)/6. With share 0.3 and boxes of 1/4
+  // (4 spans) the mass is x + 7/120 over [1/8, 5/24], 22x/15 - 7/120 over [3/8, 11/24] and
+  // x + 49/360 over [13/24, 5/8]: knots 23/120, 67/176, 221/360 (0.25, 0.5, 0.75 by count).
+  // y and z, whose rows all carry the same area, stay uniform.
+  const auto axes = densityAxisKnots(stretchedPartition(), { 7, 7, 7, 5 }, 3, 0.3);
+  expectInterior(axes[0], { 23.0 / 120, 67.0 / 176, 221.0 / 360 }, 1e-14);
+  expectInterior(axes[1], { 0.25, 0.5, 0.75 }, 1e-14);
+  expectInterior(axes[2], { 0.25, 0.5, 0.75 }, 1e-14);
 }
 
 TEST(DensityKnots, PillowTopologyOnThemIsConformingAndSamplesTheMap)
@@ -148,24 +169,27 @@ TEST(DensityKnots, PillowTopologyOnThemIsConformingAndSamplesTheMap)
   EXPECT_THROW(topologyOfSolids(solids), std::runtime_error);
 }
 
-TEST(DensityKnots, InitialSolidsOnThemShareTheirGrids)
+TEST(DensityKnots, InitialSolidsSampleTheMapOnThem)
 {
-  const PillowPartitionResult p =
-    test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) { return c; });
+  const PillowPartitionResult p = stretchedPartition();
   PillowFitOptions o;
   o.grid = { 7, 7, 7, 5 };
   o.knotUniformShare = 0.3;
   const PillowFit fit = pillowInitialSolids(p, o);
-  EXPECT_NE(fit.topology.knots[0].knots, KnotVector::uniformClamped(3, 7).knots);
-  Eigen::MatrixX3d first = Eigen::MatrixX3d::Constant(fit.topology.numGlobal, 3, std::nan(""));
-  for (int b = 0; b < kPillowBlocks; ++b)
-    for (Eigen::Index l = 0; l < fit.solids[b].coefs.rows(); ++l)
-    {
-      const int id = fit.topology.globalId[b][l];
-      if (std::isnan(first(id, 0)))
-        first.row(id) = fit.solids[b].coefs.row(l);
-      else
-        EXPECT_EQ(first.row(id), fit.solids[b].coefs.row(l)); // bit-identical where shared
-    }
+  expectInterior(fit.topology.knots[0], { 23.0 / 120, 67.0 / 176, 221.0 / 360 }, 1e-14);
+  expectInterior(fit.topology.knots[3], { 0.5 }, 0);
+  EXPECT_EQ(fit.solids[0].basis[0].knots, fit.topology.knots[0].knots);
+  // The core's block map is affine and the stretch is linear on each side of a grid line of its
+  // mesh, so its control points are the map's values at the Greville points, exactly.
+  const BSplineSolid& core = fit.solids[0];
+  const auto g0 = core.basis[0].greville(), g1 = core.basis[1].greville(), g2 = core.basis[2].greville();
+  for (int k = 0; k < 7; ++k)
+    for (int j = 0; j < 7; ++j)
+      for (int i = 0; i < 7; ++i)
+      {
+        const Eigen::Vector3d c = blockToCube(0, Eigen::Vector3d(g0[i], g1[j], g2[k]));
+        const Eigen::Vector3d x(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
+        EXPECT_LT((core.coefs.row(core.index(i, j, k)).transpose() - x).norm(), 1e-14);
+      }
   EXPECT_NE(fit.log.find("knots by the outer surface's area (uniform share 0.3)"), std::string::npos);
 }

@@ -107,6 +107,9 @@ TEST(ScaledJacobianBarrier, RaisePassLiftsAPinchedPillowEdgeAndKeepsTheBoundary)
   PillowFitOptions o;
   o.grid = { 6, 6, 6, 4 };
   o.maxIterations = 100;
+  // Uniform knots: the volume bounds below were measured on them (on the density knots the
+  // held pass changes the volume by 2.7e-5, the tangent slides by 2.0e-5).
+  o.knotUniformShare = 1;
   PillowFit fit = pillowInitialSolids(p, o);
   const double healthy = assessQuality(fit.solids).minScaledJacobian;
   // The failure mode of the real models: at an outer cube corner, the first control point of
