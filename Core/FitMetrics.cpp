@@ -16,11 +16,13 @@ double diagonalOf(const Eigen::MatrixX3d& v)
 }
 
 template <typename Eval>
-FitError errorOver(const Eigen::MatrixX3d& vertices, Eval&& eval)
+FitError errorOver(const Eigen::MatrixX3d& vertices, Eval&& eval, Eigen::VectorXd* distances = nullptr)
 {
   Eigen::VectorXd d(vertices.rows());
   for (Eigen::Index i = 0; i < vertices.rows(); ++i)
     d[i] = (eval(i) - vertices.row(i).transpose()).norm();
+  if (distances)
+    *distances = d;
   return relativeFitError(d, vertices);
 }
 
@@ -54,18 +56,18 @@ FitError relativeFitError(const Eigen::VectorXd& distances, const Eigen::MatrixX
 }
 
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& cubeCoords)
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& cubeCoords, Eigen::VectorXd* distances)
 {
   return errorOver(vertices, [&](Eigen::Index i) {
     const Eigen::Vector3d c = cubeCoords.row(i).transpose();
     const int b = blockOfCubePoint(c);
     const Eigen::Vector3d s = cubeToBlock(b, c).cwiseMax(0.0).cwiseMin(1.0);
     return evaluateSolid(solids[b], s, 0).x;
-  });
+  }, distances);
 }
 
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
-  const PillowPartitionResult& partition)
+  const PillowPartitionResult& partition, std::vector<Eigen::VectorXd>* vertexError)
 {
   Eigen::Index n = 0;
   for (const auto& b : partition.blocks)
@@ -78,7 +80,19 @@ FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
     cube.middleRows(n, b.cubeCoords.rows()) = b.cubeCoords;
     n += b.mesh.vertices.rows();
   }
-  return pillowFittingError(solids, vertices, cube);
+  Eigen::VectorXd all;
+  const FitError e = pillowFittingError(solids, vertices, cube, vertexError ? &all : nullptr);
+  if (vertexError)
+  {
+    vertexError->clear();
+    n = 0;
+    for (const auto& b : partition.blocks)
+    {
+      vertexError->push_back(all.segment(n, b.mesh.vertices.rows()));
+      n += b.mesh.vertices.rows();
+    }
+  }
+  return e;
 }
 
 FitError singleFittingError(const BSplineSolid& solid, const Eigen::MatrixX3d& vertices,

@@ -20,13 +20,16 @@ struct FitError
 FitError relativeFitError(const Eigen::VectorXd& distances, const Eigen::MatrixX3d& vertices);
 
 /// Fitting error of the 7 pillow solids at mesh vertices with cube parameters cubeCoords
-/// (each point evaluated in the block holding its cube point, PillowLayout.h).
+/// (each point evaluated in the block holding its cube point, PillowLayout.h); with distances,
+/// also each vertex's |H(u_i) - V_i| in input units.
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& cubeCoords);
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3d& cubeCoords,
+  Eigen::VectorXd* distances = nullptr);
 
-/// The same over every vertex of the partition's sub-volumes.
+/// The same over every vertex of the partition's sub-volumes; with vertexError, per block
+/// the distance of each of its vertices.
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
-  const PillowPartitionResult& partition);
+  const PillowPartitionResult& partition, std::vector<Eigen::VectorXd>* vertexError = nullptr);
 
 /// Fitting error of one solid over the whole cube (the `single` method).
 FitError singleFittingError(const BSplineSolid& solid, const Eigen::MatrixX3d& vertices,

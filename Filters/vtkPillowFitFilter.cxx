@@ -57,26 +57,29 @@ void setDouble(vtkDataObject* d, const char* name, double value)
 }
 
 // The partition handed on (ShallowCopy copies every block down to its array pointers, so the
-// input's stays as it was) with point data BoundaryDistance: per vertex of an outer block face
-// its distance to the solids' outer boundary (input units, BoundaryDistance.h), NaN elsewhere;
-// colour by it to see the misses.
-vtkSmartPointer<vtkMultiBlockDataSet> withBoundaryDistance(vtkMultiBlockDataSet* partition,
-  const std::vector<Eigen::VectorXd>& vertexDistance)
+// input's stays as it was) with per-block point data, in input units: BoundaryDistance, per
+// vertex of an outer block face its distance to the solids' outer boundary (BoundaryDistance.h),
+// NaN elsewhere, and FitError, every vertex's |H(u_i) - V_i| (FitMetrics.h); colour by them to
+// see the misses.
+vtkSmartPointer<vtkMultiBlockDataSet> withVertexFields(vtkMultiBlockDataSet* partition,
+  const std::vector<std::pair<const char*, const std::vector<Eigen::VectorXd>*>>& fields)
 {
   auto passed = vtkSmartPointer<vtkMultiBlockDataSet>::New();
   passed->ShallowCopy(partition);
-  for (unsigned b = 0; b < passed->GetNumberOfBlocks() && b < vertexDistance.size(); ++b)
-  {
-    auto* grid = vtkDataSet::SafeDownCast(passed->GetBlock(b));
-    if (!grid || grid->GetNumberOfPoints() != vertexDistance[b].size())
-      continue;
-    vtkNew<vtkDoubleArray> d;
-    d->SetName("BoundaryDistance");
-    d->SetNumberOfValues(vertexDistance[b].size());
-    for (vtkIdType i = 0; i < d->GetNumberOfValues(); ++i)
-      d->SetValue(i, vertexDistance[b][i]);
-    grid->GetPointData()->AddArray(d);
-  }
+  for (const auto& [name, perBlock] : fields)
+    for (unsigned b = 0; b < passed->GetNumberOfBlocks() && b < perBlock->size(); ++b)
+    {
+      auto* grid = vtkDataSet::SafeDownCast(passed->GetBlock(b));
+      const Eigen::VectorXd& values = (*perBlock)[b];
+      if (!grid || grid->GetNumberOfPoints() != values.size())
+        continue;
+      vtkNew<vtkDoubleArray> d;
+      d->SetName(name);
+      d->SetNumberOfValues(values.size());
+      for (vtkIdType i = 0; i < d->GetNumberOfValues(); ++i)
+        d->SetValue(i, values[i]);
+      grid->GetPointData()->AddArray(d);
+    }
   return passed;
 }
 
@@ -217,7 +220,8 @@ int vtkPillowFitFilter::RequestData(
     lap(stage);
 
     // 3. Measures of the result and the output blocks.
-    const pillow::FitError fe = pillow::pillowFittingError(fit.solids, partition);
+    std::vector<Eigen::VectorXd> vertexError;
+    const pillow::FitError fe = pillow::pillowFittingError(fit.solids, partition, &vertexError);
     const pillow::MultiPatch topology = pillow::computeTopology(fit.solids);
     const pillow::KinkStats kinks = pillow::g1Kinks(topology);
     // The mesh side is the parametric upper bound (BoundaryDistance.h), the price of measuring
@@ -255,7 +259,8 @@ int vtkPillowFitFilter::RequestData(
     output->SetNumberOfBlocks(2);
     output->SetBlock(0, solids);
     output->GetMetaData(0u)->Set(vtkCompositeDataSet::NAME(), "Solids");
-    output->SetBlock(1, withBoundaryDistance(vtkMultiBlockDataSet::SafeDownCast(partitionData), vertexDistance));
+    output->SetBlock(1, withVertexFields(vtkMultiBlockDataSet::SafeDownCast(partitionData),
+      { { "BoundaryDistance", &vertexDistance }, { "FitError", &vertexError } }));
     output->GetMetaData(1u)->Set(vtkCompositeDataSet::NAME(), "Partition");
   }
   catch (const std::exception& e)

@@ -11,7 +11,9 @@
  * relative to its bbox diagonal; pillow::pillowBoundaryDistance) and BoundaryDistanceSeconds
  * (their cost, summed over the stages), HeldFaces and SurfaceFitSettings (the faces the
  * surfaces stage's validity held and its λs, μs, correction rounds and reach, for TBSFit's
- * SurfaceRefit). Errors: vtkErrorMacro and an empty output.
+ * SurfaceRefit); "Partition" gets point data BoundaryDistance (outer-face vertices, NaN
+ * elsewhere) and FitError (every vertex), both in input units. Errors: vtkErrorMacro and an
+ * empty output.
  */
 #pragma once
 

@@ -1,7 +1,7 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="CurveFit" class="vtkCurveFit" label="Curve Fit">
-      <Documentation short_help="Builds the initial solids of the 7 pillow blocks by sampling the parameterization (paper §5.">Builds the initial solids of the 7 pillow blocks by sampling the parameterization (paper §5.2) and fits the 32 block edges with B-spline curves by the GFD algorithm (eq. 16: fitting + cone-aperture validity term, Proposition 1 and compatibility constraints, end points fixed). Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids (colour by it to see where they miss the input).</Documentation>
+      <Documentation short_help="Builds the initial solids of the 7 pillow blocks by sampling the parameterization (paper §5.">Builds the initial solids of the 7 pillow blocks by sampling the parameterization (paper §5.2) and fits the 32 block edges with B-spline curves by the GFD algorithm (eq. 16: fitting + cone-aperture validity term, Proposition 1 and compatibility constraints, end points fixed). Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids and FitError each vertex's distance |H(u_i) − V_i| from its point of the solids (colour by them to see where they miss the input).</Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
@@ -54,7 +54,7 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="SurfaceFit" class="vtkSurfaceFit" label="Surface Fit">
-      <Documentation short_help="Fits the 24 block faces with B-spline surfaces by the GFD algorithm (eq.">Fits the 24 block faces with B-spline surfaces by the GFD algorithm (eq. 20: fitting + cone-aperture + orthogonality terms; Proposition 2 and corner compatibility constraints, boundary curves fixed). Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids (colour by it to see where they miss the input).</Documentation>
+      <Documentation short_help="Fits the 24 block faces with B-spline surfaces by the GFD algorithm (eq.">Fits the 24 block faces with B-spline surfaces by the GFD algorithm (eq. 20: fitting + cone-aperture + orthogonality terms; Proposition 2 and corner compatibility constraints, boundary curves fixed). Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids and FitError each vertex's distance |H(u_i) − V_i| from its point of the solids (colour by them to see where they miss the input).</Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
@@ -100,7 +100,7 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="TBSFit" class="vtkTBSFit" label="TBS Fit">
-      <Documentation short_help="Fits the 7 trivariate B-spline solids to the inner vertices of their sub-volumes by the GFD algorithm (eq.">Fits the 7 trivariate B-spline solids to the inner vertices of their sub-volumes by the GFD algorithm (eq. 24: fitting + cone-aperture + orthogonality terms; validity constraint, boundary surfaces fixed). Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids (colour by it to see where they miss the input).</Documentation>
+      <Documentation short_help="Fits the 7 trivariate B-spline solids to the inner vertices of their sub-volumes by the GFD algorithm (eq.">Fits the 7 trivariate B-spline solids to the inner vertices of their sub-volumes by the GFD algorithm (eq. 24: fitting + cone-aperture + orthogonality terms; validity constraint, boundary surfaces fixed). Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids and FitError each vertex's distance |H(u_i) − V_i| from its point of the solids (colour by them to see where they miss the input).</Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>
@@ -142,7 +142,7 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="SmoothFair" class="vtkSmoothFair" label="Smooth Fair">
-      <Documentation short_help="Improves the smoothness between adjacent solids (unit cross-interface difference vectors made parallel, Proposition 4) and the fairness of each solid (thin-plate energy of second derivatives) by the GFD algorithm (eq.">Improves the smoothness between adjacent solids (unit cross-interface difference vectors made parallel, Proposition 4) and the fairness of each solid (thin-plate energy of second derivatives) by the GFD algorithm (eq. 25), keeping validity and the boundaries. Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids (colour by it to see where they miss the input).</Documentation>
+      <Documentation short_help="Improves the smoothness between adjacent solids (unit cross-interface difference vectors made parallel, Proposition 4) and the fairness of each solid (thin-plate energy of second derivatives) by the GFD algorithm (eq.">Improves the smoothness between adjacent solids (unit cross-interface difference vectors made parallel, Proposition 4) and the fairness of each solid (thin-plate energy of second derivatives) by the GFD algorithm (eq. 25), keeping validity and the boundaries. Output blocks: Solids (the 7 control nets) and Partition, whose point data BoundaryDistance is each outer vertex's distance to these solids and FitError each vertex's distance |H(u_i) − V_i| from its point of the solids (colour by them to see where they miss the input).</Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkMultiBlockDataSet"/></DataTypeDomain>

@@ -1,8 +1,9 @@
 """The fit filters' Partition output block carries point data BoundaryDistance: per vertex of an
 outer block face its distance to that stage's solids (NaN elsewhere), whose largest value over
 the outer vertices' diagonal is the stage's BoundaryDistanceMeshToSolid, reached at
-BoundaryDistanceMeshToSolidAt. The upstream partition is left as it was, and each stage measures
-its own solids."""
+BoundaryDistanceMeshToSolidAt. FitError beside it is every vertex's |H(u_i) - V_i|, whose RMS and
+max over the vertices' diagonal are the stage's FittingErrorRMS and FittingErrorMax. The upstream
+partition is left as it was, and each stage measures its own solids."""
 import math
 import os
 
@@ -61,11 +62,32 @@ def test_per_vertex_distance_gives_the_stage_max_and_where(chain, which):
     assert list(where.GetTuple3(0)) == pytest.approx(list(at), abs=1e-12)
 
 
+@pytest.mark.parametrize("which", [1, 2])
+def test_per_vertex_fit_error_gives_the_stage_rms_and_max(chain, which):
+    stage = chain[which]
+    field = stage.GetBlock(0).GetFieldData()
+    blocks = stage.GetBlock(1)
+    points, errors = [], []
+    for b in range(blocks.GetNumberOfBlocks()):
+        g = blocks.GetBlock(b)
+        e = g.GetPointData().GetArray("FitError")
+        assert e is not None and e.GetNumberOfTuples() == g.GetNumberOfPoints()
+        points.extend(vtk_to_numpy(g.GetPoints().GetData()))
+        errors.extend(vtk_to_numpy(e))
+    assert not any(map(math.isnan, errors)) and sorted(errors)[0] >= 0
+    diag = math.dist([min(p[c] for p in points) for c in range(3)],
+                     [max(p[c] for p in points) for c in range(3)])
+    rms = math.sqrt(math.fsum(e * e for e in errors) / len(errors))
+    assert rms / diag == pytest.approx(field.GetArray("FittingErrorRMS").GetValue(0), rel=1e-12)
+    assert sorted(errors)[-1] / diag == pytest.approx(field.GetArray("FittingErrorMax").GetValue(0), rel=1e-12)
+
+
 def test_upstream_is_untouched_and_each_stage_measures_its_solids(chain):
     part, curves, surfaces = chain
     blocks = sm.Fetch(part)
     for b in range(blocks.GetNumberOfBlocks()):
         assert blocks.GetBlock(b).GetPointData().GetArray("BoundaryDistance") is None
+        assert blocks.GetBlock(b).GetPointData().GetArray("FitError") is None
     after_curves = [d for _, d, _ in distances(curves)]
     after_surfaces = [d for _, d, _ in distances(surfaces)]
     changed = sum(int(((a != s) & (a == a)).sum()) for a, s in zip(after_curves, after_surfaces))
