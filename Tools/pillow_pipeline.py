@@ -542,7 +542,8 @@ def _field_json(data, name, default):
 def _write_partition(blocks, path):
     """The last fitting stage's partition in place of the one saved before the fit: the same
     sub-volumes with point data BoundaryDistance (each outer vertex's distance to the solids'
-    boundary; NaN inside), so partition.vtm coloured by it shows where the fit misses."""
+    boundary; NaN inside) and FitError (every vertex's |H(u_i) - V_i|), so partition.vtm
+    coloured by them shows where the fit misses."""
     from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataWriter
     pieces = os.path.splitext(path)[0]
     if os.path.isdir(pieces):

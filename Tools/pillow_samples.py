@@ -20,12 +20,18 @@ import os
 BLOCKS = 7
 
 
+def frustum_face_axes(block):
+    """The cube axes of frustum block 1..6's local a and b (Core/PillowLayout.h frustumFaceAxes)."""
+    d, side = (block - 1) // 2, (block - 1) % 2
+    return [(d + 1) % 3, (d + 2) % 3] if side == 0 else [(d + 2) % 3, (d + 1) % 3]
+
+
 def block_to_cube(block, a, b, c):
     """Cube point of local (a, b, c) in pillow block 0..6 (Core/PillowLayout.h blockToCube)."""
     if block == 0:
         return [(1.0 + a) / 3.0, (1.0 + b) / 3.0, (1.0 + c) / 3.0]
     d, side = (block - 1) // 2, (block - 1) % 2
-    e = [(d + 1) % 3, (d + 2) % 3] if side == 0 else [(d + 2) % 3, (d + 1) % 3]
+    e = frustum_face_axes(block)
     x = [0.0, 0.0, 0.0]
     x[d] = (1.0 - c) * side + c * (1.0 + side) / 3.0
     x[e[0]] = (1.0 - c) * a + c * (1.0 + a) / 3.0

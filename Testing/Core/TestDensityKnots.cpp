@@ -86,6 +86,10 @@ TEST(DensityKnots, SpansStayDistinctAndBoundedOnAPointMass)
 TEST(DensityKnots, AxesTakeEveryOuterFaceVertex)
 {
   PillowPartitionResult p = test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) { return c; });
+  // As placed, the evenly spread vertices give the uniform knots.
+  const auto even = densityAxisKnots(p, { 7, 7, 7, 5 }, 3, 0.3);
+  for (int a = 0; a < 3; ++a)
+    expectInterior(even[a], { 0.25, 0.5, 0.75 }, 1e-14);
   // Every outer-face vertex moved to (0.25, 0.25) in its block (its triangles' areas stay):
   // each axis gets the cluster's knots.
   test::forOuterVertices(p, [&](int b, Eigen::Index v) {
@@ -94,21 +98,19 @@ TEST(DensityKnots, AxesTakeEveryOuterFaceVertex)
   const auto axes = densityAxisKnots(p, { 7, 7, 7, 5 }, 3, 0.5);
   for (int a = 0; a < 3; ++a)
     expectInterior(axes[a], { 0.2, 0.3, 0.5 }, 1e-14);
-  // As placed, the evenly spread vertices give the uniform knots.
-  const auto even = densityAxisKnots(
-    test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) { return c; }), { 7, 7, 7, 5 }, 3, 0.3);
-  for (int a = 0; a < 3; ++a)
-    expectInterior(even[a], { 0.25, 0.5, 0.75 }, 1e-14);
 }
 
 namespace
 {
 // The physical cube stretched threefold along x below x = 1/2 (a grid line of the meshes).
+Eigen::Vector3d stretched(const Eigen::Vector3d& c)
+{
+  return Eigen::Vector3d(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
+}
+
 PillowPartitionResult stretchedPartition()
 {
-  return test::syntheticPillowPartition(6, [](const Eigen::Vector3d& c) {
-    return Eigen::Vector3d(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
-  });
+  return test::syntheticPillowPartition(6, stretched);
 }
 } // namespace
 
@@ -187,8 +189,7 @@ TEST(DensityKnots, InitialSolidsSampleTheMapOnThem)
     for (int j = 0; j < 7; ++j)
       for (int i = 0; i < 7; ++i)
       {
-        const Eigen::Vector3d c = blockToCube(0, Eigen::Vector3d(g0[i], g1[j], g2[k]));
-        const Eigen::Vector3d x(c[0] < 0.5 ? 3 * c[0] : 1.5 + (c[0] - 0.5), c[1], c[2]);
+        const Eigen::Vector3d x = stretched(blockToCube(0, Eigen::Vector3d(g0[i], g1[j], g2[k])));
         EXPECT_LT((core.coefs.row(core.index(i, j, k)).transpose() - x).norm(), 1e-14);
       }
   EXPECT_NE(fit.log.find("knots by the outer surface's area (uniform share 0.3)"), std::string::npos);

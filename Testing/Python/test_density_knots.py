@@ -3,6 +3,7 @@ data, every frustum carries the core's knots of the axes it spans (so shared fac
 grid), the layer's knots stay uniform, the later stages keep the knots, and the result is
 certified. 1 gives the paper's uniform knots."""
 import os
+import sys
 
 import pytest
 from paraview import servermanager as sm
@@ -10,15 +11,12 @@ from paraview import simple
 
 from pillow_test_meshes import small_ellipsoid
 
+sys.path.insert(0, os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Tools"))
+from pillow_samples import frustum_face_axes  # noqa: E402
+
 simple.LoadPlugin(os.environ["PILLOW_PLUGIN"], remote=False, ns=globals())
 UNIFORM = [0, 0, 0, 0, 1 / 3, 2 / 3, 1, 1, 1, 1]  # 6 control points, degree 3
 LAYER = [0, 0, 0, 0, 1, 1, 1, 1]                 # 4 across the layer
-
-
-def frustum_axes(block):
-    """The cube axes of a frustum's local u and v (PillowLayout's frustumFaceAxes)."""
-    d, side = (block - 1) // 2, (block - 1) % 2
-    return ((d + 1) % 3, (d + 2) % 3) if side == 0 else ((d + 2) % 3, (d + 1) % 3)
 
 
 def knots(proxy):
@@ -52,7 +50,7 @@ def test_density_knots_are_shared_kept_and_certified(partition):
         assert len(kv) == 10 and kv[:4] == [0] * 4 and kv[6:] == [1] * 4
         assert 0 < kv[4] < kv[5] < 1
     for b in range(1, 7):
-        u, v = frustum_axes(b)
+        u, v = frustum_face_axes(b)
         assert first[b] == [axes[u], axes[v], LAYER]
     smooth = SmoothFair(Input=TBSFit(Input=SurfaceFit(Input=curves)))  # noqa: F821
     assert knots(smooth) == first
