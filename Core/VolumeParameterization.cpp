@@ -498,7 +498,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
   }
   labels = splitter.faceLabels();
   out.minVolumeRatioBefore = out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords);
-  if (options.distortionIterations > 0 && out.untangle.invertedAfter == 0)
+  if (options.distortionIterations > 0 && out.untangle.invertedAfter == 0 && out.crushedShare >= options.distortionAbove)
   {
     // From the valid map: the seeds are the compressed tets, and there is no count of inverted
     // tets to improve on, so the solves run until the map is valid again (or maxSolves).

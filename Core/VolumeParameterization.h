@@ -64,7 +64,12 @@ struct VolumeParameterizationOptions
   /// face, so the fingers' and wings' interiors get a parameter volume far below their share
   /// (hand: 1e-17 of it) and their faces specks; the volume term gives each tet its share back,
   /// the guard triangles' term the boundary. 0: the harmonic map as untangled (ref. [20]).
-  int distortionIterations = 0;
+  int distortionIterations = 300;
+  /// ... only where the harmonic map crushes at least this share of the volume (crushedShare,
+  /// this try's): the shared models whose maps crush under 0.001 of it meet every fitting
+  /// target as the harmonic map is, and venus's partition would take 241 s instead of 18 s.
+  /// 0: every map.
+  double distortionAbove = 0.005;
   /// ... over the vertices within foldoverFreeOptions.rings of the tets whose parameter volume
   /// is below this share of their physical one: on the hand that is nearly all, on mannequin a
   /// third of the vertices (its run 2.6 s instead of 12 s over all, HUGE_VAL).

@@ -154,6 +154,7 @@ int vtkPillowPartition::RequestData(
     options.untangle.maxSweeps = this->MaxUntangleSweeps;
     options.stretchRounds = this->StretchRounds;
     options.distortionIterations = this->DistortionIterations;
+    options.distortionAbove = this->DistortionAbove;
     options.persistentRetry = this->PersistentUntangle;
     pillow::SegmentationOptions segmentationOptions;
     segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
@@ -264,6 +265,7 @@ void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlideBoundary: " << this->SlideBoundary << "\n";
   os << indent << "StretchRounds: " << this->StretchRounds << "\n";
   os << indent << "DistortionIterations: " << this->DistortionIterations << "\n";
+  os << indent << "DistortionAbove: " << this->DistortionAbove << "\n";
   os << indent << "GlobalUntangle: " << this->GlobalUntangle << "\n";
   os << indent << "RefineRounds: " << this->RefineRounds << "\n";
   os << indent << "MaxUntangleSweeps: " << this->MaxUntangleSweeps << "\n";

@@ -76,10 +76,16 @@ public:
   vtkGetMacro(StretchRounds, int);
 
   /// L-BFGS iterations lowering the untangled map's distortion against the physical tets
-  /// (pillow::VolumeParameterizationOptions::distortionIterations; 0: the harmonic map of
-  /// ref. [20] as untangled).
+  /// (pillow::VolumeParameterizationOptions::distortionIterations; default 300; 0: the
+  /// harmonic map of ref. [20] as untangled).
   vtkSetClampMacro(DistortionIterations, int, 0, 100000);
   vtkGetMacro(DistortionIterations, int);
+
+  /// ... only where the harmonic map crushes at least this share of the volume (field data
+  /// CrushedShare; pillow::VolumeParameterizationOptions::distortionAbove; default 0.005;
+  /// 0: every map).
+  vtkSetClampMacro(DistortionAbove, double, 0.0, 1.0);
+  vtkGetMacro(DistortionAbove, double);
 
   /// Where untangling and refinement leave tets inverted, all of it again keeping each
   /// untangling's fewest-inverted state and refining on through a round that leaves a few
@@ -112,7 +118,8 @@ protected:
   bool SlideBoundary = true;
   bool GlobalUntangle = true;
   int StretchRounds = 10;
-  int DistortionIterations = 0;
+  int DistortionIterations = 300;
+  double DistortionAbove = 0.005;
   int RefineRounds = 8;
   int MaxUntangleSweeps = 200;
   bool PersistentUntangle = true;

@@ -71,7 +71,8 @@ def parse_run_args(argv):
     p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
     p.add_argument("--segmentation-choice", choices=["least-crushed", "first"], default="least-crushed")
     p.add_argument("--stretch-rounds", type=int, default=10)
-    p.add_argument("--distortion-iterations", type=int, default=0)
+    p.add_argument("--distortion-iterations", type=int, default=300)
+    p.add_argument("--distortion-above", type=float, default=0.005)
     p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
     p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
     p.add_argument("--short-edge-share", type=float, default=0.0)
@@ -90,6 +91,8 @@ def parse_run_args(argv):
     if not 0 <= opts.distortion_iterations <= 100000:
         raise PillowError("--distortion-iterations must be in 0..100000, got %d"
                           % opts.distortion_iterations)
+    if not 0 <= opts.distortion_above <= 1:
+        raise PillowError("--distortion-above must be in 0..1, got %g" % opts.distortion_above)
     if not 0 <= opts.short_edge_share <= 0.5:
         raise PillowError("--short-edge-share must be in 0..0.5, got %g" % opts.short_edge_share)
     if not 0 <= opts.parameter_correction <= 10:
@@ -272,6 +275,7 @@ def _run_chain_into(opts, work):
             patches = pv.OutputPort(mesh, 1)
     partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
                       "DistortionIterations": opts.distortion_iterations,
+                      "DistortionAbove": opts.distortion_above,
                       "PersistentUntangle": int(opts.persistent_untangle == "on"),
                       "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes]}
     if patches:
@@ -367,6 +371,7 @@ def _run_chain_into(opts, work):
         "corners_relocated": bool(relocate),
         "stretch_rounds": opts.stretch_rounds,
         "boundary_map": _boundary_map(partition, opts.stretch_rounds),
+        "distortion": _distortion(partition, opts),
         "segmentation": _segmentation(partition, "given" if patches else
                                       ("least-crushed" if choose else "first")),
     }
@@ -516,6 +521,17 @@ def _boundary_map(partition, stretch_rounds):
     blocks = partition.GetClientSideObject().GetOutputDataObject(0)
     fallback = _field(blocks, "MeanValueFallback", 0)
     return "stretch-minimized" if stretch_rounds > 0 and not fallback else "mean-value"
+
+
+def _distortion(partition, opts):
+    """Whether the partition lowered the map's distortion (PillowPartition's
+    DistortionIterations, where the harmonic map crushes DistortionAbove of the volume), and
+    the least parameter volume of a tet over its physical share before and after."""
+    blocks = partition.GetClientSideObject().GetOutputDataObject(0)
+    return {"iterations": opts.distortion_iterations, "above": opts.distortion_above,
+            "lowered": bool(_field(blocks, "DistortionLowered", 0)),
+            "min_volume_ratio_untangled": _field(blocks, "MinVolumeRatioUntangled"),
+            "min_volume_ratio": _field(blocks, "MinVolumeRatio")}
 
 
 def _segmentation(partition, choice):

@@ -43,6 +43,7 @@ VolumeParameterizationOptions lowerDistortion()
   VolumeParameterizationOptions options;
   options.distortionIterations = 300;
   options.distortionBelow = HUGE_VAL; // every vertex: on these meshes no tet is compressed
+  options.distortionAbove = 0;        // nor crushed
   return options;
 }
 
@@ -102,6 +103,33 @@ TEST(VolumeParameterization, LoweringTheDistortionOfAWarpedCubeKeepsABijection)
   EXPECT_NEAR(parameterVolume(r.param), 1.0, 1e-12);
   EXPECT_GT(r.param.minVolumeRatio, 0.0);
   expectExactBoundary(r.param);
+}
+
+TEST(VolumeParameterization, TheDistortionIsLoweredWhereTheHarmonicMapCrushesItsShare)
+{
+  // The warped cube's harmonic map crushes nothing: at the default share the map stays the
+  // untangled harmonic one, bit for bit. Counting tets below 0.9 of their share as crushed,
+  // the lowering runs from exactly that share up, not above it.
+  const TetMesh warped = test::warpedCubeTetMesh(6);
+  VolumeParameterizationOptions harmonic;
+  harmonic.distortionIterations = 0;
+  const Parameterized plain = parameterizeBox(warped, 6, harmonic);
+  VolumeParameterizationOptions gated = lowerDistortion();
+  gated.distortionAbove = VolumeParameterizationOptions{}.distortionAbove;
+  const Parameterized kept = parameterizeBox(warped, 6, gated);
+  EXPECT_EQ(kept.param.crushedShare, 0.0);
+  EXPECT_FALSE(kept.param.distortionLowered);
+  EXPECT_EQ(kept.param.cubeCoords, plain.param.cubeCoords);
+
+  gated.crushedBelow = 0.9;
+  const double share = parameterizeBox(warped, 6, gated).param.crushedShare;
+  ASSERT_GT(share, gated.distortionAbove);
+  gated.distortionAbove = share;
+  const Parameterized lowered = parameterizeBox(warped, 6, gated);
+  EXPECT_TRUE(lowered.param.distortionLowered);
+  EXPECT_GT((lowered.param.cubeCoords - plain.param.cubeCoords).cwiseAbs().maxCoeff(), 1e-6);
+  gated.distortionAbove = std::nextafter(share, 1.0);
+  EXPECT_FALSE(parameterizeBox(warped, 6, gated).param.distortionLowered);
 }
 
 TEST(VolumeParameterization, WarpedCubeIsABijection)

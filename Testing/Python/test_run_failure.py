@@ -162,9 +162,21 @@ def test_distortion_option_is_checked_and_runs():
     out = stale_results("distortion")
     r = run(out, small_cube_mesh(), "--distortion-iterations", "-1")
     assert (r.returncode, r.stderr) == (2, "pillow: --distortion-iterations must be in 0..100000, got -1\n")
-    r = run(out, small_cube_mesh(), "--until", "partition", "--distortion-iterations", "50")
-    assert r.returncode == 0, r.stderr
-    assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+    r = run(out, small_cube_mesh(), "--distortion-above", "1.5")
+    assert (r.returncode, r.stderr) == (2, "pillow: --distortion-above must be in 0..1, got 1.5\n")
+    # The cube's harmonic map crushes nothing: by default its distortion stays as it is, and
+    # only with the share at 0 is it lowered (where the identity is the energy's minimum).
+    for args, lowered in [((), False), (("--distortion-iterations", "50", "--distortion-above", "0"), True)]:
+        r = run(out, small_cube_mesh(), "--until", "partition", *args)
+        assert r.returncode == 0, r.stderr
+        assert results_in(out) == ["partition", "partition.vtm", "report.json"]
+        with open(os.path.join(out, "report.json")) as f:
+            d = json.load(f)["distortion"]
+        assert (d["iterations"], d["above"], d["lowered"]) == (
+            (50, 0.0, True) if lowered else (300, 0.005, False))
+        # The identity gives every tet exactly its share of the cube's volume.
+        assert d["min_volume_ratio_untangled"] == pytest.approx(1, abs=1e-9)
+        assert d["min_volume_ratio"] == pytest.approx(1, abs=1e-9)
 
 
 def test_partition_variants_are_checked_and_run():
