@@ -443,7 +443,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     onBoundary[v] = mask[v] != 0;
   harmonicInterior(out.mesh, onBoundary, out.cubeCoords);
   out.invertedHarmonic = countInvertedTets(out.cubeCoords, out.mesh.tets);
-  out.crushedShare = shareBelow(out.mesh, out.cubeCoords, options.crushedBelow);
+  out.crushedShare = out.crushedShareKept = shareBelow(out.mesh, out.cubeCoords, options.crushedBelow);
   if (harmonicOnly)
     return out;
 
@@ -498,7 +498,8 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
   }
   labels = splitter.faceLabels();
   out.minVolumeRatioBefore = out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords);
-  if (options.distortionIterations > 0 && out.untangle.invertedAfter == 0 && out.crushedShare >= options.distortionAbove)
+  if (options.distortionIterations > 0 && out.untangle.invertedAfter == 0 &&
+      out.crushedShareKept >= options.distortionAbove)
   {
     // From the valid map: the seeds are the compressed tets, and there is no count of inverted
     // tets to improve on, so the solves run until the map is valid again (or maxSolves).

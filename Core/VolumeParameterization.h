@@ -65,10 +65,11 @@ struct VolumeParameterizationOptions
   /// (hand: 1e-17 of it) and their faces specks; the volume term gives each tet its share back,
   /// the guard triangles' term the boundary. 0: the harmonic map as untangled (ref. [20]).
   int distortionIterations = 300;
-  /// ... only where the harmonic map crushes at least this share of the volume (crushedShare,
-  /// this try's): the shared models whose maps crush under 0.001 of it meet every fitting
-  /// target as the harmonic map is, and venus's partition would take 241 s instead of 18 s.
-  /// 0: every map.
+  /// ... only where the harmonic map crushes at least this share of the volume (inclusive;
+  /// crushedShareKept: the map of the try being lowered). The shared models whose maps crush
+  /// under 0.001 of it (venus 0, moai 0.0003) meet every fitting target as the harmonic map is,
+  /// and lowering venus's would take its partition from 18 s to 241 s; the least crushing
+  /// model that misses a target, spot, crushes 0.013. 0: every map.
   double distortionAbove = 0.005;
   /// ... over the vertices within foldoverFreeOptions.rings of the tets whose parameter volume
   /// is below this share of their physical one: on the hand that is nearly all, on mannequin a
@@ -99,6 +100,8 @@ struct VolumeParameterization
   double crushedShare = 0;          // share of the physical volume in tets the first try's
                                     // harmonic map crushes (crushedBelow) or inverts: a
                                     // protrusion all on one cube face decays to a sheet there
+  double crushedShareKept = 0;      // ... of the try kept (differs where a fallback is kept),
+                                    // which distortionAbove gates
                                     // (penguin as first segmented: 0.17, mostly its head)
   UntangleReport untangle;          // the last local untangling; invertedAfter after the
                                     // global one if kept: 0 is a bijection onto the cube

@@ -213,6 +213,7 @@ int vtkPillowPartition::RequestData(
     addField<vtkIntArray>(blocks, "MeanValueFallback", param.meanValueFallback);
     addField<vtkDoubleArray>(blocks, "CrushedShareFirst", chosen.crushedFirst);
     addField<vtkDoubleArray>(blocks, "CrushedShare", param.crushedShare);
+    addField<vtkDoubleArray>(blocks, "CrushedShareKept", param.crushedShareKept);
     addField<vtkIntArray>(blocks, "SegmentationCandidate", chosen.candidate);
     addField<vtkIntArray>(blocks, "SegmentationCandidates", chosen.candidates);
     addField<vtkStringArray>(blocks, "SegmentationMethod", segmentation.method);

@@ -82,8 +82,8 @@ public:
   vtkGetMacro(DistortionIterations, int);
 
   /// ... only where the harmonic map crushes at least this share of the volume (field data
-  /// CrushedShare; pillow::VolumeParameterizationOptions::distortionAbove; default 0.005;
-  /// 0: every map).
+  /// CrushedShareKept: the boundary map kept, where CrushedShare is the first tried;
+  /// pillow::VolumeParameterizationOptions::distortionAbove; default 0.005; 0: every map).
   vtkSetClampMacro(DistortionAbove, double, 0.0, 1.0);
   vtkGetMacro(DistortionAbove, double);
 

@@ -179,8 +179,8 @@
           once (the boundary sliding as in untangling), the shape + volume energy of Garanzha
           et al. 2021 against the physical tets, the map kept valid throughout (a barrier).
           Gives protrusions (fingers, wings), which the harmonic map squeezes exponentially,
-          their share of the parameter volume. Only where the harmonic map crushes DistortionAbove of
-          the volume. 0: the harmonic map (ref. [20]) as untangled.
+          their share of the parameter volume. Only where the harmonic map crushes at least
+          DistortionAbove of the volume. 0: the harmonic map (ref. [20]) as untangled.
         </Documentation>
       </IntVectorProperty>
 
@@ -190,7 +190,7 @@
         <Documentation>
           Lower the distortion only where the harmonic map crushes at least this share of the
           volume (tets left with under 1/1000 of their share of the cube, field data
-          CrushedShare): protrusions. Maps that crush less are kept as untangled, which costs
+          CrushedShareKept for the boundary map kept): protrusions. Maps that crush less are kept as untangled, which costs
           nothing (venus: the partition 18 s instead of 241 s). 0: every map.
         </Documentation>
       </DoubleVectorProperty>

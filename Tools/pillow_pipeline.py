@@ -525,10 +525,12 @@ def _boundary_map(partition, stretch_rounds):
 
 def _distortion(partition, opts):
     """Whether the partition lowered the map's distortion (PillowPartition's
-    DistortionIterations, where the harmonic map crushes DistortionAbove of the volume), and
-    the least parameter volume of a tet over its physical share before and after."""
+    DistortionIterations, where the harmonic map of the boundary map kept crushes at least
+    DistortionAbove of the volume: crushed_share), and the least parameter volume of a tet over
+    its physical share before and after."""
     blocks = partition.GetClientSideObject().GetOutputDataObject(0)
     return {"iterations": opts.distortion_iterations, "above": opts.distortion_above,
+            "crushed_share": _field(blocks, "CrushedShareKept"),
             "lowered": bool(_field(blocks, "DistortionLowered", 0)),
             "min_volume_ratio_untangled": _field(blocks, "MinVolumeRatioUntangled"),
             "min_volume_ratio": _field(blocks, "MinVolumeRatio")}

@@ -109,7 +109,7 @@ TEST(VolumeParameterization, TheDistortionIsLoweredWhereTheHarmonicMapCrushesIts
 {
   // The warped cube's harmonic map crushes nothing: at the default share the map stays the
   // untangled harmonic one, bit for bit. Counting tets below 0.9 of their share as crushed,
-  // the lowering runs from exactly that share up, not above it.
+  // the gate is inclusive: lowered at exactly the share crushed, not at the next double.
   const TetMesh warped = test::warpedCubeTetMesh(6);
   VolumeParameterizationOptions harmonic;
   harmonic.distortionIterations = 0;
@@ -118,11 +118,12 @@ TEST(VolumeParameterization, TheDistortionIsLoweredWhereTheHarmonicMapCrushesIts
   gated.distortionAbove = VolumeParameterizationOptions{}.distortionAbove;
   const Parameterized kept = parameterizeBox(warped, 6, gated);
   EXPECT_EQ(kept.param.crushedShare, 0.0);
+  EXPECT_EQ(kept.param.crushedShareKept, 0.0);
   EXPECT_FALSE(kept.param.distortionLowered);
   EXPECT_EQ(kept.param.cubeCoords, plain.param.cubeCoords);
 
   gated.crushedBelow = 0.9;
-  const double share = parameterizeBox(warped, 6, gated).param.crushedShare;
+  const double share = parameterizeBox(warped, 6, gated).param.crushedShareKept;
   ASSERT_GT(share, gated.distortionAbove);
   gated.distortionAbove = share;
   const Parameterized lowered = parameterizeBox(warped, 6, gated);

@@ -69,6 +69,17 @@ def test_scaled_jacobian_properties_and_outputs():
     assert sj.GetDataInformation(2).GetDataSetTypeAsString() == "vtkPolyData"
 
 
+def test_partition_defaults_are_runs():
+    """The ParaView pipeline lowers the map's distortion where run does: the XML defaults are
+    run's."""
+    import pillow_pipeline
+    sample_mesh = os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Data", "sample_ellipsoid.stl")
+    opts = pillow_pipeline.parse_run_args([sample_mesh, "-o", "out"])
+    proto = sm.ProxyManager().GetPrototypeProxy("filters", "PillowPartition")
+    assert proto.GetProperty("DistortionIterations").GetElement(0) == opts.distortion_iterations == 300
+    assert proto.GetProperty("DistortionAbove").GetElement(0) == opts.distortion_above == 0.005
+
+
 def pillowed_cube(origin):
     """The pillowed unit cube from a ProgrammableSource, or read from G+Smo XML."""
     if origin == "python":

@@ -172,8 +172,8 @@ def test_distortion_option_is_checked_and_runs():
         assert results_in(out) == ["partition", "partition.vtm", "report.json"]
         with open(os.path.join(out, "report.json")) as f:
             d = json.load(f)["distortion"]
-        assert (d["iterations"], d["above"], d["lowered"]) == (
-            (50, 0.0, True) if lowered else (300, 0.005, False))
+        assert (d["iterations"], d["above"], d["crushed_share"], d["lowered"]) == (
+            (50, 0.0, 0.0, True) if lowered else (300, 0.005, 0.0, False))
         # The identity gives every tet exactly its share of the cube's volume.
         assert d["min_volume_ratio_untangled"] == pytest.approx(1, abs=1e-9)
         assert d["min_volume_ratio"] == pytest.approx(1, abs=1e-9)
