@@ -100,9 +100,9 @@ struct VolumeParameterization
   double crushedShare = 0;          // share of the physical volume in tets the first try's
                                     // harmonic map crushes (crushedBelow) or inverts: a
                                     // protrusion all on one cube face decays to a sheet there
+                                    // (penguin as first segmented: 0.17, mostly its head)
   double crushedShareKept = 0;      // ... of the try kept (differs where a fallback is kept),
                                     // which distortionAbove gates
-                                    // (penguin as first segmented: 0.17, mostly its head)
   UntangleReport untangle;          // the last local untangling; invertedAfter after the
                                     // global one if kept: 0 is a bijection onto the cube
   int untangleRounds = 0;           // untangling runs (1 + refinement rounds used)
