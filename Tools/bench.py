@@ -96,7 +96,34 @@ def table_md(rows):
     return "\n".join(lines) + "\n"
 
 
+USAGE = """usage: pillow bench [MODELS...]
+
+Runs `pillow run` on each model (default: every model in ../shared/data/models) with both
+methods (pillow, single) and writes out/bench/table.md and out/bench/table.json.
+"""
+
+
+def bad_argument(argv):
+    """The first argument bench cannot take, as the one line to print; None if all are models."""
+    for arg in argv:
+        if arg.startswith("-"):
+            return "bench: unknown option '%s' (usage: pillow bench [MODELS...])" % arg
+        if not os.path.isfile(arg):
+            return "bench: cannot read '%s': no such file" % arg
+        if not arg.lower().endswith(MODEL_EXTENSIONS):
+            return "bench: '%s' is not a mesh (%s)" % (arg, " ".join(MODEL_EXTENSIONS))
+    return None
+
+
 def main(argv):
+    if "-h" in argv or "--help" in argv:
+        sys.stdout.write(USAGE)
+        return 0
+    # Checked before anything runs, so a typo never overwrites the last table.
+    problem = bad_argument(argv)
+    if problem:
+        print("pillow: " + problem, file=sys.stderr)
+        return 2
     models = argv or sorted(p for p in glob.glob(os.path.join(MODELS_DIR, "*"))
                             if p.lower().endswith(MODEL_EXTENSIONS))
     if not models:

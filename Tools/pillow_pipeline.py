@@ -12,6 +12,7 @@ import resource
 import shutil
 import sys
 import tempfile
+import textwrap
 import time
 
 STAGES = ["partition", "curves", "surfaces", "solids", "smooth"]
@@ -56,32 +57,83 @@ SNAPPING = {"never": 0, "where-folded": 1, "always": 2}  # PillowPartition.SnapT
 RELAXATION = {"never": 0, "where-needles": 1, "always": 2}  # TetGenMesh.SurfaceRelaxation
 
 
+class _DefaultsShown(argparse.HelpFormatter):
+    """Each option's help with its default, where it has one."""
+
+    def _get_help_string(self, action):
+        if action.default is None or action.default is argparse.SUPPRESS or not action.option_strings:
+            return action.help
+        return action.help + " (default: %(default)s)"
+
+    def _split_lines(self, text, width):
+        # Never inside a value such as least-crushed.
+        return textwrap.wrap(" ".join(text.split()), width, break_on_hyphens=False)
+
+
+class HelpRequested(Exception):
+    """`run -h`: the usage text to print (exit 0, nothing run)."""
+
+
+def run_parser():
+    """`run`'s options, each with its default and range (README.md says why each default)."""
+    p = _Parser(prog="pillow run", add_help=False,
+                usage="pillow run MESH -o DIR [options]",
+                description="The whole PillowSplines chain on a tet mesh or closed surface; writes "
+                            "DIR/solids.xml, solids.vtu, partition.vtm, report.json, jacobian.png.",
+                formatter_class=_DefaultsShown)
+    p.add_argument("mesh", metavar="MESH", help="tet mesh or closed surface (.vtu .vtk .stl .ply .obj .vtp ...)")
+    p.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder DIR")
+    a = p.add_argument_group("fitting")
+    a.add_argument("--grid", type=str, default=None, metavar="M,N,K,L",
+                   help="M,N,K,L control points (core M×N×K, pillow layers L); default from the mesh size")
+    a.add_argument("--degree", type=int, default=3, metavar="D", help="B-spline degree, 1..5")
+    a.add_argument("--method", choices=["pillow", "single"], default="pillow",
+                   help="single: one unconstrained solid over the cube (the paper's ref. [20])")
+    a.add_argument("--until", choices=STAGES, default="smooth", help="last stage run")
+    a.add_argument("--weights", default=None, metavar="FILE", help="JSON file of λc, λs, μs, λh, μh, λf")
+    a.add_argument("--validity", choices=["paper", "certified"], default="certified",
+                   help="paper: Props. 1-3; certified: Bernstein coefficients of det J")
+    a.add_argument("--weight-search", choices=["paper", "violations"], default="violations",
+                   help="which points the GFD searches a weight τ for (paper: all)")
+    a.add_argument("--knot-uniform-share", type=float, default=0.3, metavar="S",
+                   help="0.01..1: knots follow the outer surface's area; 1: uniform knots")
+    a.add_argument("--parameter-correction", type=int, default=2, metavar="N",
+                   help="0..10 rounds of foot-point parameter correction of curves and faces")
+    a.add_argument("--correction-reach", type=float, default=0.005, metavar="S",
+                   help="0.0001..1: farthest foot point that moves a parameter (share of the data's extent)")
+    a.add_argument("--surface-hold", type=float, default=1, metavar="W",
+                   help="0..1000: weight holding the outer surface in the quality pass")
+    a.add_argument("--surface-refit", choices=["on", "off"], default="off",
+                   help="refit the faces SurfaceFit's validity held, after the solids")
+    s = p.add_argument_group("segmentation and cube map")
+    s.add_argument("--patches", default=None, metavar="FILE",
+                   help="surface with cell array PatchId 0..5 (the six patches); default: automatic")
+    s.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto",
+                   help="slide patch corners to an even layout (auto: without where it fails)")
+    s.add_argument("--segmentation-choice", choices=["least-crushed", "first"], default="least-crushed",
+                   help="which automatic segmentation is kept")
+    s.add_argument("--stretch-rounds", type=int, default=10, metavar="N",
+                   help="0..100 stretch-minimizing rounds of the face maps; 0: mean-value map")
+    s.add_argument("--distortion-iterations", type=int, default=300, metavar="N",
+                   help="0..100000 iterations lowering the cube map's distortion; 0: harmonic map")
+    s.add_argument("--distortion-above", type=float, default=0.005, metavar="S",
+                   help="0..1: lower it only where the harmonic map crushes this share of the volume")
+    s.add_argument("--persistent-untangle", choices=["on", "off"], default="on",
+                   help="retry untangling persistently where tets stay inverted")
+    s.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded",
+                   help="snap vertices near the pillow cut planes onto them")
+    m = p.add_argument_group("surface input (TetGen)")
+    m.add_argument("--short-edge-share", type=float, default=0.0, metavar="S",
+                   help="0..0.5: collapse surface edges shorter than this share of the mean")
+    m.add_argument("--surface-relaxation", choices=list(RELAXATION), default="where-needles",
+                   help="tangential relaxation of the surface before meshing")
+    return p
+
+
 def parse_run_args(argv):
-    p = _Parser(prog="pillow run", add_help=False)
-    p.add_argument("mesh")
-    p.add_argument("-o", "--out", required=True)
-    p.add_argument("--grid", type=str, default=None)
-    p.add_argument("--degree", type=int, default=3)
-    p.add_argument("--method", choices=["pillow", "single"], default="pillow")
-    p.add_argument("--patches", default=None)
-    p.add_argument("--until", choices=STAGES, default="smooth")
-    p.add_argument("--weights", default=None)
-    p.add_argument("--validity", choices=["paper", "certified"], default="certified")
-    p.add_argument("--weight-search", choices=["paper", "violations"], default="violations")
-    p.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto")
-    p.add_argument("--segmentation-choice", choices=["least-crushed", "first"], default="least-crushed")
-    p.add_argument("--stretch-rounds", type=int, default=10)
-    p.add_argument("--distortion-iterations", type=int, default=300)
-    p.add_argument("--distortion-above", type=float, default=0.005)
-    p.add_argument("--persistent-untangle", choices=["on", "off"], default="on")
-    p.add_argument("--snap-to-cut-planes", choices=list(SNAPPING), default="where-folded")
-    p.add_argument("--short-edge-share", type=float, default=0.0)
-    p.add_argument("--surface-relaxation", choices=list(RELAXATION), default="where-needles")
-    p.add_argument("--parameter-correction", type=int, default=2)
-    p.add_argument("--surface-hold", type=float, default=1)
-    p.add_argument("--correction-reach", type=float, default=0.005)
-    p.add_argument("--surface-refit", choices=["on", "off"], default="off")
-    p.add_argument("--knot-uniform-share", type=float, default=0.3)
+    p = run_parser()
+    if "-h" in argv or "--help" in argv:
+        raise HelpRequested(p.format_help())
     try:
         opts = p.parse_args(argv)
     except SystemExit:

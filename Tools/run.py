@@ -2,7 +2,7 @@
 
 Runs under pvbatch with the plugin (env PILLOW_PLUGIN). Writes DIR/partition.vtm,
 DIR/solids.xml, DIR/solids.vtu, DIR/report.json and DIR/jacobian.png (see the contract).
-Any failure: one line "pillow: ..." on stderr, a non-zero exit, and no result file in DIR
+`-h`/`--help` prints the options and their defaults. Any failure: one line "pillow: ..." on stderr, a non-zero exit, and no result file in DIR
 (a result not certified valid leaves only report.json, with status "invalid").
 """
 import os
@@ -16,6 +16,9 @@ import pillow_pipeline as pp  # noqa: E402
 def main(argv):
     try:
         opts = pp.parse_run_args(argv)
+    except pp.HelpRequested as h:
+        sys.stdout.write(str(h))
+        return 0
     except pp.PillowError as e:
         return pp.fail(str(e))
     try:

@@ -151,6 +151,45 @@ def test_bad_option_touches_nothing():
     assert results_in(out) == [f for f in RESULTS]
 
 
+def test_help_lists_every_option_with_its_default_and_touches_nothing():
+    import sys
+    sys.path.insert(0, os.path.join(SRC, "Tools"))
+    import pillow_pipeline
+    out = stale_results("help")
+    r = run(out, "--help")
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+    assert r.stdout.startswith("usage: pillow run MESH -o DIR [options]")
+    text = " ".join(r.stdout.split())  # help lines wrap anywhere
+    for action in pillow_pipeline.run_parser()._actions:
+        for flag in action.option_strings:
+            assert flag + " " in text or flag + "," in text, flag
+        if action.option_strings and action.default is not None:
+            assert "(default: %s)" % action.default in text, action.option_strings
+    assert "(default: 300)" in text and "(default: least-crushed)" in text
+    assert results_in(out) == [f for f in RESULTS]
+
+
+def bench(*args):
+    # bench.py itself: `./pillow bench` would first bring its build up to date.
+    cmd = ["python3", os.path.join(SRC, "Tools", "bench.py"), *args]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+
+
+def test_bench_refuses_what_is_not_a_model_before_running_anything():
+    table = os.path.join(SRC, "out", "bench", "table.md")
+    before = os.stat(table).st_mtime_ns if os.path.exists(table) else None
+    for args, line in ((["--jobs", "2"], "pillow: bench: unknown option '--jobs' (usage: pillow bench [MODELS...])\n"),
+                       ([os.path.join(OUT, "missing.ply")], "pillow: bench: cannot read '%s': no such file\n"
+                        % os.path.join(OUT, "missing.ply")),
+                       ([os.path.join(SRC, "README.md")], "pillow: bench: '%s' is not a mesh "
+                        "(.vtu .vtk .stl .ply .obj .vtp)\n" % os.path.join(SRC, "README.md"))):
+        r = bench(*args)
+        assert (r.returncode, r.stderr, r.stdout) == (2, line, ""), r.stderr
+    r = bench("--help")
+    assert r.returncode == 0 and r.stdout.startswith("usage: pillow bench [MODELS...]"), r.stderr
+    assert (os.stat(table).st_mtime_ns if os.path.exists(table) else None) == before
+
+
 def test_partition_stage_writes_its_results_only():
     out = stale_results("until_partition")
     r = run(out, small_cube_mesh(), "--until", "partition")
