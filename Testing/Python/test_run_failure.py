@@ -169,6 +169,23 @@ def test_help_lists_every_option_with_its_default_and_touches_nothing():
     assert results_in(out) == [f for f in RESULTS]
 
 
+def test_readme_options_table_is_runs():
+    """README.md's table of run's options lists exactly the options run takes, with its defaults."""
+    import re
+    import sys
+    sys.path.insert(0, os.path.join(SRC, "Tools"))
+    import pillow_pipeline
+    with open(os.path.join(SRC, "README.md"), encoding="utf-8") as f:
+        rows = [line for line in f if line.startswith("| `--")]
+    documented = {re.match(r"\| `(--[a-z-]+)", row).group(1): row.split(" | ")[1] for row in rows}
+    parser = {a.option_strings[-1]: a.default for a in pillow_pipeline.run_parser()._actions
+              if a.option_strings and a.option_strings[-1] != "--out"}
+    assert sorted(documented) == sorted(parser)
+    for flag, default in parser.items():
+        if default is not None and flag != "--weights":
+            assert documented[flag] == "%g" % default if isinstance(default, float) else str(default), flag
+
+
 def bench(*args):
     # bench.py itself: `./pillow bench` would first bring its build up to date.
     cmd = ["python3", os.path.join(SRC, "Tools", "bench.py"), *args]
