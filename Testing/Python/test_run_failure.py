@@ -183,7 +183,8 @@ def test_readme_options_table_is_runs():
     assert sorted(documented) == sorted(parser)
     for flag, default in parser.items():
         if default is not None and flag != "--weights":
-            assert documented[flag] == "%g" % default if isinstance(default, float) else str(default), flag
+            expected = "%g" % default if isinstance(default, float) else str(default)
+            assert documented[flag] == expected, flag
 
 
 def bench(*args):
