@@ -545,7 +545,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
     throw std::runtime_error("no valid initial solids: " + std::to_string(bad) +
       (options.validity == PillowValidity::Certified ? " Bézier elements without det J > 0"
                                                      : " sub-grids fail Proposition 3") +
-      first.str() + " after repair (try a finer --grid or PillowPartition's RelocateCorners" +
+      first.str() + " after repair (try a finer --grid or another PillowPartition RelocateCorners" +
       (options.validity == PillowValidity::Paper ? " or the certified validity)" : ")"));
   }
   return fit;

@@ -29,9 +29,11 @@
 #include <vtkStringArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -128,7 +130,12 @@ int vtkPillowPartition::RequestData(
     const auto now = Clock::now();
     const double seconds = std::chrono::duration<double>(now - start).count();
     start = now;
-    stages.emplace_back(name, seconds);
+    // A second try (RelocateCorners auto) adds to its stages' times.
+    auto same = std::find_if(stages.begin(), stages.end(), [&](const auto& st) { return std::string(st.first) == name; });
+    if (same != stages.end())
+      same->second += seconds;
+    else
+      stages.emplace_back(name, seconds);
     vtkLogF(INFO, "PillowPartition: %s %.3f s", name, seconds);
     this->UpdateProgress(progress);
   };
@@ -156,38 +163,74 @@ int vtkPillowPartition::RequestData(
     options.distortionIterations = this->DistortionIterations;
     options.distortionAbove = this->DistortionAbove;
     options.persistentRetry = this->PersistentUntangle;
-    pillow::SegmentationOptions segmentationOptions;
-    segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
-    segmentationOptions.relocateCorners = this->RelocateCorners;
-    const pillow::CubeSegmentation first = patches
-      ? pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary))
-      : pillow::segmentBoundary(boundary.surface, segmentationOptions);
-    stage("segmentation", 0.2);
+    // Segmentation, cube map and pillow cut, with the corners relocated or as labelled.
+    struct Attempt
+    {
+      pillow::ChosenParameterization chosen;
+      pillow::PillowPartitionResult partition;
+    };
+    auto attempt = [&](bool relocate) {
+      pillow::SegmentationOptions segmentationOptions;
+      segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
+      segmentationOptions.relocateCorners = relocate;
+      const pillow::CubeSegmentation first = patches
+        ? pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary))
+        : pillow::segmentBoundary(boundary.surface, segmentationOptions);
+      stage("segmentation", 0.2);
 
-    pillow::SegmentationChoiceOptions choice; // given labels stand as given
-    if (patches || !this->ChooseSegmentation)
-      choice.measureAbove = HUGE_VAL;
-    const pillow::ChosenParameterization chosen =
-      pillow::parameterizeChoosingSegmentation(mesh, boundary, first, segmentationOptions, options, choice);
-    if (chosen.candidate > 0)
-      vtkOutputWindowDisplayText(("PillowPartition: the first segmentation's harmonic map crushes " +
-        percent(chosen.crushedFirst) + " of the volume; kept candidate " + std::to_string(chosen.candidate + 1) +
-        " of " + std::to_string(chosen.candidates) + " (" + chosen.segmentation.method + "), which crushes " +
-        percent(chosen.param.crushedShare) + "\n").c_str());
+      pillow::SegmentationChoiceOptions choice; // given labels stand as given
+      if (patches || !this->ChooseSegmentation)
+        choice.measureAbove = HUGE_VAL;
+      Attempt a{ pillow::parameterizeChoosingSegmentation(mesh, boundary, first, segmentationOptions, options, choice), {} };
+      const pillow::VolumeParameterization& param = a.chosen.param;
+      if (a.chosen.candidate > 0)
+        vtkOutputWindowDisplayText(("PillowPartition: the first segmentation's harmonic map crushes " +
+          percent(a.chosen.crushedFirst) + " of the volume; kept candidate " + std::to_string(a.chosen.candidate + 1) +
+          " of " + std::to_string(a.chosen.candidates) + " (" + a.chosen.segmentation.method + "), which crushes " +
+          percent(param.crushedShare) + "\n").c_str());
+      if (param.meanValueFallback)
+        vtkOutputWindowDisplayText("PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map\n");
+      if (param.persistentRetry)
+        vtkOutputWindowDisplayText("PillowPartition: untangling left tets inverted; untangled again keeping each run's fewest inverted, and refining on\n");
+      if (param.untangle.invertedAfter > 0)
+        throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
+          " tets stay inverted after untangling and " + std::to_string(param.refinedEdges) + " edge splits (" + std::to_string(param.untangle.frozenInverted) +
+          " of them with no vertex free to move)");
+      stage("parameterization", 0.6);
+
+      a.partition = pillow::partitionPillow(param.mesh, param.cubeCoords, static_cast<pillow::CutSnapping>(this->SnapToCutPlanes));
+      stage("partition", 0.9);
+      return a;
+    };
+    // Auto: as `pillow run`, the corners as labelled where the partition fails with them
+    // relocated (the octopus).
+    bool relocated = this->RelocateCorners != 0 && !patches;
+    std::unique_ptr<Attempt> kept;
+    try
+    {
+      kept = std::make_unique<Attempt>(attempt(relocated));
+    }
+    catch (const std::exception& withRelocated)
+    {
+      if (this->RelocateCorners != 2 || !relocated)
+        throw;
+      vtkOutputWindowDisplayText((std::string("PillowPartition: with the corners relocated, ") +
+        withRelocated.what() + "; trying them as labelled\n").c_str());
+      relocated = false;
+      try
+      {
+        kept = std::make_unique<Attempt>(attempt(false));
+      }
+      catch (const std::exception& asLabelled)
+      {
+        throw std::runtime_error(std::string(asLabelled.what()) + " as labelled (with relocated corners: " +
+          withRelocated.what() + ")");
+      }
+    }
+    const pillow::ChosenParameterization& chosen = kept->chosen;
     const pillow::CubeSegmentation& segmentation = chosen.segmentation;
     const pillow::VolumeParameterization& param = chosen.param;
-    if (param.meanValueFallback)
-      vtkOutputWindowDisplayText("PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map\n");
-    if (param.persistentRetry)
-      vtkOutputWindowDisplayText("PillowPartition: untangling left tets inverted; untangled again keeping each run's fewest inverted, and refining on\n");
-    if (param.untangle.invertedAfter > 0)
-      throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
-        " tets stay inverted after untangling and " + std::to_string(param.refinedEdges) + " edge splits (" + std::to_string(param.untangle.frozenInverted) +
-        " of them with no vertex free to move)");
-    stage("parameterization", 0.6);
-
-    const pillow::PillowPartitionResult partition = pillow::partitionPillow(param.mesh, param.cubeCoords, static_cast<pillow::CutSnapping>(this->SnapToCutPlanes));
-    stage("partition", 0.9);
+    const pillow::PillowPartitionResult& partition = kept->partition;
     if (partition.snappedCut)
       vtkOutputWindowDisplayText(this->SnapToCutPlanes == 2
           ? "PillowPartition: cut with the vertices near the cut planes snapped onto them\n"
@@ -222,6 +265,7 @@ int vtkPillowPartition::RequestData(
     addField<vtkIntArray>(blocks, "DistortionLowered", param.distortionLowered);
     addField<vtkIntArray>(blocks, "PersistentUntangle", param.persistentRetry);
     addField<vtkIntArray>(blocks, "SnappedCut", partition.snappedCut);
+    addField<vtkIntArray>(blocks, "CornersRelocated", relocated);
     vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
     widest->SetName("WidestCornerAngles");
     for (const pillow::CornerSectors& c :

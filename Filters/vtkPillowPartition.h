@@ -35,10 +35,11 @@ public:
   vtkGetMacro(SegmentationMethod, int);
 
   /// Automatic segmentation: slide corners with a patch angle over 150° or next to another
-  /// corner along a curve (pillow::SegmentationOptions::relocateCorners; default off).
-  vtkSetMacro(RelocateCorners, bool);
-  vtkGetMacro(RelocateCorners, bool);
-  vtkBooleanMacro(RelocateCorners, bool);
+  /// corner along a curve (pillow::SegmentationOptions::relocateCorners): 0 never (the
+  /// corners as labelled), 1 always, 2 auto (the default, as `pillow run`: relocated, and as
+  /// labelled where the partition fails so). Field data CornersRelocated says which was kept.
+  vtkSetClampMacro(RelocateCorners, int, 0, 2);
+  vtkGetMacro(RelocateCorners, int);
 
   /// Automatic segmentation: where the first segmentation's harmonic map crushes over 5% of
   /// the volume, measure every candidate and keep the least crushed
@@ -112,7 +113,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int SegmentationMethod = 0;
-  bool RelocateCorners = false;
+  int RelocateCorners = 2;
   bool ChooseSegmentation = true;
   bool SplitConstrainedEdges = true;
   bool SlideBoundary = true;

@@ -61,14 +61,20 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="RelocateCorners" command="SetRelocateCorners"
-        number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool" />
+        number_of_elements="1" default_values="2">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Never" />
+          <Entry value="1" text="Always" />
+          <Entry value="2" text="Auto" />
+        </EnumerationDomain>
         <Documentation>
           Automatic segmentation: slide patch corners along a patch curve where the three
           curves leave into one half-plane (a patch angle over 150° at the scale of a control
           point spacing) or where two corners sit close together (a curve under 0.3 of the mean
-          of its parallel curves): no valid solid starts there. Try it when CurveFit reports no
-          valid initial solids; `pillow run` does so by itself. Off: the corners as labelled.
+          of its parallel curves): no valid solid starts there. Auto (as `pillow run`): relocated,
+          and as labelled where the partition fails with them relocated (field data
+          CornersRelocated says which was kept). Never: the corners as labelled; try it when
+          CurveFit reports no valid initial solids (`pillow run` retries so by itself).
           Field data WidestCornerAngles: per cube corner, its widest patch angle (degrees).
         </Documentation>
       </IntVectorProperty>

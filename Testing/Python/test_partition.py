@@ -136,6 +136,9 @@ def test_octopus():
     assert field.GetArray("SplitInnerFaces").GetValue(0) > 0
     assert field.GetArray("GlobalUntangleRuns").GetValue(0) > 0
     assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
+    # RelocateCorners auto: with its corners relocated the partition fails (as in `pillow run`),
+    # so they are kept as labelled.
+    assert field.GetArray("CornersRelocated").GetValue(0) == 0
     # Output 2: the input's boundary with six patches, for editing the segmentation.
     patch_ids = np.asarray(dsa.WrapDataObject(sm.Fetch(flt, idx=2)).CellData["PatchId"])
     assert sorted(set(patch_ids.tolist())) == [0, 1, 2, 3, 4, 5]
@@ -159,6 +162,7 @@ def test_hand():
     field = blocks.GetFieldData()
     assert field.GetArray("InvertedAfterUntangle").GetValue(0) == 0
     assert field.GetArray("InvertedHarmonic").GetValue(0) > 0  # there was something to repair
+    assert field.GetArray("CornersRelocated").GetValue(0) == 1  # auto: relocated, as run
     # 80 tets thin in the cube fold under the frustum maps; unfoldBlockCoords repairs them all
     # (slides the vertices of the interfaces in both blocks glued into one chart).
     assert block_coords_folds(blocks) == [0] * 7

@@ -70,14 +70,16 @@ def test_scaled_jacobian_properties_and_outputs():
 
 
 def test_partition_defaults_are_runs():
-    """The ParaView pipeline lowers the map's distortion where run does: the XML defaults are
-    run's."""
+    """The ParaView pipeline lowers the map's distortion where run does and relocates the corners
+    as run first does: the XML defaults are run's."""
     import pillow_pipeline
     sample_mesh = os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Data", "sample_ellipsoid.stl")
     opts = pillow_pipeline.parse_run_args([sample_mesh, "-o", "out"])
     proto = sm.ProxyManager().GetPrototypeProxy("filters", "PillowPartition")
     assert proto.GetProperty("DistortionIterations").GetElement(0) == opts.distortion_iterations == 300
     assert proto.GetProperty("DistortionAbove").GetElement(0) == opts.distortion_above == 0.005
+    # Auto in both: relocated, as labelled where that fails.
+    assert opts.relocate_corners == "auto" and proto.GetProperty("RelocateCorners").GetElement(0) == 2
 
 
 def pillowed_cube(origin):
