@@ -99,8 +99,23 @@ def table_md(rows):
 USAGE = """usage: pillow bench [MODELS...]
 
 Runs `pillow run` on each model (default: every model in ../shared/data/models) with both
-methods (pillow, single) and writes out/bench/table.md and out/bench/table.json.
+methods (pillow, single) and writes out/bench/table.md and out/bench/table.json. A model is a
+mesh file, or the name of one of the shared models (spot, venus, ...).
 """
+
+
+def shared_models():
+    """The shared models' files, by name (file name without its extension)."""
+    return {os.path.splitext(os.path.basename(p))[0]: p
+            for p in sorted(glob.glob(os.path.join(MODELS_DIR, "*")))
+            if p.lower().endswith(MODEL_EXTENSIONS)}
+
+
+def resolve(arg):
+    """A model argument as a file: itself, or the shared model of that name; None if neither."""
+    if os.path.isfile(arg):
+        return arg
+    return shared_models().get(arg) if os.sep not in arg else None
 
 
 def bad_argument(argv):
@@ -108,9 +123,11 @@ def bad_argument(argv):
     for arg in argv:
         if arg.startswith("-"):
             return "bench: unknown option '%s' (usage: pillow bench [MODELS...])" % arg
-        if not os.path.isfile(arg):
-            return "bench: cannot read '%s': no such file" % arg
-        if not arg.lower().endswith(MODEL_EXTENSIONS):
+        path = resolve(arg)
+        if path is None:
+            return "bench: cannot read '%s': no such file or shared model (%s)" % (
+                arg, " ".join(shared_models()) or "none in " + MODELS_DIR)
+        if not path.lower().endswith(MODEL_EXTENSIONS):
             return "bench: '%s' is not a mesh (%s)" % (arg, " ".join(MODEL_EXTENSIONS))
     return None
 
@@ -124,8 +141,7 @@ def main(argv):
     if problem:
         print("pillow: " + problem, file=sys.stderr)
         return 2
-    models = argv or sorted(p for p in glob.glob(os.path.join(MODELS_DIR, "*"))
-                            if p.lower().endswith(MODEL_EXTENSIONS))
+    models = [resolve(arg) for arg in argv] or list(shared_models().values())
     if not models:
         print("pillow: no models found in %s" % MODELS_DIR, file=sys.stderr)
         return 2

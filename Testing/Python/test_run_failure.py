@@ -193,16 +193,29 @@ def bench(*args):
     return subprocess.run(cmd, capture_output=True, text=True, timeout=600)
 
 
+def test_bench_takes_shared_models_by_name():
+    import sys
+    sys.path.insert(0, os.path.join(SRC, "Tools"))
+    import bench as bench_tool
+    shared = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models")
+    assert os.path.samefile(bench_tool.resolve("spot"), os.path.join(shared, "spot.obj"))
+    assert os.path.samefile(bench_tool.resolve("hand"), os.path.join(shared, "hand.vtu"))
+    assert bench_tool.resolve("no-such-model") is None
+    assert bench_tool.bad_argument(["spot", "venus"]) is None
+
+
 def test_bench_refuses_what_is_not_a_model_before_running_anything():
     table = os.path.join(SRC, "out", "bench", "table.md")
     before = os.stat(table).st_mtime_ns if os.path.exists(table) else None
     for args, line in ((["--jobs", "2"], "pillow: bench: unknown option '--jobs' (usage: pillow bench [MODELS...])\n"),
-                       ([os.path.join(OUT, "missing.ply")], "pillow: bench: cannot read '%s': no such file\n"
-                        % os.path.join(OUT, "missing.ply")),
                        ([os.path.join(SRC, "README.md")], "pillow: bench: '%s' is not a mesh "
                         "(.vtu .vtk .stl .ply .obj .vtp)\n" % os.path.join(SRC, "README.md"))):
         r = bench(*args)
         assert (r.returncode, r.stderr, r.stdout) == (2, line, ""), r.stderr
+    missing = os.path.join(OUT, "missing.ply")
+    r = bench(missing)
+    assert r.returncode == 2 and r.stdout == "" and r.stderr.count("\n") == 1, r.stderr
+    assert r.stderr.startswith("pillow: bench: cannot read '%s': no such file or shared model (" % missing)
     r = bench("--help")
     assert r.returncode == 0 and r.stdout.startswith("usage: pillow bench [MODELS...]"), r.stderr
     assert (os.stat(table).st_mtime_ns if os.path.exists(table) else None) == before
