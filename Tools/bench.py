@@ -111,25 +111,23 @@ def shared_models():
             if p.lower().endswith(MODEL_EXTENSIONS)}
 
 
-def resolve(arg):
-    """A model argument as a file: itself, or the shared model of that name; None if neither."""
-    if os.path.isfile(arg):
-        return arg
-    return shared_models().get(arg) if os.sep not in arg else None
-
-
-def bad_argument(argv):
-    """The first argument bench cannot take, as the one line to print; None if all are models."""
+def models_of(argv):
+    """The models' files: each argument itself, or the shared model of that name; every shared
+    model without arguments. Returns (files, None), or (None, the one line to print) for the
+    first argument bench cannot take."""
+    shared = shared_models()
+    files = []
     for arg in argv:
         if arg.startswith("-"):
-            return "bench: unknown option '%s' (usage: pillow bench [MODELS...])" % arg
-        path = resolve(arg)
+            return None, "bench: unknown option '%s' (usage: pillow bench [MODELS...])" % arg
+        path = arg if os.path.isfile(arg) else (shared.get(arg) if os.sep not in arg else None)
         if path is None:
-            return "bench: cannot read '%s': no such file or shared model (%s)" % (
-                arg, " ".join(shared_models()) or "none in " + MODELS_DIR)
+            return None, "bench: cannot read '%s': no such file or shared model (%s)" % (
+                arg, " ".join(shared) or "none in " + MODELS_DIR)
         if not path.lower().endswith(MODEL_EXTENSIONS):
-            return "bench: '%s' is not a mesh (%s)" % (arg, " ".join(MODEL_EXTENSIONS))
-    return None
+            return None, "bench: '%s' is not a mesh (%s)" % (arg, " ".join(MODEL_EXTENSIONS))
+        files.append(path)
+    return (files or list(shared.values())), None
 
 
 def main(argv):
@@ -137,11 +135,10 @@ def main(argv):
         sys.stdout.write(USAGE)
         return 0
     # Checked before anything runs, so a typo never overwrites the last table.
-    problem = bad_argument(argv)
+    models, problem = models_of(argv)
     if problem:
         print("pillow: " + problem, file=sys.stderr)
         return 2
-    models = [resolve(arg) for arg in argv] or list(shared_models().values())
     if not models:
         print("pillow: no models found in %s" % MODELS_DIR, file=sys.stderr)
         return 2

@@ -2,8 +2,9 @@
 
 Runs under pvbatch with the plugin (env PILLOW_PLUGIN). Writes DIR/partition.vtm,
 DIR/solids.xml, DIR/solids.vtu, DIR/report.json and DIR/jacobian.png (see the contract).
-`-h`/`--help` prints the options and their defaults. Any failure: one line "pillow: ..." on stderr, a non-zero exit, and no result file in DIR
-(a result not certified valid leaves only report.json, with status "invalid").
+`-h`/`--help` prints the options and their defaults. Any failure: one line "pillow: ..." on
+stderr, a non-zero exit, and no result file in DIR (a result not certified valid leaves only
+report.json, with status "invalid").
 """
 import os
 import sys

@@ -4,7 +4,9 @@ dies half-way (pvbatch aborts when it renders jacobian.png without an X display 
 VTK) leaves either all of its files or none of them."""
 import json
 import os
+import re
 import subprocess
+import sys
 
 import pytest
 from vtkmodules.vtkCommonCore import vtkIntArray
@@ -15,6 +17,9 @@ from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader, vtkXMLPolyDataWriter
 from pillow_test_meshes import kuhn_cube_grid, write_vtu
 
 SRC = os.environ["PILLOW_SOURCE_DIR"]
+sys.path.insert(0, os.path.join(SRC, "Tools"))
+import bench as bench_tool  # noqa: E402
+import pillow_pipeline  # noqa: E402
 OUT = os.path.join(os.environ["PILLOW_TEST_OUT"], "run_failure")
 RESULTS = ["jacobian.png", "partition", "partition.vtm", "report.json", "solids.vtu", "solids.xml"]
 os.makedirs(OUT, exist_ok=True)
@@ -152,9 +157,6 @@ def test_bad_option_touches_nothing():
 
 
 def test_help_lists_every_option_with_its_default_and_touches_nothing():
-    import sys
-    sys.path.insert(0, os.path.join(SRC, "Tools"))
-    import pillow_pipeline
     out = stale_results("help")
     r = run(out, "--help")
     assert r.returncode == 0 and r.stderr == "", r.stderr
@@ -171,10 +173,6 @@ def test_help_lists_every_option_with_its_default_and_touches_nothing():
 
 def test_readme_options_table_is_runs():
     """README.md's table of run's options lists exactly the options run takes, with its defaults."""
-    import re
-    import sys
-    sys.path.insert(0, os.path.join(SRC, "Tools"))
-    import pillow_pipeline
     with open(os.path.join(SRC, "README.md"), encoding="utf-8") as f:
         rows = [line for line in f if line.startswith("| `--")]
     documented = {re.match(r"\| `(--[a-z-]+)", row).group(1): row.split(" | ")[1] for row in rows}
@@ -194,14 +192,13 @@ def bench(*args):
 
 
 def test_bench_takes_shared_models_by_name():
-    import sys
-    sys.path.insert(0, os.path.join(SRC, "Tools"))
-    import bench as bench_tool
     shared = os.path.join(os.environ["PILLOW_SHARED_DIR"], "data", "models")
-    assert os.path.samefile(bench_tool.resolve("spot"), os.path.join(shared, "spot.obj"))
-    assert os.path.samefile(bench_tool.resolve("hand"), os.path.join(shared, "hand.vtu"))
-    assert bench_tool.resolve("no-such-model") is None
-    assert bench_tool.bad_argument(["spot", "venus"]) is None
+    files, problem = bench_tool.models_of(["spot", "hand"])
+    assert problem is None
+    assert os.path.samefile(files[0], os.path.join(shared, "spot.obj"))
+    assert os.path.samefile(files[1], os.path.join(shared, "hand.vtu"))
+    assert bench_tool.models_of(["no-such-model"])[0] is None
+    assert len(bench_tool.models_of([])[0]) == len(bench_tool.shared_models()) > 0
 
 
 def test_bench_refuses_what_is_not_a_model_before_running_anything():
