@@ -4,6 +4,7 @@
 #include "CertifiedJacobian.h"
 #include "CornerSpread.h"
 #include "DensityKnots.h"
+#include "DependentTasks.h"
 #include "ElementUntangle.h"
 #include "FitEnergies.h"
 #include "InitialSolids.h"
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <set>
 #include <sstream>
@@ -167,12 +169,14 @@ GFDResult solve(StageProblem& sp, ControlPoints& X, ValidityConstraint* validity
   return r;
 }
 
-/// The validity constraint of the mode for moves of the global array: of every solid, or of
-/// solid `only` alone (its elements checked by the calling thread only).
+/// The validity constraint of the mode for moves of the global array: of every solid (its
+/// elements checked by `threads` workers, 0: all cores), or of solid `only` alone (checked by
+/// the calling thread only).
 std::unique_ptr<ValidityConstraint> solidsConstraint(const PillowFit& fit,
-  const PillowFitOptions& options, int only = -1)
+  const PillowFitOptions& options, int only = -1, int threads = 0)
 {
   SolidValiditySettings s;
+  s.threads = threads;
   s.mode = options.validity == PillowValidity::Certified ? ValidityMode::Certified : ValidityMode::Paper;
   s.certifyDepth = kCertifyDepth;
   std::vector<ControlGrid> grids = solidGrids(fit.topology);
@@ -551,6 +555,53 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   return fit;
 }
 
+// Both an element and a sub-grid hold p + 1 consecutive control points per direction of one
+// block, so two points can share one only within p of each other in every direction of a
+// block. An entity's energy holds its own inner points and its fixed border only, so the fit
+// of an entity sharing none with it neither reads nor moves what it depends on.
+std::vector<std::vector<int>> earlierSharingElements(const PillowTopology& topo,
+  const std::vector<PillowEntity>& entities)
+{
+  std::vector<int> owner(topo.numGlobal, -1); // the entity whose inner point a row is
+  for (size_t e = 0; e < entities.size(); ++e)
+  {
+    const ControlGrid g = entityGrid(topo, entities[e]);
+    for (int j = 0; j < g.sizes[1]; ++j)
+      for (int i = 0; i < g.sizes[0]; ++i)
+        if (!g.onBoundary(i, j, 0))
+          owner[g.point(i, j, 0)] = static_cast<int>(e);
+  }
+  const int p = topo.degree;
+  std::vector<std::set<int>> shared(entities.size());
+  for (int b = 0; b < kPillowBlocks; ++b)
+  {
+    const auto& n = topo.sizes[b];
+    auto ownerAt = [&](int i, int j, int k) {
+      return owner[topo.globalId[b][i + n[0] * (j + n[1] * k)]];
+    };
+    for (int k = 0; k < n[2]; ++k)
+      for (int j = 0; j < n[1]; ++j)
+        for (int i = 0; i < n[0]; ++i)
+        {
+          const int e = ownerAt(i, j, k);
+          if (e < 0)
+            continue;
+          for (int kk = std::max(k - p, 0); kk <= std::min(k + p, n[2] - 1); ++kk)
+            for (int jj = std::max(j - p, 0); jj <= std::min(j + p, n[1] - 1); ++jj)
+              for (int ii = std::max(i - p, 0); ii <= std::min(i + p, n[0] - 1); ++ii)
+              {
+                const int o = ownerAt(ii, jj, kk);
+                if (o >= 0 && o < e)
+                  shared[e].insert(o);
+              }
+        }
+  }
+  std::vector<std::vector<int>> after;
+  for (const auto& s : shared)
+    after.emplace_back(s.begin(), s.end());
+  return after;
+}
+
 namespace
 {
 /// Moves the data's parameters to their foot points on entity e as now in X (curve or face),
@@ -569,11 +620,15 @@ int correctEntityParameters(const PillowFit& fit, const PillowEntity& e, const C
   return correctParameters(BSplineSurface{ { bases[0], bases[1] }, P }, data.points, data.params, reach);
 }
 
+
 /// §5.3.1-5.3.2: the entities (curves or faces) one by one, each a GFD problem on its inner
 /// control points; `terms` adds the stage's energy for the entity's data and sets the
 /// characteristic length. With parameter correction, each entity is fitted again from its
 /// result, its data's parameters moved to their foot points, as many rounds as asked. Returns
 /// per entity whether the validity constraint held one of its fits (GFDResult::heldByValidity).
+/// Beyond the paper, for speed: entities that share no element are fitted side by side, each
+/// after the earlier ones it shares one with (earlierSharingElements), so the solids are those
+/// of the fits in order, bit for bit, whatever the schedule.
 std::vector<char> fitEntities(PillowFit& fit, const PillowFitOptions& options,
   const std::vector<PillowEntity>& entities, double epsilon, const char* name,
   const std::function<FitData(const PillowEntity&)>& dataOf,
@@ -581,30 +636,51 @@ std::vector<char> fitEntities(PillowFit& fit, const PillowFitOptions& options,
     const ControlPoints&)>& terms)
 {
   ControlPoints X = gatherGlobal(fit.topology, fit.solids);
-  auto validity = solidsConstraint(fit, options);
+  WorkerPool pool(options.threads);
+  // One constraint per worker, its checks on that worker's thread: the entities keep both
+  // cores busy, and a check's outcome depends on the configuration only.
+  std::vector<std::unique_ptr<ValidityConstraint>> validity(pool.size());
+  std::mutex mutex; // X and the counts
   int done = 0, iterations = 0, corrected = 0;
   std::vector<char> held(entities.size(), 0);
-  for (const PillowEntity& e : entities)
-  {
+  runDependentTasks(pool, earlierSharingElements(fit.topology, entities), [&](int worker, int t) {
+    const PillowEntity& e = entities[t];
     const ControlGrid g = entityGrid(fit.topology, e);
+    if (!validity[worker])
+      validity[worker] = solidsConstraint(fit, options, -1, pool.size() > 1 ? 1 : 0);
+    ControlPoints Xt;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      Xt = X;
+    }
     FitData data = dataOf(e);
+    int its = 0, refits = 0;
     for (int round = 0; round <= options.parameterCorrection; ++round)
     {
-      if (round > 0 && correctEntityParameters(fit, e, X, options.correctionReach, data) == 0)
+      if (round > 0 && correctEntityParameters(fit, e, Xt, options.correctionReach, data) == 0)
         break;
       StageProblem sp = freeRows(fit, g);
       if (!anyFree(sp))
         break;
-      terms(sp, g, e, data, X);
+      terms(sp, g, e, data, Xt);
       if (sp.terms.empty())
         break;
-      const GFDResult r = solve(sp, X, validity.get(), gfdOptions(options, epsilon));
-      iterations += r.iterations;
-      held[done] |= r.heldByValidity;
-      corrected += round > 0;
+      const GFDResult r = solve(sp, Xt, validity[worker].get(), gfdOptions(options, epsilon));
+      its += r.iterations;
+      held[t] |= r.heldByValidity;
+      refits += round > 0;
     }
-    report(options.progress, double(++done) / entities.size());
-  }
+    std::lock_guard<std::mutex> lock(mutex);
+    for (int j = 0; j < g.sizes[1]; ++j)
+      for (int i = 0; i < g.sizes[0]; ++i)
+        if (!g.onBoundary(i, j, 0))
+          X.row(g.point(i, j, 0)) = Xt.row(g.point(i, j, 0));
+    iterations += its;
+    corrected += refits;
+    ++done;
+    if (worker == 0) // progress observers run on the calling thread only
+      report(options.progress, double(done) / entities.size());
+  });
   scatterGlobal(fit.topology, X, fit.solids);
   logLine(fit, std::string(name) + ": " + std::to_string(entities.size()) + " fitted, " +
     std::to_string(iterations) + " GFD iterations" +
@@ -688,7 +764,7 @@ int fitBlocks(PillowFit& fit, const PillowPartitionResult& partition, const Pill
   std::vector<int> iterations(kPillowBlocks, 0);
   std::vector<std::string> errors(kPillowBlocks);
   std::atomic<int> done{ 0 };
-  WorkerPool pool;
+  WorkerPool pool(options.threads);
   pool.run(static_cast<int>(which.size()), [&](int worker, int task) {
     const int b = which[task];
     try

@@ -82,6 +82,9 @@ struct PillowFitOptions
   // are fitted again against the fitted interior, then the solids that hold them. false: the
   // paper's one pass of each stage; measured in the README (TBSFit SurfaceRefit), not the default.
   bool surfaceRefit = false;
+  // Workers of the curve, face and solid fits (0: all cores). The solids do not depend on it:
+  // the fits run side by side only where they share no element.
+  int threads = 0;
   std::function<void(double)> progress;    // fraction of the stage done
 };
 
@@ -95,6 +98,12 @@ std::array<int, 4> defaultPillowGrid(Eigen::Index vertices, int degree);
 /// as the pillow solids have across the cube (core plus two layers), so both are compared at
 /// the same resolution.
 std::array<int, 3> singleSolidSizes(const std::array<int, 4>& grid);
+
+/// Per entity of `entities` (curves or faces of topo, in their order of fitting), the earlier
+/// ones whose inner control points share a Bézier element or a Prop. 3 sub-grid with its own:
+/// the fits an entity's fit must wait for. Those sharing none are fitted side by side.
+std::vector<std::vector<int>> earlierSharingElements(const PillowTopology& topo,
+  const std::vector<PillowEntity>& entities);
 
 /// What the surfaces stage did and with which settings, for the solids stage's refit.
 struct SurfaceStageRecord

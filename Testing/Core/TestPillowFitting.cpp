@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 using namespace pillow;
 
 namespace
@@ -119,4 +121,104 @@ TEST(PillowFitting, SurfaceRefitFitsTheHeldFacesAgainAndOnlyTheirSolids)
   // The face starts from where the first pass left it: its block fits the data within 1%.
   EXPECT_LE(rms(refit, p), rms(once, p) * 1.01);
   std::cout << "rms one pass " << rms(once, p) << ", with the refit " << rms(refit, p) << "\n";
+}
+
+// The fits of curves and faces run side by side where they share no Bézier element: an element
+// holds p + 1 consecutive control points per direction, so faces p + 1 or more rows apart are
+// independent, and a frustum's outer and inner faces become so with a layer of p + 2 points.
+TEST(PillowFitting, EntitiesWaitOnlyForThoseSharingAnElement)
+{
+  auto innerFaceOfLayer = [](const PillowTopology& t, int outer) {
+    // The earlier faces the outer face of block 1 waits for that are faces of the core block.
+    int core = 0;
+    const auto after = earlierSharingElements(t, t.faces);
+    for (int f : after[outer])
+      core += t.faces[f].block == 0;
+    return core;
+  };
+  for (int layer : { 4, 5 })
+  {
+    const PillowTopology t = buildPillowTopology({ 8, 8, 8, layer }, 3);
+    const auto after = earlierSharingElements(t, t.faces);
+    ASSERT_EQ(after.size(), 24u);
+    // The core's faces: x = 0, x = 1 (7 rows apart) independent, y = 0 waits for both.
+    ASSERT_EQ(t.faces[0].block, 0);
+    EXPECT_TRUE(after[0].empty());
+    EXPECT_TRUE(after[1].empty());
+    EXPECT_EQ(after[2], (std::vector<int>{ 0, 1 }));
+    int outer = -1;
+    for (size_t f = 0; f < t.faces.size() && outer < 0; ++f)
+      if (t.faces[f].outer && t.faces[f].block == 1)
+        outer = static_cast<int>(f);
+    ASSERT_GE(outer, 0);
+    EXPECT_EQ(innerFaceOfLayer(t, outer), layer == 4 ? 1 : 0) << "layer " << layer;
+    // The four curves of the core along x: parallel, 7 rows apart, independent.
+    const auto curves = earlierSharingElements(t, t.curves);
+    EXPECT_TRUE(curves[1].empty() && curves[2].empty() && curves[3].empty());
+  }
+}
+
+// On uniform knots the elements of a block are its windows of p + 1 consecutive control points
+// per direction: each entity waits for exactly the earlier ones with an inner point in one of
+// its elements.
+TEST(PillowFitting, EntitiesWaitForExactlyThoseSharingAnElement)
+{
+  const PillowTopology t = buildPillowTopology({ 7, 4, 6, 4 }, 3); // faces 3 rows apart share elements
+  for (const auto* entities : { &t.faces, &t.curves })
+  {
+    std::vector<int> owner(t.numGlobal, -1);
+    for (size_t e = 0; e < entities->size(); ++e)
+    {
+      const PillowEntity& en = (*entities)[e];
+      for (int j = 0; j < en.sizes[1]; ++j)
+        for (int i = 0; i < en.sizes[0]; ++i)
+          if (i > 0 && i + 1 < en.sizes[0] && (en.free.size() == 1 || (j > 0 && j + 1 < en.sizes[1])))
+            owner[en.globalIds[i + en.sizes[0] * j]] = static_cast<int>(e);
+    }
+    std::vector<std::set<int>> expected(entities->size());
+    for (int b = 0; b < kPillowBlocks; ++b)
+    {
+      const auto& n = t.sizes[b];
+      for (int c = 0; c + 3 < n[2]; ++c)
+        for (int bb = 0; bb + 3 < n[1]; ++bb)
+          for (int a = 0; a + 3 < n[0]; ++a)
+          {
+            std::set<int> in; // entities with an inner point in element (a, bb, c)
+            for (int k = c; k <= c + 3; ++k)
+              for (int j = bb; j <= bb + 3; ++j)
+                for (int i = a; i <= a + 3; ++i)
+                  if (const int o = owner[t.globalId[b][i + n[0] * (j + n[1] * k)]]; o >= 0)
+                    in.insert(o);
+            for (int x : in)
+              for (int y : in)
+                if (x < y)
+                  expected[y].insert(x);
+          }
+    }
+    const auto after = earlierSharingElements(t, *entities);
+    ASSERT_EQ(after.size(), entities->size());
+    for (size_t e = 0; e < after.size(); ++e)
+      EXPECT_EQ(after[e], std::vector<int>(expected[e].begin(), expected[e].end())) << "entity " << e;
+  }
+}
+
+// The same solids, bit for bit, whether the fits run on one worker or side by side on two.
+TEST(PillowFitting, TheSolidsDoNotDependOnTheWorkers)
+{
+  const PillowPartitionResult p = warpedPartition(8);
+  std::vector<std::vector<BSplineSolid>> results;
+  for (int threads : { 1, 2 })
+  {
+    PillowFitOptions o = coarseOptions();
+    o.grid = { 8, 8, 8, 5 };
+    o.threads = threads;
+    PillowFit fit = pillowInitialSolids(p, o);
+    pillowFitCurves(fit, p, o);
+    pillowFitSurfaces(fit, p, o);
+    pillowFitSolids(fit, p, o);
+    results.push_back(fit.solids);
+  }
+  for (int b = 0; b < kPillowBlocks; ++b)
+    EXPECT_EQ(results[0][b].coefs, results[1][b].coefs) << "block " << b;
+  expectSound(results[1], "two workers");
 }
