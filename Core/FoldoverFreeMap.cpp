@@ -1,5 +1,7 @@
 #include "FoldoverFreeMap.h"
 
+#include "WorkerPool.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -54,60 +56,95 @@ struct Simplex
 
   double det(const Eigen::MatrixX3d& x) const { return (edges(x) * inverseReference).determinant(); }
 
-  // The element's energy; with grad, adds its gradient with respect to x.
-  double energy(const Eigen::MatrixX3d& x, double eps, double theta, Eigen::MatrixX3d* grad) const
+  // The element's energy; with gp, its gradient with respect to its edge matrix (addGradient
+  // turns it into one with respect to x).
+  double energy(const Eigen::MatrixX3d& x, double eps, double theta, Eigen::Matrix<double, D, D>* gp) const
   {
     const Eigen::Matrix<double, D, D> j = edges(x) * inverseReference;
     const double d = j.determinant();
     const double c = chi(d, eps);
     const double f = j.squaredNorm();
-    const double shape = f / std::pow(c, 2.0 / D);
+    const double power = std::pow(c, 2.0 / D); // of both terms
+    const double shape = f / power;
     const double volume = (d * d + 1.0) / c;
-    if (grad)
+    if (gp)
     {
       const double dchi = c / std::sqrt(eps * eps + d * d);
       const double ddet = (1 - theta) * (-2.0 / D) * shape / c * dchi + theta * (2.0 * d / c - volume / c * dchi);
       const Eigen::Matrix<double, D, D> gj =
-        weight * ((1 - theta) * 2.0 / std::pow(c, 2.0 / D) * j + ddet * cofactor<D>(j));
-      const Eigen::Matrix<double, D, D> gp = gj * inverseReference.transpose();
-      for (int r = 0; r < D; ++r)
-        for (int k = 0; k < D; ++k)
-        {
-          (*grad)(v[k + 1], axes[r]) += gp(r, k);
-          (*grad)(v[0], axes[r]) -= gp(r, k);
-        }
+        weight * ((1 - theta) * 2.0 / power * j + ddet * cofactor<D>(j));
+      *gp = gj * inverseReference.transpose();
     }
     return weight * ((1 - theta) * shape + theta * volume);
+  }
+
+  void addGradient(const Eigen::Matrix<double, D, D>& gp, Eigen::MatrixX3d& grad) const
+  {
+    for (int r = 0; r < D; ++r)
+      for (int k = 0; k < D; ++k)
+      {
+        grad(v[k + 1], axes[r]) += gp(r, k);
+        grad(v[0], axes[r]) -= gp(r, k);
+      }
+  }
+};
+
+// The terms of one kind of simplex: computed side by side into their own slots, then summed
+// into e and scattered into grad in simplex order, so the sums are those of one loop, bit for
+// bit, whatever the workers.
+template <int D>
+struct Terms
+{
+  std::vector<Simplex<D>> simplices;
+  mutable std::vector<double> value;
+  mutable std::vector<Eigen::Matrix<double, D, D>> gradient;
+
+  void add(WorkerPool& pool, const Eigen::MatrixX3d& x, double eps, double theta, double& e,
+    Eigen::MatrixX3d* grad) const
+  {
+    constexpr int kChunk = 256;
+    const int n = static_cast<int>(simplices.size());
+    value.resize(n);
+    gradient.resize(grad ? n : 0);
+    pool.run((n + kChunk - 1) / kChunk, [&](int, int c) {
+      for (int t = c * kChunk; t < std::min(n, (c + 1) * kChunk); ++t)
+        value[t] = simplices[t].energy(x, eps, theta, grad ? &gradient[t] : nullptr);
+    });
+    for (int t = 0; t < n; ++t)
+    {
+      e += value[t];
+      if (grad)
+        simplices[t].addGradient(gradient[t], *grad);
+    }
+  }
+
+  double minDet(const Eigen::MatrixX3d& x) const
+  {
+    double m = HUGE_VAL;
+    for (const auto& s : simplices)
+      m = std::min(m, s.det(x));
+    return m;
   }
 };
 
 struct Energy
 {
-  std::vector<Simplex<3>> tets;
-  std::vector<Simplex<2>> triangles;
+  Terms<3> tets;
+  Terms<2> triangles;
   double theta;
+  WorkerPool* pool;
 
   double operator()(const Eigen::MatrixX3d& x, double eps, Eigen::MatrixX3d* grad) const
   {
     if (grad)
       grad->setZero(x.rows(), 3);
     double e = 0;
-    for (const auto& s : tets)
-      e += s.energy(x, eps, theta, grad);
-    for (const auto& s : triangles)
-      e += s.energy(x, eps, theta, grad);
+    tets.add(*pool, x, eps, theta, e, grad);
+    triangles.add(*pool, x, eps, theta, e, grad);
     return e;
   }
 
-  double minDet(const Eigen::MatrixX3d& x) const
-  {
-    double m = HUGE_VAL;
-    for (const auto& s : tets)
-      m = std::min(m, s.det(x));
-    for (const auto& s : triangles)
-      m = std::min(m, s.det(x));
-    return m;
-  }
+  double minDet(const Eigen::MatrixX3d& x) const { return std::min(tets.minDet(x), triangles.minDet(x)); }
 };
 
 // The free coordinates of x as one vector, and back.
@@ -213,8 +250,10 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
   // Reference shapes: the physical tets scaled to the volume the map's boundary encloses
   // (the sum of signed tet volumes, whatever folds), so det J = 1 is the mean volume ratio.
   double physicalVolume = 0, mapVolume = 0;
+  WorkerPool pool(options.threads);
   Energy energy;
   energy.theta = options.theta;
+  energy.pool = &pool;
   for (Eigen::Index t = 0; t < tets.rows(); ++t)
   {
     Simplex<3> s;
@@ -231,10 +270,10 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
     s.inverseReference = ref;
     physicalVolume += s.weight;
     mapVolume += cur.determinant() / 6.0;
-    energy.tets.push_back(s);
+    energy.tets.simplices.push_back(s);
   }
   const double scale = std::cbrt(mapVolume / physicalVolume);
-  for (auto& s : energy.tets)
+  for (auto& s : energy.tets.simplices)
   {
     s.inverseReference = (scale * s.inverseReference).inverse().eval();
     s.weight *= scale * scale * scale;
@@ -264,12 +303,12 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
     s.inverseReference = (scale * ref).inverse();
     s.weight = scale * scale * ref.determinant() / 2.0;
     triangleArea += s.weight;
-    energy.triangles.push_back(s);
+    energy.triangles.simplices.push_back(s);
   }
-  if (!energy.triangles.empty())
+  if (!energy.triangles.simplices.empty())
   {
-    const double w = (mapVolume / energy.tets.size()) / (triangleArea / energy.triangles.size());
-    for (auto& s : energy.triangles)
+    const double w = (mapVolume / energy.tets.simplices.size()) / (triangleArea / energy.triangles.simplices.size());
+    for (auto& s : energy.triangles.simplices)
       s.weight *= w;
   }
 
@@ -278,14 +317,14 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
   // energy (the others' terms are constant), so a few inverted tets in a large mesh cost
   // little.
   std::vector<char> region(static_cast<size_t>(x.rows()), 0);
-  for (const auto& s : energy.tets)
+  for (const auto& s : energy.tets.simplices)
     if (s.det(x) <= options.seedDet)
       for (int v : s.v)
         region[v] = 1;
   for (int ring = 0; ring < options.rings; ++ring)
   {
     std::vector<char> grown = region;
-    for (const auto& s : energy.tets)
+    for (const auto& s : energy.tets.simplices)
       if (std::any_of(s.v.begin(), s.v.end(), [&](int v) { return region[v]; }))
         for (int v : s.v)
           grown[v] = 1;
@@ -299,9 +338,10 @@ FoldoverFreeReport foldoverFreeMap(const Tets& tets, const Eigen::MatrixX3d& phy
   const auto constant = [&](const auto& s) {
     return std::none_of(s.v.begin(), s.v.end(), [&](int v) { return region[v] && freeAxes[v]; });
   };
-  energy.tets.erase(std::remove_if(energy.tets.begin(), energy.tets.end(), constant), energy.tets.end());
-  energy.triangles.erase(
-    std::remove_if(energy.triangles.begin(), energy.triangles.end(), constant), energy.triangles.end());
+  auto& tets3 = energy.tets.simplices;
+  auto& tris = energy.triangles.simplices;
+  tets3.erase(std::remove_if(tets3.begin(), tets3.end(), constant), tets3.end());
+  tris.erase(std::remove_if(tris.begin(), tris.end(), constant), tris.end());
 
   // ε after Garanzha et al.: large enough on entry to make the inverted tets' energy smooth,
   // then shrunk by how much the last solve lowered the energy, towards the worst det J. On a

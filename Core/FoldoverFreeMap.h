@@ -50,6 +50,8 @@ struct FoldoverFreeOptions
   /// it is accepted; ε regularizes the compressed tets so they can move, and the solves then
   /// shrink it as after an untangling until the map is valid again (9 solves there).
   double validEps = 1e-3;
+  /// Workers of the energy's terms (0: all cores); the map does not depend on it.
+  int threads = 0;
 };
 
 struct FoldoverFreeReport

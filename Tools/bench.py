@@ -13,6 +13,7 @@ import sys
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS_DIR = os.path.join(ROOT, "..", "shared", "data", "models")
 MODEL_EXTENSIONS = (".vtu", ".vtk", ".stl", ".ply", ".obj", ".vtp")
+PILLOW = os.path.join(ROOT, "pillow")
 
 # Lin, Huang, Hu: Tables 1 and 2 (fitting error, ratio of SJ in (0,0.2], min/avg SJ, seconds
 # of curve + surface + TBS + quality stages; avg/min of the method of ref. [20] = "single").
@@ -33,9 +34,13 @@ def run_one(model, method, out_dir):
     """One `./pillow run`; returns its report (or a row saying how it failed)."""
     name = os.path.splitext(os.path.basename(model))[0]
     out = os.path.join(out_dir, "%s-%s" % (name, method))
-    cmd = [os.path.join(ROOT, "pillow"), "run", model, "-o", out, "--method", method]
-    proc = subprocess.run(cmd, capture_output=True, text=True)
     report_path = os.path.join(out, "report.json")
+    # `run` clears its folder when it starts; a failure before that (the build) would leave the
+    # last run's report to be read as this one's.
+    if os.path.exists(report_path):
+        os.remove(report_path)
+    cmd = [PILLOW, "run", model, "-o", out, "--method", method]
+    proc = subprocess.run(cmd, capture_output=True, text=True)
     if os.path.isfile(report_path):
         with open(report_path, encoding="utf-8") as f:
             report = json.load(f)

@@ -113,6 +113,13 @@ TEST(FoldoverFreeMap, SlidingFaceVerticesStayInTheirFaces)
   const FoldoverFreeReport r = foldoverFreeMap(f.physical.tets, f.physical.vertices, f.x, f.freeAxes, guards);
   expectUnfolded(f, entry, r);
   EXPECT_EQ(r.flippedGuards, 0);
+  // The terms summed in simplex order whatever the workers: one gives the same map, bit for bit.
+  Eigen::MatrixX3d one = entry;
+  FoldoverFreeOptions serial;
+  serial.threads = 1;
+  const FoldoverFreeReport r1 = foldoverFreeMap(f.physical.tets, f.physical.vertices, one, f.freeAxes, guards, serial);
+  EXPECT_EQ(one, f.x);
+  EXPECT_EQ(r1.solves, r.solves);
 }
 
 TEST(FoldoverFreeMap, GivesACompressedHalfOfAValidMapItsVolumeBack)

@@ -201,6 +201,25 @@ def test_bench_takes_shared_models_by_name():
     assert len(bench_tool.models_of([])[0]) == len(bench_tool.shared_models()) > 0
 
 
+def test_bench_never_reports_the_last_runs_results_as_this_ones(monkeypatch):
+    # A `pillow run` that fails before run.py starts (here: its build) leaves no report; the
+    # last run's report.json in the folder must not be read as this run's.
+    out_dir = os.path.join(OUT, "bench_stale")
+    out = os.path.join(out_dir, "spot-pillow")
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "report.json"), "w") as f:
+        json.dump({"model": "spot", "method": "pillow", "status": "ok", "total_seconds": 1.0}, f)
+    failing = os.path.join(out_dir, "pillow-build-fails")
+    with open(failing, "w") as f:
+        f.write("#!/bin/sh\necho 'pillow: build failed' >&2\nexit 2\n")
+    os.chmod(failing, 0o755)
+    monkeypatch.setattr(bench_tool, "PILLOW", failing)
+    row = bench_tool.run_one(os.path.join(out_dir, "spot.obj"), "pillow", out_dir)
+    assert row == {"model": "spot", "method": "pillow", "status": "failed", "exit_code": 2,
+                   "error": "pillow: build failed"}
+    assert not os.path.exists(os.path.join(out, "report.json"))
+
+
 def test_bench_refuses_what_is_not_a_model_before_running_anything():
     table = os.path.join(SRC, "out", "bench", "table.md")
     before = os.stat(table).st_mtime_ns if os.path.exists(table) else None
