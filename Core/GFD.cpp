@@ -59,6 +59,35 @@ WeightedDirection feasibleWeights(ControlPoints& D, const ControlPoints& X, cons
       return { cosine(dot, nn, gn), false };
   }
   const int n = o.tauSteps;
+  std::vector<double> grid; // {1, (n-1)/n, ..., 1/n}
+  for (int t = n; t >= 1; --t)
+    grid.push_back(static_cast<double>(t) / n);
+  // Requirement 1) does not depend on the order (each point moves alone from X), so a
+  // constraint that searches side by side gets the next points to search in chunks: for each,
+  // the largest weight of the grid it accepts, valid[i]. The largest keeping both requirements
+  // is then valid[i] where it keeps 2), else one below it. A chunk is asked for only when the
+  // walk below needs its first point, so at most one chunk is searched in vain.
+  constexpr size_t kChunk = 32;
+  const bool sideBySide = validity && validity->searchesSideBySide();
+  std::vector<int> searched;
+  for (Eigen::Index i = 0; i < D.rows() && sideBySide; ++i)
+    if (search[i] && !fixed[i] && D.row(i).squaredNorm() > 0)
+      searched.push_back(static_cast<int>(i));
+  std::vector<double> valid(static_cast<size_t>(D.rows()), -1.0); // -1: not searched yet
+  size_t next = 0; // first point of searched without valid
+  auto validWeight = [&](int i) {
+    if (valid[i] < 0)
+    {
+      while (searched[next] != i)
+        ++next;
+      const std::vector<int> chunk(searched.begin() + next, searched.begin() + std::min(searched.size(), next + kChunk));
+      const std::vector<int> k = validity->firstAcceptedWeights(chunk, X, D, grid);
+      for (size_t q = 0; q < chunk.size(); ++q)
+        valid[chunk[q]] = k[q] >= 0 ? grid[k[q]] : 0.0;
+      next += chunk.size();
+    }
+    return valid[i];
+  };
   std::vector<double> taus; // the weights keeping requirement 2), largest first
   taus.reserve(n);
   for (Eigen::Index i = 0; i < D.rows(); ++i)
@@ -67,15 +96,27 @@ WeightedDirection feasibleWeights(ControlPoints& D, const ControlPoints& X, cons
       continue;
     const double di = -D.row(i).dot(g.row(i)), ni = D.row(i).squaredNorm();
     taus.clear();
-    for (int t = n; t >= 1; --t)
-    {
-      const double tau = static_cast<double>(t) / n;
+    for (double tau : grid)
       if (cosine(dot - (1 - tau) * di, nn - (1 - tau * tau) * ni, gn) > o.deltaD)
         taus.push_back(tau);
-    }
     int k = taus.empty() ? -1 : 0;
-    if (search[i] && k == 0)
+    if (search[i] && k == 0 && !sideBySide)
       k = validity->firstAcceptedWeight(static_cast<int>(i), X.row(i).transpose(), D.row(i).transpose(), taus);
+    else if (search[i] && k == 0)
+    {
+      // The weights above valid[i] break validity; valid[i] itself, if it keeps 2), is the one.
+      const double v = validWeight(static_cast<int>(i));
+      while (k < static_cast<int>(taus.size()) && taus[k] > v)
+        ++k;
+      if (k == static_cast<int>(taus.size()))
+        k = -1;
+      else if (taus[k] < v)
+      {
+        const std::vector<double> below(taus.begin() + k, taus.end());
+        const int b = validity->firstAcceptedWeight(static_cast<int>(i), X.row(i).transpose(), D.row(i).transpose(), below);
+        k = b >= 0 ? k + b : -1;
+      }
+    }
     const double chosen = k >= 0 ? taus[k] : 0.0;
     if (chosen < 1)
     {

@@ -184,6 +184,15 @@ int ValidityConstraint::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   return -1;
 }
 
+std::vector<int> ValidityConstraint::firstAcceptedWeights(const std::vector<int>& points, const ControlPoints& X,
+  const ControlPoints& D, const std::vector<double>& weights)
+{
+  std::vector<int> accepted;
+  for (int i : points)
+    accepted.push_back(firstAcceptedWeight(i, X.row(i).transpose(), D.row(i).transpose(), weights));
+  return accepted;
+}
+
 std::vector<char> ValidityConstraint::pointsOfViolations(const ControlPoints& X)
 {
   return std::vector<char>(static_cast<size_t>(X.rows()), accepts(X) ? 0 : 1);
@@ -959,35 +968,44 @@ bool CertifiedValidity::moveDeterminants(int i, const Eigen::Vector3d& p, const 
   return !failed;
 }
 
-// The same as moveDeterminants(i, reference + d, ..) from the reference's coefficients (fresh
-// for ids) and the exact change of a one-point move (JacobianKernel::pointChange), with the
-// cross products of each element's reference derivatives kept until the element changes.
-void CertifiedValidity::pointMoveDeterminants(int i, const Eigen::Vector3d& d, const std::vector<int>& ids,
-  double* out)
+// The same as moveDeterminants(i, reference + d, ..) for element id, from the reference's
+// coefficients (fresh) and the exact change of a one-point move (JacobianKernel::pointChange),
+// with the cross products of the element's reference derivatives, kept until the element
+// changes: made here if missing (where no other worker may need them: else crossReady first).
+void CertifiedValidity::pointMoveDeterminant(int worker, int i, const Eigen::Vector3d& d, int id, double* out)
 {
-  pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
-    const int id = ids[q];
-    const Element& e = elements_[id];
-    const BSplineSolid& h = solids_[e.solid];
-    JacobianKernel& kernel = scratch_[worker].kernels[e.solid];
-    const Eigen::Vector3d width = elementWidth(id);
+  const Element& e = elements_[id];
+  JacobianKernel& kernel = scratch_[worker].kernels[e.solid];
+  if (cross_[id].empty())
+    crossProductsOf(worker, id);
+  std::array<int, 3> j{};
+  pointInElement(i, id, j); // id is an element around point i
+  std::array<const double*, 3> w{};
+  for (int dir = 0; dir < 3; ++dir)
+    w[dir] = ops_[e.solid][dir].C[e.index[dir]].col(j[dir]).data();
+  kernel.pointChange(cross_[id].data(), w, d, elementWidth(id), out);
+  const double* ref = det_.data() + static_cast<size_t>(id) * stride_;
+  for (int r = 0; r < kernel.numCoefs(); ++r)
+    out[r] += ref[r];
+}
+
+void CertifiedValidity::crossProductsOf(int worker, int id)
+{
+  const Element& e = elements_[id];
+  JacobianKernel& kernel = scratch_[worker].kernels[e.solid];
+  const BezierElement el = extractElement(solids_[e.solid], ops_[e.solid], e.index);
+  cross_[id].resize(kernel.crossSize());
+  kernel.crossProducts(el.coefs, elementWidth(id), cross_[id].data());
+}
+
+// Makes the cross products of the elements ids (distinct) ready for pointMoveDeterminant.
+void CertifiedValidity::crossReady(const std::vector<int>& ids)
+{
+  std::vector<int> missing;
+  for (int id : ids)
     if (cross_[id].empty())
-    {
-      const BezierElement el = extractElement(h, ops_[e.solid], e.index);
-      cross_[id].resize(kernel.crossSize());
-      kernel.crossProducts(el.coefs, width, cross_[id].data());
-    }
-    std::array<int, 3> j{};
-    pointInElement(i, id, j); // ids are elements around point i
-    std::array<const double*, 3> w{};
-    for (int dir = 0; dir < 3; ++dir)
-      w[dir] = ops_[e.solid][dir].C[e.index[dir]].col(j[dir]).data();
-    double* det = out + static_cast<size_t>(q) * stride_;
-    kernel.pointChange(cross_[id].data(), w, d, width, det);
-    const double* ref = det_.data() + static_cast<size_t>(id) * stride_;
-    for (int r = 0; r < kernel.numCoefs(); ++r)
-      det[r] += ref[r];
-  });
+      missing.push_back(id);
+  pool_->run(static_cast<int>(missing.size()), [&](int worker, int q) { crossProductsOf(worker, missing[q]); });
 }
 
 CertifiedValidity::PointMoveModel CertifiedValidity::pointMoveModel(int i, double step)
@@ -1029,9 +1047,44 @@ std::vector<int> CertifiedValidity::enforcedElementsOfPoint(int row) const
 bool CertifiedValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 {
   const std::vector<int> ids = enforcedElementsOfPoint(i);
-  std::vector<double>& det = lineDet_;
-  det.resize(ids.size() * stride_);
+  std::vector<double> det(ids.size() * stride_);
   return moveDeterminants(i, p, ids, true, det.data());
+}
+
+// The enforced elements around point i that its move by the largest of the weights times d
+// may break (the others are certified by their safe weight), each with its safe weight.
+void CertifiedValidity::lineSearchOf(int i, const Eigen::Vector3d& d, const std::vector<double>& weights,
+  LineSearch& line) const
+{
+  line.point = i;
+  line.d = d;
+  line.ids.clear();
+  line.safe.clear();
+  const double largest = *std::max_element(weights.begin(), weights.end());
+  for (int id : enforcedElementsOfPoint(i))
+  {
+    const double s = safeWeight(i, id, d);
+    if (!(largest < s))
+    {
+      line.ids.push_back(id);
+      line.safe.push_back(s);
+    }
+  }
+}
+
+// det J is affine in the weight of a one-point move, so the element's coefficients at weight w
+// are (1 - w) c_reference + w c_full, c_full those of the full move (line.full).
+bool CertifiedValidity::certifiedOnLine(int worker, const LineSearch& line, int q, double w)
+{
+  if (w < line.safe[q])
+    return true;
+  const double* full = line.full + static_cast<size_t>(q) * stride_;
+  const double* ref = det_.data() + static_cast<size_t>(line.ids[q]) * stride_;
+  std::vector<double>& det = scratch_[worker].line;
+  det.resize(stride_);
+  for (int r = 0; r < stride_; ++r)
+    det[r] = (1 - w) * ref[r] + w * full[r];
+  return certified(worker, line.ids[q], det.data());
 }
 
 int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
@@ -1039,45 +1092,25 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
 {
   if (!loaded_ || from.transpose() != reference_.row(i) || weights.empty())
     return ValidityConstraint::firstAcceptedWeight(i, from, d, weights);
-  // Elements certified by their safe weight need nothing more; the others get the full move's
-  // coefficients, then (1 - w) c_reference + w c_full per weight.
-  const double largest = *std::max_element(weights.begin(), weights.end());
-  std::vector<int> ids;
-  std::vector<double> safe;
-  for (int id : enforcedElementsOfPoint(i))
-  {
-    const double s = safeWeight(i, id, d);
-    if (!(largest < s))
-    {
-      ids.push_back(id);
-      safe.push_back(s);
-    }
-  }
-  refreshDeterminants(ids);
-  lineDet_.resize(ids.size() * stride_);
-  pointMoveDeterminants(i, d, ids, lineDet_.data());
-  auto certifiedAt = [&](int worker, int q, double w) {
-    if (w < safe[q])
-      return true;
-    const double* full = lineDet_.data() + static_cast<size_t>(q) * stride_;
-    const double* ref = det_.data() + static_cast<size_t>(ids[q]) * stride_;
-    std::vector<double>& det = scratch_[worker].line;
-    det.resize(stride_);
-    for (int r = 0; r < stride_; ++r)
-      det[r] = (1 - w) * ref[r] + w * full[r];
-    return certified(worker, ids[q], det.data());
-  };
+  LineSearch& line = line_;
+  lineSearchOf(i, d, weights, line);
+  refreshDeterminants(line.ids);
+  lineFull_.resize(line.ids.size() * stride_);
+  line.full = lineFull_.data();
+  pool_->run(static_cast<int>(line.ids.size()), [&](int worker, int q) {
+    pointMoveDeterminant(worker, i, d, line.ids[q], line.full + static_cast<size_t>(q) * stride_);
+  });
   // The element that rejected the previous weight goes first, alone (it mostly rejects the
   // next one too); the others in parallel. Which element rejects steers only the order.
   int first = 0;
   for (size_t k = 0; k < weights.size(); ++k)
   {
     const double w = weights[k];
-    if (!ids.empty() && !certifiedAt(0, first, w))
+    if (!line.ids.empty() && !certifiedOnLine(0, line, first, w))
       continue;
     std::atomic<int> rejected{ -1 };
-    pool_->run(static_cast<int>(ids.size()), [&](int worker, int q) {
-      if (q != first && rejected.load(std::memory_order_relaxed) < 0 && !certifiedAt(worker, q, w))
+    pool_->run(static_cast<int>(line.ids.size()), [&](int worker, int q) {
+      if (q != first && rejected.load(std::memory_order_relaxed) < 0 && !certifiedOnLine(worker, line, q, w))
         rejected = q;
     });
     if (rejected < 0)
@@ -1085,6 +1118,65 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
     first = rejected;
   }
   return -1;
+}
+
+// The points side by side, each searched whole by one worker: first the determinants and cross
+// products of every element any of them needs (each element once), then the lines, which only
+// read those and write their own scratch. The safe weights are taken again once the
+// determinants are fresh (their exact minima certify more elements than the bounds they
+// replace, as the elements refreshed for earlier points do one by one).
+std::vector<int> CertifiedValidity::firstAcceptedWeights(const std::vector<int>& points, const ControlPoints& X,
+  const ControlPoints& D, const std::vector<double>& weights)
+{
+  bool atReference = loaded_ && !weights.empty();
+  for (size_t q = 0; q < points.size() && atReference; ++q)
+    atReference = X.row(points[q]) == reference_.row(points[q]);
+  if (!atReference)
+    return ValidityConstraint::firstAcceptedWeights(points, X, D, weights);
+  std::vector<LineSearch> lines;
+  auto searchLines = [&] {
+    lines.clear();
+    std::vector<char> mark(elements_.size(), 0);
+    std::vector<int> needed;
+    for (int i : points)
+    {
+      lines.emplace_back();
+      lineSearchOf(i, D.row(i).transpose(), weights, lines.back());
+      for (int id : lines.back().ids)
+        if (!mark[id])
+        {
+          mark[id] = 1;
+          needed.push_back(id);
+        }
+    }
+    return needed;
+  };
+  refreshDeterminants(searchLines());
+  crossReady(searchLines());
+  std::vector<int> accepted(points.size(), -1);
+  pool_->run(static_cast<int>(lines.size()), [&](int worker, int p) {
+    LineSearch& line = lines[p];
+    const int n = static_cast<int>(line.ids.size());
+    std::vector<double>& full = scratch_[worker].full;
+    full.resize(static_cast<size_t>(n) * stride_);
+    line.full = full.data();
+    for (int q = 0; q < n; ++q)
+      pointMoveDeterminant(worker, line.point, line.d, line.ids[q], line.full + static_cast<size_t>(q) * stride_);
+    int first = 0; // as firstAcceptedWeight: the element that rejected last goes first
+    for (size_t k = 0; k < weights.size() && accepted[p] < 0; ++k)
+    {
+      bool all = n == 0 || certifiedOnLine(worker, line, first, weights[k]);
+      for (int q = 0; q < n && all; ++q)
+        if (q != first && !certifiedOnLine(worker, line, q, weights[k]))
+        {
+          all = false;
+          first = q;
+        }
+      if (all)
+        accepted[p] = static_cast<int>(k);
+    }
+  });
+  return accepted;
 }
 
 // ----------------------------------------------------------------------------------------

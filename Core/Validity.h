@@ -83,6 +83,14 @@ public:
   /// between the weights of one line.
   virtual int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
     const std::vector<double>& weights);
+  /// firstAcceptedWeight(i, X.row(i), D.row(i), weights) for every i of points (distinct rows),
+  /// each point moved alone from the reference, so the answers do not depend on the order;
+  /// implementations may search the points side by side.
+  virtual std::vector<int> firstAcceptedWeights(const std::vector<int>& points, const ControlPoints& X,
+    const ControlPoints& D, const std::vector<double>& weights);
+  /// True when firstAcceptedWeights searches its points side by side (else it saves nothing
+  /// over firstAcceptedWeight one point at a time).
+  virtual bool searchesSideBySide() const { return false; }
   /// Per point (row) of X: whether it is a point of an enforced condition violated at X, so
   /// none is marked exactly when accepts(X) (and a following trySetReference(X) may reuse the
   /// work). The default marks every point when X is not accepted (no condition singled out).
@@ -180,6 +188,9 @@ public:
   /// full move's: one determinant per element for all the weights.
   int firstAcceptedWeight(int i, const Eigen::Vector3d& from, const Eigen::Vector3d& d,
     const std::vector<double>& weights) override;
+  std::vector<int> firstAcceptedWeights(const std::vector<int>& points, const ControlPoints& X,
+    const ControlPoints& D, const std::vector<double>& weights) override;
+  bool searchesSideBySide() const override { return pool_->size() > 1; }
   std::vector<char> pointsOfViolations(const ControlPoints& X) override;
   int countViolations(const ControlPoints& X) override;
   int numConditions() const override;
@@ -217,6 +228,7 @@ private:
     std::vector<JacobianKernel> kernels; // per solid
     JacobianPolynomial detJ;
     std::vector<double> line;            // det J coefficients at one weight of a line
+    std::vector<double> full;            // firstAcceptedWeights: LineSearch::full of its point
   };
 
   void elementDeterminant(int worker, const BSplineSolid& h, int id, double* out);
@@ -232,7 +244,19 @@ private:
   std::vector<int> enforcedElementsOfPoint(int row) const;
   bool moveDeterminants(int i, const Eigen::Vector3d& p, const std::vector<int>& ids, bool certify,
     double* out);
-  void pointMoveDeterminants(int i, const Eigen::Vector3d& d, const std::vector<int>& ids, double* out);
+  void pointMoveDeterminant(int worker, int i, const Eigen::Vector3d& d, int id, double* out);
+  void crossProductsOf(int worker, int id);
+  void crossReady(const std::vector<int>& ids);
+  struct LineSearch // one point's move by weights times d: the elements it may break
+  {
+    int point = 0;
+    Eigen::Vector3d d;
+    std::vector<int> ids;      // enforced elements around the point not certified by their safe weight
+    std::vector<double> safe;  // their safe weights
+    double* full = nullptr;    // their det J coefficients at the full move (stride_ each)
+  };
+  void lineSearchOf(int i, const Eigen::Vector3d& d, const std::vector<double>& weights, LineSearch& line) const;
+  bool certifiedOnLine(int worker, const LineSearch& line, int q, double w);
   void elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const;
   std::vector<int> elementsMovedBy(const ControlPoints& X) const;
   Check check(const ControlPoints& X, bool stopAtFailure);
@@ -255,7 +279,8 @@ private:
   // largest |entry| and |difference of consecutive entries| of column j of the extraction
   // operator, i.e. of the Bernstein coefficients of that function and of its derivative.
   std::vector<std::array<std::vector<double>, 3>> weightMax_, weightDiffMax_;
-  std::vector<double> lineDet_;         // scratch of firstAcceptedWeight
+  LineSearch line_;                     // firstAcceptedWeight's, its buffers kept
+  std::vector<double> lineFull_;
   std::vector<std::vector<double>> cross_; // per element: JacobianKernel::crossProducts at the reference, or empty
   std::vector<int> elementStart_;       // per solid, first element id
   std::vector<Element> elements_;

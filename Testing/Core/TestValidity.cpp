@@ -263,6 +263,18 @@ TEST(Validity, CertifiedLineSearchMatchesPointMovesOnAnyThreadCount)
   }
   EXPECT_GT(full, 10);
   EXPECT_GT(partial, 10);
+  // Many points at once (searched side by side on two threads): the answers one by one.
+  std::vector<int> points, expected;
+  ControlPoints D = ControlPoints::Zero(h.numCoefs(), 3);
+  for (int i = 0; i < h.numCoefs(); i += 3)
+  {
+    points.push_back(i);
+    D.row(i) = (i % 2 ? 0.3 : 0.02) * Eigen::RowVector3d(N(rng), N(rng), N(rng));
+    expected.push_back(one.firstAcceptedWeight(i, h.coefs.row(i).transpose(), D.row(i).transpose(), weights));
+  }
+  EXPECT_GT(std::count_if(expected.begin(), expected.end(), [](int k) { return k > 0; }), 5);
+  EXPECT_EQ(two.firstAcceptedWeights(points, h.coefs, D, weights), expected);
+  EXPECT_EQ(one.firstAcceptedWeights(points, h.coefs, D, weights), expected);
   ControlPoints X = h.coefs;
   X.row(h.index(2, 2, 2)) += Eigen::RowVector3d(4, 0, 0);
   EXPECT_FALSE(one.accepts(X));
