@@ -223,15 +223,24 @@ void addPerpendicular(StageProblem& sp, const EdgeList& a, const EdgeList& b, do
     });
 }
 
-StageProblem freeRows(const PillowFit& fit, const ControlGrid& grid)
+// The rows of the grid's inner points (off its boundary): what a fit of its entity moves.
+std::vector<int> innerRows(const ControlGrid& grid)
 {
-  StageProblem sp;
-  sp.fixed.assign(fit.topology.numGlobal, 1);
+  std::vector<int> rows;
   for (int k = 0; k < grid.sizes[2]; ++k)
     for (int j = 0; j < grid.sizes[1]; ++j)
       for (int i = 0; i < grid.sizes[0]; ++i)
         if (!grid.onBoundary(i, j, k))
-          sp.fixed[grid.point(i, j, k)] = 0;
+          rows.push_back(grid.point(i, j, k));
+  return rows;
+}
+
+StageProblem freeRows(const PillowFit& fit, const ControlGrid& grid)
+{
+  StageProblem sp;
+  sp.fixed.assign(fit.topology.numGlobal, 1);
+  for (int row : innerRows(grid))
+    sp.fixed[row] = 0;
   return sp;
 }
 
@@ -564,13 +573,8 @@ std::vector<std::vector<int>> earlierSharingElements(const PillowTopology& topo,
 {
   std::vector<int> owner(topo.numGlobal, -1); // the entity whose inner point a row is
   for (size_t e = 0; e < entities.size(); ++e)
-  {
-    const ControlGrid g = entityGrid(topo, entities[e]);
-    for (int j = 0; j < g.sizes[1]; ++j)
-      for (int i = 0; i < g.sizes[0]; ++i)
-        if (!g.onBoundary(i, j, 0))
-          owner[g.point(i, j, 0)] = static_cast<int>(e);
-  }
+    for (int row : innerRows(entityGrid(topo, entities[e])))
+      owner[row] = static_cast<int>(e);
   const int p = topo.degree;
   std::vector<std::set<int>> shared(entities.size());
   for (int b = 0; b < kPillowBlocks; ++b)
@@ -619,7 +623,6 @@ int correctEntityParameters(const PillowFit& fit, const PillowEntity& e, const C
     return correctParameters(BSplineCurve{ bases[0], P }, data.points, data.params, reach);
   return correctParameters(BSplineSurface{ { bases[0], bases[1] }, P }, data.points, data.params, reach);
 }
-
 
 /// §5.3.1-5.3.2: the entities (curves or faces) one by one, each a GFD problem on its inner
 /// control points; `terms` adds the stage's energy for the entity's data and sets the
@@ -671,10 +674,8 @@ std::vector<char> fitEntities(PillowFit& fit, const PillowFitOptions& options,
       refits += round > 0;
     }
     std::lock_guard<std::mutex> lock(mutex);
-    for (int j = 0; j < g.sizes[1]; ++j)
-      for (int i = 0; i < g.sizes[0]; ++i)
-        if (!g.onBoundary(i, j, 0))
-          X.row(g.point(i, j, 0)) = Xt.row(g.point(i, j, 0));
+    for (int row : innerRows(g))
+      X.row(row) = Xt.row(row);
     iterations += its;
     corrected += refits;
     ++done;

@@ -1047,8 +1047,8 @@ std::vector<int> CertifiedValidity::enforcedElementsOfPoint(int row) const
 bool CertifiedValidity::acceptsMove(int i, const Eigen::Vector3d& p)
 {
   const std::vector<int> ids = enforcedElementsOfPoint(i);
-  std::vector<double> det(ids.size() * stride_);
-  return moveDeterminants(i, p, ids, true, det.data());
+  lineDet_.resize(ids.size() * stride_);
+  return moveDeterminants(i, p, ids, true, lineDet_.data());
 }
 
 // The enforced elements around point i that its move by the largest of the weights times d
@@ -1095,8 +1095,8 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   LineSearch& line = line_;
   lineSearchOf(i, d, weights, line);
   refreshDeterminants(line.ids);
-  lineFull_.resize(line.ids.size() * stride_);
-  line.full = lineFull_.data();
+  lineDet_.resize(line.ids.size() * stride_);
+  line.full = lineDet_.data();
   pool_->run(static_cast<int>(line.ids.size()), [&](int worker, int q) {
     pointMoveDeterminant(worker, i, d, line.ids[q], line.full + static_cast<size_t>(q) * stride_);
   });

@@ -280,7 +280,7 @@ private:
   // operator, i.e. of the Bernstein coefficients of that function and of its derivative.
   std::vector<std::array<std::vector<double>, 3>> weightMax_, weightDiffMax_;
   LineSearch line_;                     // firstAcceptedWeight's, its buffers kept
-  std::vector<double> lineFull_;
+  std::vector<double> lineDet_;         // scratch of acceptsMove, and line_.full
   std::vector<std::vector<double>> cross_; // per element: JacobianKernel::crossProducts at the reference, or empty
   std::vector<int> elementStart_;       // per solid, first element id
   std::vector<Element> elements_;

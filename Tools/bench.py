@@ -10,6 +10,8 @@ import os
 import subprocess
 import sys
 
+import pillow_pipeline
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MODELS_DIR = os.path.join(ROOT, "..", "shared", "data", "models")
 MODEL_EXTENSIONS = (".vtu", ".vtk", ".stl", ".ply", ".obj", ".vtp")
@@ -36,9 +38,8 @@ def run_one(model, method, out_dir):
     out = os.path.join(out_dir, "%s-%s" % (name, method))
     report_path = os.path.join(out, "report.json")
     # `run` clears its folder when it starts; a failure before that (the build) would leave the
-    # last run's report to be read as this one's.
-    if os.path.exists(report_path):
-        os.remove(report_path)
+    # last run's files, and its report read as this one's.
+    pillow_pipeline.remove_results(out)
     cmd = [PILLOW, "run", model, "-o", out, "--method", method]
     proc = subprocess.run(cmd, capture_output=True, text=True)
     if os.path.isfile(report_path):
