@@ -60,40 +60,54 @@ Eigen::RowVectorXd evaluateBernstein3(const Eigen::MatrixXd& coefs, const std::a
   return col.row(0);
 }
 
-std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
-  const std::array<int, 3>& p, int dir, double t)
+void subdivideBernstein3(const double* coefs, const std::array<int, 3>& p, int dir, double t, double* left,
+  double* right, std::vector<double>& scratch)
 {
   // casteljau's arithmetic on whole slabs: with the array viewed as (lower, along, upper), the
   // lines of one upper index are `lower` contiguous values per step along dir, so the inner
   // loop is contiguous (the certificate subdivides in its inner loop).
-  Eigen::MatrixXd L(coefs.rows(), coefs.cols()), R(coefs.rows(), coefs.cols());
   const int n = p[dir];
   const int lower = dir == 0 ? 1 : (dir == 1 ? p[0] + 1 : (p[0] + 1) * (p[1] + 1));
-  const int upper = static_cast<int>(coefs.rows()) / (lower * (n + 1));
-  std::vector<double> q(static_cast<size_t>(n + 1) * lower);
-  for (Eigen::Index col = 0; col < coefs.cols(); ++col)
-    for (int u = 0; u < upper; ++u)
+  const int upper = (p[0] + 1) * (p[1] + 1) * (p[2] + 1) / (lower * (n + 1));
+  // The copies are plain loops: along the first direction they are one value each, where a
+  // library copy costs a call per value.
+  auto copy = [lower](const double* from, double* to) {
+    for (int m = 0; m < lower; ++m)
+      to[m] = from[m];
+  };
+  std::vector<double>& q = scratch;
+  q.resize(static_cast<size_t>(n + 1) * lower);
+  for (int u = 0; u < upper; ++u)
+  {
+    const size_t base = static_cast<size_t>(u) * (n + 1) * lower;
+    const double* in = coefs + base;
+    double* l = left + base;
+    double* r = right + base;
+    std::copy(in, in + q.size(), q.begin());
+    copy(q.data(), l);
+    copy(q.data() + n * lower, r + n * lower);
+    for (int k = 1; k <= n; ++k)
     {
-      const size_t base = static_cast<size_t>(u) * (n + 1) * lower;
-      const double* in = coefs.col(col).data() + base;
-      double* left = L.col(col).data() + base;
-      double* right = R.col(col).data() + base;
-      std::copy(in, in + q.size(), q.begin());
-      std::copy_n(q.begin(), lower, left);
-      std::copy_n(q.begin() + n * lower, lower, right + n * lower);
-      for (int r = 1; r <= n; ++r)
+      for (int i = 0; i + k <= n; ++i)
       {
-        for (int i = 0; i + r <= n; ++i)
-        {
-          double* a = q.data() + i * lower;
-          const double* b = a + lower;
-          for (int l = 0; l < lower; ++l)
-            a[l] = (1.0 - t) * a[l] + t * b[l];
-        }
-        std::copy_n(q.begin(), lower, left + r * lower);
-        std::copy_n(q.begin() + (n - r) * lower, lower, right + (n - r) * lower);
+        double* a = q.data() + i * lower;
+        const double* b = a + lower;
+        for (int m = 0; m < lower; ++m)
+          a[m] = (1.0 - t) * a[m] + t * b[m];
       }
+      copy(q.data(), l + k * lower);
+      copy(q.data() + (n - k) * lower, r + (n - k) * lower);
     }
+  }
+}
+
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
+  const std::array<int, 3>& p, int dir, double t)
+{
+  Eigen::MatrixXd L(coefs.rows(), coefs.cols()), R(coefs.rows(), coefs.cols());
+  std::vector<double> scratch;
+  for (Eigen::Index col = 0; col < coefs.cols(); ++col)
+    subdivideBernstein3(coefs.col(col).data(), p, dir, t, L.col(col).data(), R.col(col).data(), scratch);
   return { L, R };
 }
 

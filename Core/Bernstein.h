@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <array>
 #include <utility>
+#include <vector>
 
 namespace pillow
 {
@@ -17,5 +18,10 @@ Eigen::RowVectorXd evaluateBernstein3(const Eigen::MatrixXd& coefs, const std::a
 /// pieces on [0,t] and [t,1] of that direction, each reparameterized to [0,1].
 std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
   const std::array<int, 3>& degree, int dir, double t = 0.5);
+
+/// The same for one component, into caller buffers of the coefficients' size (the inner loop
+/// of the certificates: no allocation); scratch is resized as needed.
+void subdivideBernstein3(const double* coefs, const std::array<int, 3>& degree, int dir, double t,
+  double* left, double* right, std::vector<double>& scratch);
 
 } // namespace pillow

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <stdexcept>
 
 namespace pillow
 {
@@ -56,29 +57,39 @@ int flat(const std::array<int, 3>& N, int a, int b, int c)
   return a + (N[0] + 1) * (b + (N[1] + 1) * c);
 }
 
-// Split direction of a piece: the largest second difference of the coefficients (the
-// coefficient-to-value gap shrinks fastest there), else the largest first difference. Each
-// direction is one pass over the lines along it (this runs for every piece of a certificate).
-int splitDirection(const Eigen::MatrixXd& c, const std::array<int, 3>& N)
+// The largest |difference| of the given order (1 or 2) along each direction. Along d the
+// differences of one slab (fixed later indices) start at contiguous indices, all but the last
+// `order` layers of the slab, so each slab is one vectorized pass: this runs for every piece
+// of a certificate, and the scalar loop it replaces was a fifth of the solids stage's time.
+std::array<double, 3> largestDifferences(const double* x, const std::array<int, 3>& N, int order)
 {
-  std::array<double, 3> d1{ 0, 0, 0 }, d2{ 0, 0, 0 };
-  const double* x = c.data();
+  using Segment = Eigen::Map<const Eigen::ArrayXd>;
+  std::array<double, 3> dmax{ 0, 0, 0 };
   const int total = count(N);
   for (int d = 0; d < 3; ++d)
   {
     const int lower = d == 0 ? 1 : (d == 1 ? N[0] + 1 : (N[0] + 1) * (N[1] + 1));
-    const int block = lower * (N[d] + 1);
+    const int block = lower * (N[d] + 1), length = lower * (N[d] + 1 - order);
+    if (length <= 0)
+      continue;
     for (int base = 0; base < total; base += block)
-      for (int i = 0; i + 1 <= N[d]; ++i)
-        for (int l = 0; l < lower; ++l)
-        {
-          const int r = base + i * lower + l;
-          d1[d] = std::max(d1[d], std::abs(x[r + lower] - x[r]));
-          if (i + 2 <= N[d])
-            d2[d] = std::max(d2[d], std::abs(x[r + 2 * lower] - 2 * x[r + lower] + x[r]));
-        }
+    {
+      const Segment x0(x + base, length), x1(x + base + lower, length);
+      const double m = order == 2 ? (Segment(x + base + 2 * lower, length) - 2 * x1 + x0).abs().maxCoeff()
+                                  : (x1 - x0).abs().maxCoeff();
+      dmax[d] = std::max(dmax[d], m);
+    }
   }
-  const auto& score = *std::max_element(d2.begin(), d2.end()) > 0 ? d2 : d1;
+  return dmax;
+}
+
+// Split direction of a piece: the largest second difference of the coefficients (the
+// coefficient-to-value gap shrinks fastest there), else the largest first difference.
+int splitDirection(const double* x, const std::array<int, 3>& N)
+{
+  std::array<double, 3> score = largestDifferences(x, N, 2);
+  if (!(*std::max_element(score.begin(), score.end()) > 0))
+    score = largestDifferences(x, N, 1);
   return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
 }
 
@@ -368,30 +379,44 @@ JacobianPolynomial jacobianDeterminantBernstein(const BezierElement& e)
 
 ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth, bool positiveOnly)
 {
+  // Depth first, the pending pieces' coefficients in slots of one buffer: the stack's k-th
+  // piece in slot k. A split writes its halves to the two slots above the piece's and moves
+  // the right one down, so at most maxDepth + 3 slots are in use and nothing is allocated
+  // per piece (the certificates run in the validity checks' inner loops).
   struct Piece
   {
-    Eigen::MatrixXd c;
     Eigen::Vector3d lo, size;
     int depth;
   };
   const auto& N = detJ.degree;
+  const int n = count(N);
+  if (detJ.coefs.size() != n)
+    throw std::invalid_argument("certifyJacobian: coefficient count does not match the degree");
+  thread_local std::vector<double> slots, scratch;
+  thread_local std::vector<Piece> stack;
+  slots.resize(static_cast<size_t>(maxDepth + 3) * n);
+  auto slot = [&](size_t k) { return slots.data() + k * n; };
+  auto minimum = [&](size_t k) { return Eigen::Map<const Eigen::VectorXd>(slot(k), n).minCoeff(); };
   ElementCertificate cert;
   cert.sign = JacobianSign::Positive;
   cert.lowerBound = std::numeric_limits<double>::infinity();
   cert.minValue = std::numeric_limits<double>::infinity();
-  std::vector<Piece> stack;
-  stack.push_back({ detJ.coefs, Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0 });
+  stack.clear();
+  std::copy_n(detJ.coefs.data(), n, slot(0));
+  stack.push_back({ Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), 0 });
   while (!stack.empty())
   {
-    Piece piece = std::move(stack.back());
+    const Piece piece = stack.back();
     stack.pop_back();
+    const size_t k = stack.size();
+    const double* c = slot(k);
     ++cert.pieces;
-    const double low = piece.c.minCoeff();
+    const double low = minimum(k);
     // The 8 corner coefficients are exact values of det J.
     for (int corner = 0; corner < 8; ++corner)
     {
       const int s[3] = { corner & 1, (corner >> 1) & 1, (corner >> 2) & 1 };
-      const double v = piece.c(flat(N, s[0] * N[0], s[1] * N[1], s[2] * N[2]), 0);
+      const double v = c[flat(N, s[0] * N[0], s[1] * N[1], s[2] * N[2])];
       if (v < cert.minValue)
       {
         cert.minValue = v;
@@ -403,8 +428,8 @@ ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth,
       cert.sign = JacobianSign::NonPositive;
       // The current piece and the pending ones cover the element: their minima bound it.
       cert.lowerBound = std::min(cert.lowerBound, low);
-      for (const Piece& rest : stack)
-        cert.lowerBound = std::min(cert.lowerBound, rest.c.minCoeff());
+      for (size_t rest = 0; rest < k; ++rest)
+        cert.lowerBound = std::min(cert.lowerBound, minimum(rest));
       return cert;
     }
     if (low > 0 || piece.depth >= maxDepth)
@@ -420,15 +445,16 @@ ElementCertificate certifyJacobian(const JacobianPolynomial& detJ, int maxDepth,
       }
       continue;
     }
-    const int dir = splitDirection(piece.c, N);
-    auto [left, right] = subdivideBernstein3(piece.c, N, dir);
+    const int dir = splitDirection(c, N);
+    subdivideBernstein3(c, N, dir, 0.5, slot(k + 1), slot(k + 2), scratch);
+    std::copy_n(slot(k + 2), n, slot(k));
     Eigen::Vector3d half = piece.size;
     half[dir] *= 0.5;
     Eigen::Vector3d mid = piece.lo;
     mid[dir] += half[dir];
     cert.depth = std::max(cert.depth, piece.depth + 1);
-    stack.push_back({ std::move(right), mid, half, piece.depth + 1 });
-    stack.push_back({ std::move(left), piece.lo, half, piece.depth + 1 });
+    stack.push_back({ mid, half, piece.depth + 1 });      // the right half, slot k
+    stack.push_back({ piece.lo, half, piece.depth + 1 }); // the left half, slot k + 1
   }
   return cert;
 }

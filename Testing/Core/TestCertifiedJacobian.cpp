@@ -54,6 +54,35 @@ TEST(CertifiedJacobian, AffineCoefficientsAllEqualDetA)
   }
 }
 
+TEST(CertifiedJacobian, SubdivisionHalvesAreThePolynomialOnEachSide)
+{
+  // de Casteljau at t along each direction: the halves, reparameterized to [0,1], take the
+  // polynomial's values on [0,t] and [t,1]; the buffer form (the certificate's) gives the
+  // same bits as the matrix form, column by column.
+  srand(3);
+  const std::array<int, 3> p{ 3, 2, 4 };
+  const Eigen::MatrixXd c = Eigen::MatrixXd::Random(4 * 3 * 5, 2);
+  std::vector<double> scratch;
+  for (int dir = 0; dir < 3; ++dir)
+  {
+    const double t = dir == 1 ? 0.3 : 0.5;
+    const auto [left, right] = subdivideBernstein3(c, p, dir, t);
+    Eigen::VectorXd l(c.rows()), r(c.rows());
+    subdivideBernstein3(c.col(1).data(), p, dir, t, l.data(), r.data(), scratch);
+    EXPECT_EQ(l, left.col(1));
+    EXPECT_EQ(r, right.col(1));
+    for (int k = 0; k < 10; ++k)
+    {
+      const Eigen::Vector3d s = 0.5 * (Eigen::Vector3d::Random() + Eigen::Vector3d::Ones());
+      Eigen::Vector3d sl = s, sr = s;
+      sl[dir] = t * s[dir];
+      sr[dir] = t + (1 - t) * s[dir];
+      EXPECT_LT((evaluateBernstein3(left, p, s) - evaluateBernstein3(c, p, sl)).norm(), 1e-13);
+      EXPECT_LT((evaluateBernstein3(right, p, s) - evaluateBernstein3(c, p, sr)).norm(), 1e-13);
+    }
+  }
+}
+
 TEST(CertifiedJacobian, SubdivisionProvesPositivity)
 {
   const double eps = 0.01;
