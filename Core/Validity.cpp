@@ -1074,11 +1074,16 @@ void CertifiedValidity::lineSearchOf(int i, const Eigen::Vector3d& d, const std:
 
 // det J is affine in the weight of a one-point move, so the element's coefficients at weight w
 // are (1 - w) c_reference + w c_full, c_full those of the full move (line.full).
-bool CertifiedValidity::certifiedOnLine(int worker, const LineSearch& line, int q, double w)
+bool CertifiedValidity::certifiedOnLine(int worker, LineSearch& line, int q, double w)
 {
   if (w < line.safe[q])
     return true;
-  const double* full = line.full + static_cast<size_t>(q) * stride_;
+  double* full = line.full + static_cast<size_t>(q) * stride_;
+  if (!line.ready[q])
+  {
+    pointMoveDeterminant(worker, line.point, line.d, line.ids[q], full);
+    line.ready[q] = 1;
+  }
   const double* ref = det_.data() + static_cast<size_t>(line.ids[q]) * stride_;
   std::vector<double>& det = scratch_[worker].line;
   det.resize(stride_);
@@ -1097,9 +1102,7 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   refreshDeterminants(line.ids);
   lineDet_.resize(line.ids.size() * stride_);
   line.full = lineDet_.data();
-  pool_->run(static_cast<int>(line.ids.size()), [&](int worker, int q) {
-    pointMoveDeterminant(worker, i, d, line.ids[q], line.full + static_cast<size_t>(q) * stride_);
-  });
+  line.ready.assign(line.ids.size(), 0);
   // The element that rejected the previous weight goes first, alone (it mostly rejects the
   // next one too); the others in parallel. Which element rejects steers only the order.
   int first = 0;
@@ -1160,8 +1163,7 @@ std::vector<int> CertifiedValidity::firstAcceptedWeights(const std::vector<int>&
     std::vector<double>& full = scratch_[worker].full;
     full.resize(static_cast<size_t>(n) * stride_);
     line.full = full.data();
-    for (int q = 0; q < n; ++q)
-      pointMoveDeterminant(worker, line.point, line.d, line.ids[q], line.full + static_cast<size_t>(q) * stride_);
+    line.ready.assign(n, 0);
     int first = 0; // as firstAcceptedWeight: the element that rejected last goes first
     for (size_t k = 0; k < weights.size() && accepted[p] < 0; ++k)
     {

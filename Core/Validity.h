@@ -253,10 +253,12 @@ private:
     Eigen::Vector3d d;
     std::vector<int> ids;      // enforced elements around the point not certified by their safe weight
     std::vector<double> safe;  // their safe weights
-    double* full = nullptr;    // their det J coefficients at the full move (stride_ each)
+    double* full = nullptr;    // their det J coefficients at the full move (stride_ each)...
+    std::vector<char> ready;   // ...where made: each only when a weight at or above its safe
+                               // weight is tried, which the weight accepted may never need
   };
   void lineSearchOf(int i, const Eigen::Vector3d& d, const std::vector<double>& weights, LineSearch& line) const;
-  bool certifiedOnLine(int worker, const LineSearch& line, int q, double w);
+  bool certifiedOnLine(int worker, LineSearch& line, int q, double w);
   void elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const;
   std::vector<int> elementsMovedBy(const ControlPoints& X) const;
   Check check(const ControlPoints& X, bool stopAtFailure);
