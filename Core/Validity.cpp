@@ -1103,22 +1103,27 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   lineDet_.resize(line.ids.size() * stride_);
   line.full = lineDet_.data();
   line.ready.assign(line.ids.size(), 0);
-  // The element that rejected the previous weight goes first, alone (it mostly rejects the
-  // next one too); the others in parallel. Which element rejects steers only the order.
+  return firstCertifiedWeight(0, line, weights);
+}
+
+// One line on one worker: the weights in order until every element certifies one. The element
+// that rejected the previous weight goes first (it mostly rejects the next one too); which
+// element rejects steers only the order, so the answer is that of any order and any worker.
+int CertifiedValidity::firstCertifiedWeight(int worker, LineSearch& line, const std::vector<double>& weights)
+{
+  const int n = static_cast<int>(line.ids.size());
   int first = 0;
   for (size_t k = 0; k < weights.size(); ++k)
   {
-    const double w = weights[k];
-    if (!line.ids.empty() && !certifiedOnLine(0, line, first, w))
-      continue;
-    std::atomic<int> rejected{ -1 };
-    pool_->run(static_cast<int>(line.ids.size()), [&](int worker, int q) {
-      if (q != first && rejected.load(std::memory_order_relaxed) < 0 && !certifiedOnLine(worker, line, q, w))
-        rejected = q;
-    });
-    if (rejected < 0)
+    bool all = n == 0 || certifiedOnLine(worker, line, first, weights[k]);
+    for (int q = 0; q < n && all; ++q)
+      if (q != first && !certifiedOnLine(worker, line, q, weights[k]))
+      {
+        all = false;
+        first = q;
+      }
+    if (all)
       return static_cast<int>(k);
-    first = rejected;
   }
   return -1;
 }
@@ -1164,19 +1169,7 @@ std::vector<int> CertifiedValidity::firstAcceptedWeights(const std::vector<int>&
     full.resize(static_cast<size_t>(n) * stride_);
     line.full = full.data();
     line.ready.assign(n, 0);
-    int first = 0; // as firstAcceptedWeight: the element that rejected last goes first
-    for (size_t k = 0; k < weights.size() && accepted[p] < 0; ++k)
-    {
-      bool all = n == 0 || certifiedOnLine(worker, line, first, weights[k]);
-      for (int q = 0; q < n && all; ++q)
-        if (q != first && !certifiedOnLine(worker, line, q, weights[k]))
-        {
-          all = false;
-          first = q;
-        }
-      if (all)
-        accepted[p] = static_cast<int>(k);
-    }
+    accepted[p] = firstCertifiedWeight(worker, line, weights);
   });
   return accepted;
 }
