@@ -126,23 +126,17 @@ void ScaledJacobianBarrier::forEachSample(const Solid& s, const ControlPoints& X
   }
 }
 
-void ScaledJacobianBarrier::share(const Solid& s, const ControlPoints& X, double weight, bool grad,
-  bool curvature, Share& out) const
+void ScaledJacobianBarrier::findLows(const Solid& s, const ControlPoints& X, Lows& out) const
 {
-  if (grad)
-    out.grad = ControlPoints::Zero(s.grid.numPoints(), 3);
-  if (curvature)
-    out.curvature.assign(s.grid.numPoints(), Eigen::Matrix3d::Zero());
-  const std::array<int, 3> p = s.grid.degrees;
+  out = Lows();
   forEachSample(s, X, [&](const std::array<int, 3>& t, const std::array<Eigen::Vector3d, 3>& H) {
     const Eigen::Vector3d &a = H[0], &b = H[1], &c = H[2];
-    const Eigen::Vector3d bc = b.cross(c);
-    const double det = a.dot(bc);
+    const double det = a.dot(b.cross(c));
     // Most samples are far above the target. det² >= t² |a|² |b|² |c|² (with a margin far beyond
     // rounding, so the exact test below would decide alike) tells so without square roots.
     if (det > 0 && det * det >= (1 + 1e-12) * target_ * target_ * a.squaredNorm() * b.squaredNorm() * c.squaredNorm())
       return true;
-    const double na = a.norm(), nb = b.norm(), nc = c.norm(), n = na * nb * nc;
+    const double n = a.norm() * b.norm() * c.norm();
     const double sj = n > 0 ? det / n : 0.0;
     if (!(sj > 0))
     {
@@ -153,8 +147,26 @@ void ScaledJacobianBarrier::share(const Solid& s, const ControlPoints& X, double
     if (r >= 1)
       return true;
     out.energy += r - 1 - std::log(r);
-    if (!grad && !curvature)
-      return true;
+    out.samples.push_back({ t, H });
+    return true;
+  });
+}
+
+void ScaledJacobianBarrier::share(const Solid& s, const Lows& lows, double weight, bool grad,
+  bool curvature, Share& out) const
+{
+  if (grad)
+    out.grad = ControlPoints::Zero(s.grid.numPoints(), 3);
+  if (curvature)
+    out.curvature.assign(s.grid.numPoints(), Eigen::Matrix3d::Zero());
+  const std::array<int, 3> p = s.grid.degrees;
+  for (const LowSample& low : lows.samples)
+  {
+    const std::array<int, 3>& t = low.t;
+    const Eigen::Vector3d &a = low.H[0], &b = low.H[1], &c = low.H[2];
+    const Eigen::Vector3d bc = b.cross(c);
+    const double na = a.norm(), nb = b.norm(), nc = c.norm(), n = na * nb * nc;
+    const double sj = a.dot(bc) / n, r = sj / target_;
     const double d1 = weight * (1 - 1 / r) / target_, d2 = weight / (sj * sj); // φ', φ'' in SJ
     const std::array<Eigen::Vector3d, 3> dH = { bc / n - sj * a / (na * na),
       c.cross(a) / n - sj * b / (nb * nb), a.cross(b) / n - sj * c / (nc * nc) };
@@ -172,20 +184,30 @@ void ScaledJacobianBarrier::share(const Solid& s, const ControlPoints& X, double
           if (curvature)
             out.curvature[l] += d2 * dS * dS.transpose();
         }
-    return true;
-  });
+  }
 }
 
 double ScaledJacobianBarrier::value(const ControlPoints& X, double weight, ControlPoints* grad,
   std::vector<Eigen::Matrix3d>* curvature) const
 {
+  std::lock_guard<std::mutex> lock(lastMutex_);
+  const bool known = lastX_.rows() == X.rows() && (lastX_.array() == X.array()).all();
+  if (!known)
+  {
+    lastX_ = X;
+    lastLows_.assign(solids_.size(), Lows());
+  }
+  const bool derivatives = grad != nullptr || curvature != nullptr;
   std::vector<Share> shares(solids_.size());
   pool_->run(static_cast<int>(solids_.size()), [&](int, int s) {
-    share(solids_[s], X, weight, grad != nullptr, curvature != nullptr, shares[s]);
+    if (!known)
+      findLows(solids_[s], X, lastLows_[s]);
+    if (derivatives && std::isfinite(lastLows_[s].energy))
+      share(solids_[s], lastLows_[s], weight, grad != nullptr, curvature != nullptr, shares[s]);
   });
   double E = 0;
-  for (const Share& sh : shares)
-    E += sh.energy;
+  for (const Lows& l : lastLows_)
+    E += l.energy;
   if (curvature)
     curvature->assign(X.rows(), Eigen::Matrix3d::Zero());
   if (!std::isfinite(E))

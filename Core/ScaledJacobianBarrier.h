@@ -19,6 +19,7 @@
 #include "WorkerPool.h"
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace pillow
@@ -35,6 +36,8 @@ public:
 
   /// weight · E_SJ(X); adds weight · ∇E_SJ to *grad when given, and sets *curvature (one per
   /// row of X) to weight times the Gauss–Newton diagonal blocks (+∞ if a sample has SJ <= 0).
+  /// The samples below the target are kept from one call to the next: the GFD asks for the
+  /// gradient at the point its line search has just valued, which then costs no lattice pass.
   double value(const ControlPoints& X, double weight, ControlPoints* grad,
     std::vector<Eigen::Matrix3d>* curvature = nullptr) const;
   /// The smallest SJ over the samples.
@@ -48,10 +51,22 @@ private:
     std::array<Eigen::MatrixXd, 3> values, derivatives; // samples × control points, per direction
     std::array<std::vector<int>, 3> first;              // per sample: its first non-zero column
   };
-  // One solid's part of value(): gradient and curvature on its own points (local index).
+  // A sample below the target: its lattice indices and {H_u, H_v, H_w}.
+  struct LowSample
+  {
+    std::array<int, 3> t;
+    std::array<Eigen::Vector3d, 3> H;
+  };
+  // One solid's samples below the target, in lattice order, and E_SJ (without the weight) from
+  // them; +∞ (and the list cut there) if a sample has SJ <= 0.
+  struct Lows
+  {
+    double energy = 0;
+    std::vector<LowSample> samples;
+  };
+  // One solid's gradient and curvature on its own points (local index).
   struct Share
   {
-    double energy = 0; // E_SJ without the weight; +∞ if a sample has SJ <= 0
     ControlPoints grad;
     std::vector<Eigen::Matrix3d> curvature;
   };
@@ -59,12 +74,16 @@ private:
   // returns false.
   template <class F>
   void forEachSample(const Solid& s, const ControlPoints& X, F&& f) const;
-  void share(const Solid& s, const ControlPoints& X, double weight, bool grad, bool curvature,
-    Share& out) const;
+  void findLows(const Solid& s, const ControlPoints& X, Lows& out) const;
+  void share(const Solid& s, const Lows& lows, double weight, bool grad, bool curvature, Share& out) const;
 
   std::vector<Solid> solids_;
   double target_;
   std::unique_ptr<WorkerPool> pool_;
+  // The last call's X and its samples below the target, per solid (value() is serial).
+  mutable std::mutex lastMutex_;
+  mutable ControlPoints lastX_;
+  mutable std::vector<Lows> lastLows_;
 };
 
 } // namespace pillow

@@ -101,6 +101,38 @@ TEST(ScaledJacobianBarrier, SolidsSideBySideSumInSolidOrder)
   }
 }
 
+TEST(ScaledJacobianBarrier, GradientAfterAValueAtTheSamePointIsTheFreshOne)
+{
+  // value() keeps the last point's samples below the target: the gradient asked for at the point
+  // just valued (as the GFD does after its line search) is bit for bit the one a fresh barrier
+  // gives, and a call at another point is not answered from them.
+  const KnotVector kv = KnotVector::uniformClamped(3, 5);
+  BSplineSolid h = affineSolid({ kv, kv, kv }, Eigen::Vector3d(1, 0.5, 2).asDiagonal(), Eigen::Vector3d::Zero());
+  for (int i = 0; i < h.numCoefs(); ++i)
+    h.coefs.row(i) += 0.03 * Eigen::RowVector3d(std::sin(2.0 * i), std::cos(3.0 * i), std::sin(5.0 * i));
+  ControlPoints Y = h.coefs;
+  Y.row(40) += Eigen::RowVector3d(0.05, -0.04, 0.1);
+  const int n = h.numCoefs();
+  auto fresh = [&](const ControlPoints& X, ControlPoints& g, std::vector<Eigen::Matrix3d>& c) {
+    const ScaledJacobianBarrier b({ h }, { gridOfSolid(h) }, 0.9);
+    g = ControlPoints::Zero(n, 3);
+    return b.value(X, 0.5, &g, &c);
+  };
+  const ScaledJacobianBarrier kept({ h }, { gridOfSolid(h) }, 0.9);
+  for (const ControlPoints* X : { &h.coefs, &Y, &h.coefs })
+  {
+    ControlPoints g0, g1 = ControlPoints::Zero(n, 3);
+    std::vector<Eigen::Matrix3d> c0, c1;
+    const double E0 = fresh(*X, g0, c0);
+    ASSERT_GT(E0, 0);
+    EXPECT_EQ(kept.value(*X, 0.5, nullptr), E0);
+    EXPECT_EQ(kept.value(*X, 0.5, &g1, &c1), E0);
+    EXPECT_TRUE((g1.array() == g0.array()).all());
+    for (int i = 0; i < n; ++i)
+      EXPECT_TRUE((c1[i].array() == c0[i].array()).all()) << "point " << i;
+  }
+}
+
 TEST(ScaledJacobianBarrier, RaisePassLiftsAPinchedPillowEdgeAndKeepsTheBoundary)
 {
   const PillowPartitionResult p = test::syntheticPillowPartition(8, warp);
