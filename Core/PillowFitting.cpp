@@ -853,8 +853,8 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
   if (held.empty())
     return;
   // The surfaces stage moved each face only as far as the sampled interior behind it stayed
-  // valid; the fitted interior leaves it room (blub: boundary distance 2.89% -> 2.24%, but the
-  // face then flattens the elements of its thin fin: min scaled Jacobian 0.056 -> 0.001).
+  // valid; the fitted interior leaves it room (blub: boundary distance 2.82% -> 2.45%, min
+  // scaled Jacobian 0.040 -> 0.046, but the run takes about 1.8 times as long).
   PillowFitOptions o = progressPart(options, split, 0.75);
   const SurfaceStageRecord& record = fit.surfaceStage;
   o.weights.lambdaS = record.lambdaS;
