@@ -80,7 +80,7 @@ private:
   std::vector<Solid> solids_;
   double target_;
   std::unique_ptr<WorkerPool> pool_;
-  // The last call's X and its samples below the target, per solid (value() is serial).
+  // The last call's X and its samples below the target, per solid; value() holds the mutex.
   mutable std::mutex lastMutex_;
   mutable ControlPoints lastX_;
   mutable std::vector<Lows> lastLows_;
