@@ -854,7 +854,7 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
     return;
   // The surfaces stage moved each face only as far as the sampled interior behind it stayed
   // valid; the fitted interior leaves it room (blub: boundary distance 2.82% -> 2.45%, min
-  // scaled Jacobian 0.040 -> 0.046, but the run takes about 1.8 times as long).
+  // scaled Jacobian 0.040 -> 0.046; but hand's and moai's minimum drop, MEASUREMENTS.md).
   PillowFitOptions o = progressPart(options, split, 0.75);
   const SurfaceStageRecord& record = fit.surfaceStage;
   o.weights.lambdaS = record.lambdaS;
