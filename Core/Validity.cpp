@@ -1100,18 +1100,19 @@ int CertifiedValidity::firstAcceptedWeight(int i, const Eigen::Vector3d& from,
   LineSearch& line = line_;
   lineSearchOf(i, d, weights, line);
   refreshDeterminants(line.ids);
-  lineDet_.resize(line.ids.size() * stride_);
-  line.full = lineDet_.data();
-  line.ready.assign(line.ids.size(), 0);
-  return firstCertifiedWeight(0, line, weights);
+  return firstCertifiedWeight(0, line, weights, lineDet_);
 }
 
 // One line on one worker: the weights in order until every element certifies one. The element
 // that rejected the previous weight goes first (it mostly rejects the next one too); which
 // element rejects steers only the order, so the answer is that of any order and any worker.
-int CertifiedValidity::firstCertifiedWeight(int worker, LineSearch& line, const std::vector<double>& weights)
+int CertifiedValidity::firstCertifiedWeight(int worker, LineSearch& line, const std::vector<double>& weights,
+  std::vector<double>& fullBuffer)
 {
   const int n = static_cast<int>(line.ids.size());
+  fullBuffer.resize(static_cast<size_t>(n) * stride_);
+  line.full = fullBuffer.data();
+  line.ready.assign(n, 0);
   int first = 0;
   for (size_t k = 0; k < weights.size(); ++k)
   {
@@ -1163,13 +1164,7 @@ std::vector<int> CertifiedValidity::firstAcceptedWeights(const std::vector<int>&
   crossReady(searchLines());
   std::vector<int> accepted(points.size(), -1);
   pool_->run(static_cast<int>(lines.size()), [&](int worker, int p) {
-    LineSearch& line = lines[p];
-    const int n = static_cast<int>(line.ids.size());
-    std::vector<double>& full = scratch_[worker].full;
-    full.resize(static_cast<size_t>(n) * stride_);
-    line.full = full.data();
-    line.ready.assign(n, 0);
-    accepted[p] = firstCertifiedWeight(worker, line, weights);
+    accepted[p] = firstCertifiedWeight(worker, lines[p], weights, scratch_[worker].full);
   });
   return accepted;
 }

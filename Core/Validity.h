@@ -259,7 +259,9 @@ private:
   };
   void lineSearchOf(int i, const Eigen::Vector3d& d, const std::vector<double>& weights, LineSearch& line) const;
   bool certifiedOnLine(int worker, LineSearch& line, int q, double w);
-  int firstCertifiedWeight(int worker, LineSearch& line, const std::vector<double>& weights);
+  // fullBuffer: where line.full's determinants go (resized to the line's elements).
+  int firstCertifiedWeight(int worker, LineSearch& line, const std::vector<double>& weights,
+    std::vector<double>& fullBuffer);
   void elementsOfPoint(int row, std::vector<char>& mark, std::vector<int>& out) const;
   std::vector<int> elementsMovedBy(const ControlPoints& X) const;
   Check check(const ControlPoints& X, bool stopAtFailure);
