@@ -1,9 +1,9 @@
 #include "PillowDataConversion.h"
 
-#include "Bernstein.h"
-#include "BezierExtraction.h"
-#include "KnotLines.h"
-#include "Quality.h"
+#include "analysis/Quality.h"
+#include "spline/Bernstein.h"
+#include "spline/BezierExtraction.h"
+#include "spline/KnotLines.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

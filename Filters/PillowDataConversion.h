@@ -7,8 +7,8 @@
 //    and the knot lines (element edges) as vtkPolyData lines.
 #pragma once
 
-#include "BoundaryDistance.h"
-#include "MultiPatch.h"
+#include "analysis/BoundaryDistance.h"
+#include "spline/MultiPatch.h"
 
 #include <vtkSmartPointer.h>
 

@@ -4,7 +4,7 @@
 // Point data is not converted; vertex i of the core mesh is point i of the VTK data set.
 #pragma once
 
-#include "TetMesh.h"
+#include "mesh/TetMesh.h"
 
 #include <vtkSmartPointer.h>
 

@@ -2,7 +2,7 @@
 // (blocks "Core", "-X", "+X", "-Y", "+Y", "-Z", "+Z") with point data BlockCoords and CubeCoords.
 #pragma once
 
-#include "PillowPartition.h"
+#include "partition/PillowPartition.h"
 
 #include <vtkSmartPointer.h>
 

@@ -1,7 +1,7 @@
 #include "PillowTetGen.h"
 
-#include "MeshValidation.h"
-#include "SurfaceRepair.h"
+#include "mesh/MeshValidation.h"
+#include "mesh/SurfaceRepair.h"
 
 #include <tetgen.h>
 

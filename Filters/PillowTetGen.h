@@ -6,7 +6,7 @@
 // The first surface.vertices.rows() vertices of the mesh are the surface's, in order.
 #pragma once
 
-#include "TetMesh.h"
+#include "mesh/TetMesh.h"
 
 #include <string>
 

@@ -1,6 +1,6 @@
 #include "vtkCurveFit.h"
 
-#include "PillowFitting.h"
+#include "fitting/PillowFitting.h"
 
 #include <vtkObjectFactory.h>
 

@@ -1,6 +1,6 @@
 #include "vtkGismoReader.h"
 
-#include "GismoXml.h"
+#include "io/GismoXml.h"
 #include "PillowDataConversion.h"
 
 #include <vtkInformation.h>

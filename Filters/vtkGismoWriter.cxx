@@ -1,6 +1,6 @@
 #include "vtkGismoWriter.h"
 
-#include "GismoXml.h"
+#include "io/GismoXml.h"
 #include "PillowDataConversion.h"
 
 #include <vtkDataObject.h>

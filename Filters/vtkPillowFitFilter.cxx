@@ -3,9 +3,9 @@
 #include "PillowDataConversion.h"
 #include "PillowPartitionData.h"
 
-#include "BoundaryDistance.h"
-#include "FitMetrics.h"
-#include "PillowFitting.h"
+#include "analysis/BoundaryDistance.h"
+#include "analysis/FitMetrics.h"
+#include "fitting/PillowFitting.h"
 
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>

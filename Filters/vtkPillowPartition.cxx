@@ -1,16 +1,17 @@
 #include "vtkPillowPartition.h"
 
-#include "BoundarySurface.h"
-#include "ChainStraightening.h"
-#include "CubeSegmentation.h"
-#include "MeshValidation.h"
+#include "mesh/BoundarySurface.h"
+#include "mesh/MeshValidation.h"
+#include "mesh/SurfaceTopology.h"
+#include "mesh/TriangleLabels.h"
+#include "parameterization/VolumeParameterization.h"
+#include "partition/PillowPartition.h"
+#include "partition/SegmentationChoice.h"
 #include "PillowMeshConversion.h"
-#include "PillowPartition.h"
 #include "PillowPartitionData.h"
-#include "SegmentationChoice.h"
-#include "SurfaceTopology.h"
-#include "TriangleLabels.h"
-#include "VolumeParameterization.h"
+#include "segmentation/ChainStraightening.h"
+#include "segmentation/CubeSegmentation.h"
+#include "segmentation/SegmentationFromLabels.h"
 
 #include <vtkCellData.h>
 #include <vtkDataSet.h>

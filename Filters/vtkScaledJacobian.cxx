@@ -1,7 +1,7 @@
 #include "vtkScaledJacobian.h"
 
+#include "analysis/Quality.h"
 #include "PillowDataConversion.h"
-#include "Quality.h"
 
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>

@@ -3,10 +3,10 @@
 #include "PillowDataConversion.h"
 #include "PillowMeshConversion.h"
 
-#include "BoundaryDistance.h"
-#include "FitMetrics.h"
-#include "LeastSquaresFit.h"
-#include "PillowFitting.h"
+#include "analysis/BoundaryDistance.h"
+#include "analysis/FitMetrics.h"
+#include "fitting/LeastSquaresFit.h"
+#include "fitting/PillowFitting.h"
 
 #include <vtkCompositeDataSet.h>
 #include <vtkDoubleArray.h>

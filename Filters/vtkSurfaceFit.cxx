@@ -1,6 +1,6 @@
 #include "vtkSurfaceFit.h"
 
-#include "PillowFitting.h"
+#include "fitting/PillowFitting.h"
 
 #include <vtkObjectFactory.h>
 

@@ -1,6 +1,6 @@
 #include "vtkTBSFit.h"
 
-#include "PillowFitting.h"
+#include "fitting/PillowFitting.h"
 
 #include <vtkObjectFactory.h>
 

@@ -1,10 +1,10 @@
 #include "vtkTetGenMesh.h"
 
-#include "MeshValidation.h"
+#include "mesh/MeshValidation.h"
+#include "mesh/SurfaceRepair.h"
+#include "mesh/TriangleLabels.h"
 #include "PillowMeshConversion.h"
 #include "PillowTetGen.h"
-#include "SurfaceRepair.h"
-#include "TriangleLabels.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>

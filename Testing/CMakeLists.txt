@@ -11,6 +11,12 @@ target_compile_definitions(PillowCoreTests PRIVATE
   PILLOW_SHARED_DIR="${CMAKE_SOURCE_DIR}/../shared")
 gtest_discover_tests(PillowCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
+# Core's area folders are layers (Core/CMakeLists.txt): no include runs to a later area.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME core.layering COMMAND Python3::Interpreter
+  "${CMAKE_CURRENT_SOURCE_DIR}/Layout/check_core_layering.py" "${CMAKE_SOURCE_DIR}/Core" ${PILLOW_CORE_AREAS})
+set_tests_properties(core.layering PROPERTIES LABELS core)
+
 if(PILLOW_WITH_PARAVIEW)
   add_subdirectory(Filters)
   add_subdirectory(Python)

@@ -1,10 +1,10 @@
 // pillow-cli: plain C++ commands of the `pillow` script that need no ParaView.
 //   pillow-cli check SOLIDS.xml [--mesh MESH]   prints the contract's `quality` JSON object.
 // Bad input: one line "pillow: <file>: <problem>" on stderr and exit code 2.
-#include "BoundaryDistance.h"
-#include "GismoXml.h"
-#include "JsonText.h"
-#include "Quality.h"
+#include "analysis/BoundaryDistance.h"
+#include "analysis/Quality.h"
+#include "base/JsonText.h"
+#include "io/GismoXml.h"
 #ifdef PILLOW_CLI_MESH
 #include "pillow_mesh_file.h"
 #endif

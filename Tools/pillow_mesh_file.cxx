@@ -1,9 +1,9 @@
 #include "pillow_mesh_file.h"
 
-#include "BoundarySurface.h"
-#include "MeshValidation.h"
+#include "mesh/BoundarySurface.h"
+#include "mesh/MeshValidation.h"
+#include "mesh/SurfaceRepair.h"
 #include "PillowMeshConversion.h"
-#include "SurfaceRepair.h"
 
 #include <vtkDataSet.h>
 #include <vtkDataSetReader.h>

@@ -3,7 +3,7 @@
 // surface (of a tet mesh, or the repaired closed surface `run` would mesh).
 #pragma once
 
-#include "TetMesh.h"
+#include "mesh/TetMesh.h"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 // Solids with known Jacobians shared by the extraction, certificate and quality tests.
 #pragma once
 
-#include "BSpline.h"
+#include "spline/BSpline.h"
 
 #include <cmath>
 #include <initializer_list>

@@ -1,7 +1,7 @@
 // Bézier extraction, global (extractBezier) and local (operators per knot vector, one element
 // from its own control points), against B-spline evaluation: exact up to rounding.
-#include "BezierOperators.h"
 #include "QualityTestSolids.h"
+#include "spline/BezierOperators.h"
 
 #include <gtest/gtest.h>
 

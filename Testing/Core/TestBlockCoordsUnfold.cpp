@@ -2,9 +2,9 @@
 // interfaces it takes the neighbour's local coordinates to the same cube point, a rotation
 // (det +1) putting the neighbour's cube on the far side of the face. And folds only a vertex
 // sliding can repair: within a frustum's outer face, and along an edge three blocks share.
-#include "BlockCoordsUnfold.h"
+#include "parameterization/VolumeParameterization.h"
+#include "partition/BlockCoordsUnfold.h"
 #include "TestMeshes.h"
-#include "VolumeParameterization.h"
 
 #include <gtest/gtest.h>
 

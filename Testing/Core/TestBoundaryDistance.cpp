@@ -1,9 +1,9 @@
 // Distance to the solids' boundary (BoundaryDistance.h, `pillow check --mesh`): exact distances
 // to the pillowed unit cube (faces, edges, corners, inside), points offset along the normals of
 // the warped sample solids, and the relative fitting error of a point set.
-#include "BoundaryDistance.h"
-#include "GismoXml.h"
-#include "PillowLayout.h"
+#include "analysis/BoundaryDistance.h"
+#include "io/GismoXml.h"
+#include "layout/PillowLayout.h"
 
 #include <gtest/gtest.h>
 

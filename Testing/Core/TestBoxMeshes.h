@@ -4,8 +4,8 @@
 // involved: the labels are the faces the reference vertices lie on).
 #pragma once
 
-#include "BoundarySurface.h"
-#include "CubeSegmentation.h"
+#include "mesh/BoundarySurface.h"
+#include "segmentation/CubeSegmentation.h"
 #include "TestMeshes.h"
 
 #include <algorithm>

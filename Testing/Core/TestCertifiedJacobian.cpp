@@ -1,7 +1,7 @@
 // Exact Bernstein coefficients of det J and the subdivision certificate of its sign.
-#include "Bernstein.h"
-#include "CertifiedJacobian.h"
 #include "QualityTestSolids.h"
+#include "spline/Bernstein.h"
+#include "validity/CertifiedJacobian.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // Corner spreading on the pillowed unit cube: the exact cube's corners need nothing (the
 // three edges project 120° apart about the diagonal); a curve turned into a 220° gap is
 // turned back to 120° exactly, the corner and points beyond the fading rings stay.
-#include "CornerSpread.h"
-#include "PillowTopology.h"
+#include "fitting/CornerSpread.h"
+#include "layout/PillowTopology.h"
 
 #include <gtest/gtest.h>
 

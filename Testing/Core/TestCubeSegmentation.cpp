@@ -1,10 +1,11 @@
 // Boundary segmentation into six cube-like patches (paper §2 input): exact labels, corners and
 // edge chains on a box; valid segmentations (accepted by segmentationFromLabels) on procedural
 // blobs, bent and dumbbell shapes and on every test model; the label checks' messages.
-#include "BoundarySurface.h"
-#include "ChainStraightening.h"
-#include "CubeSegmentation.h"
-#include "PrincipalFrame.h"
+#include "mesh/BoundarySurface.h"
+#include "segmentation/ChainStraightening.h"
+#include "segmentation/CubeSegmentation.h"
+#include "segmentation/PrincipalFrame.h"
+#include "segmentation/SegmentationFromLabels.h"
 #include "TestMeshes.h"
 #include "TestSurfaces.h"
 #include "TestVtuReader.h"

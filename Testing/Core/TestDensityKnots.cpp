@@ -1,9 +1,9 @@
 // Knots placed by the outer surface's area (DensityKnots.h): known answers for clusters, the
 // uniform limit, bounded spans, area rather than vertex count, and a pillow topology and
 // initial solids on such knots.
-#include "DensityKnots.h"
-#include "InitialSolids.h"
-#include "PillowFitting.h"
+#include "fitting/DensityKnots.h"
+#include "fitting/InitialSolids.h"
+#include "fitting/PillowFitting.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,6 +1,6 @@
 // runDependentTasks: every task starts after the earlier tasks it names, independent ones run
 // side by side, one worker runs them in order, and a failing task does not stop the others.
-#include "DependentTasks.h"
+#include "base/DependentTasks.h"
 
 #include <gtest/gtest.h>
 

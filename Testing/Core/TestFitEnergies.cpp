@@ -1,7 +1,7 @@
 // The fitting energies: exact gradients against central finite differences, known values
 // (thin-plate integrals of polynomials, affine maps), and the sparse basis matrices.
-#include "FitEnergies.h"
-#include "LeastSquaresFit.h"
+#include "fitting/FitEnergies.h"
+#include "fitting/LeastSquaresFit.h"
 
 #include <gtest/gtest.h>
 #include <functional>

@@ -1,6 +1,6 @@
 // The fitting error over a partition (FitMetrics.h): per-vertex distances on the pillowed unit
 // cube, exact and shifted, and the RMS and max they give.
-#include "FitMetrics.h"
+#include "analysis/FitMetrics.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

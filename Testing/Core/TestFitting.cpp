@@ -1,13 +1,13 @@
 // The four fitting problems (eqs. 16, 20, 24, 25) and `--method single` on data sampled from
 // known B-splines: reproduction, validity kept where least squares breaks it, fixed points,
 // determinism.
-#include "CurveFit.h"
-#include "LeastSquaresFit.h"
-#include "SmoothFair.h"
-#include "SolidFit.h"
-#include "SurfaceFit.h"
+#include "fitting/CurveFit.h"
+#include "fitting/LeastSquaresFit.h"
+#include "fitting/SmoothFair.h"
+#include "fitting/SolidFit.h"
+#include "fitting/SurfaceFit.h"
 
-#include "CertifiedJacobian.h"
+#include "validity/CertifiedJacobian.h"
 
 #include <gtest/gtest.h>
 #include <cmath>

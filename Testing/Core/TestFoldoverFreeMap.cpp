@@ -2,9 +2,9 @@
 // collapsed is made a bijection again with the boundary fixed, and with the boundary sliding
 // in its faces no face vertex leaves its plane and no boundary triangle folds. From a valid
 // but compressed map, the solves give the compressed half its volume back.
-#include "FoldoverFreeMap.h"
+#include "parameterization/FoldoverFreeMap.h"
+#include "parameterization/VolumeParameterization.h"
 #include "TestMeshes.h"
-#include "VolumeParameterization.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Algorithm 1 on problems with known minimizers: unconstrained and constrained quadratics,
 // fixed points, validity kept, determinism.
-#include "GFD.h"
-#include "Validity.h"
+#include "fitting/GFD.h"
+#include "validity/Validity.h"
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // boundary sides of the pillowed cube with consistent direction maps, hand-written G+Smo files
 // (id_index, interfaces with and without direction maps), precise rejections, a mutation
 // fuzz test, and the bundled sample files.
-#include "GismoXml.h"
-#include "PillowLayout.h"
-#include "Quality.h"
-#include "XmlTree.h"
+#include "analysis/Quality.h"
+#include "base/XmlTree.h"
+#include "io/GismoXml.h"
+#include "layout/PillowLayout.h"
 
 #include <gtest/gtest.h>
 

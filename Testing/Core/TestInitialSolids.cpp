@@ -1,6 +1,6 @@
 // Initial solids (paper §5.2) on a synthetic partition of the pillowed unit cube: shared
 // control points are identical across blocks and the samples follow the parameterization.
-#include "InitialSolids.h"
+#include "fitting/InitialSolids.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

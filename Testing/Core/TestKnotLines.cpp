@@ -1,6 +1,6 @@
 // Knot lines with known answers: an affine solid's knot lines are straight segments through the
 // mapped break points, and the counts of lines and points follow from the knot vectors.
-#include "KnotLines.h"
+#include "spline/KnotLines.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Exact B-spline identities: partition of unity, derivatives against finite differences,
 // Greville abscissae, knot insertion invariance.
-#include "BSpline.h"
+#include "spline/BSpline.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tet-mesh validation on hand-built meshes with known answers: boxes of Freudenthal cubes
 // (6 tets per cube, conforming), a ring of cubes (genus 1), a box with a hollow cube (two
 // boundary shells), cubes touching at a vertex or an edge, flipped/flat/NaN tets.
-#include "MeshValidation.h"
+#include "mesh/MeshValidation.h"
 
 #include <gtest/gtest.h>
 

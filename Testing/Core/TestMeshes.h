@@ -3,8 +3,8 @@
 // synthetic pillow partitions made of such meshes.
 #pragma once
 
-#include "PillowPartition.h"
-#include "TetMesh.h"
+#include "mesh/TetMesh.h"
+#include "partition/PillowPartition.h"
 
 #include <array>
 #include <functional>

@@ -1,7 +1,7 @@
 // The normal displacement of surfaces against a reference (NormalDisplacement.h): exact values
 // for a plane moved within itself and off it, and the gradient and Hessian blocks on a curved
 // surface against finite differences.
-#include "NormalDisplacement.h"
+#include "fitting/NormalDisplacement.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

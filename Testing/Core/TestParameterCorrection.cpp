@@ -1,11 +1,11 @@
 // Parameter correction (ParameterCorrection.h): foot points on curves and surfaces with known
 // answers, and the fitting chain's boundary coming closer to data whose parameters are
 // distorted along the surface.
-#include "BoundaryDistance.h"
-#include "MultiPatch.h"
-#include "ParameterCorrection.h"
-#include "PillowFitting.h"
-#include "Quality.h"
+#include "analysis/BoundaryDistance.h"
+#include "analysis/Quality.h"
+#include "fitting/ParameterCorrection.h"
+#include "fitting/PillowFitting.h"
+#include "spline/MultiPatch.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

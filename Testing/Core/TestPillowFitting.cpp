@@ -1,9 +1,9 @@
 // The fitting chain (paper §5.2-5.3) on a synthetic partition of a warped pillowed cube: every
 // stage keeps the 7 solids certified valid and conforming, and fitting brings the solids onto
 // the data.
-#include "FitMetrics.h"
-#include "PillowFitting.h"
-#include "Quality.h"
+#include "analysis/FitMetrics.h"
+#include "analysis/Quality.h"
+#include "fitting/PillowFitting.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // The pillow partition (PillowPartition.h) of parameterized box-like tet meshes: exact block
 // volumes in the cube, valid block coordinates, conforming interfaces, volume preserved.
+#include "parameterization/VolumeParameterization.h"
+#include "partition/PillowPartition.h"
 #include "TestBoxMeshes.h"
-#include "PillowPartition.h"
-#include "VolumeParameterization.h"
 
 #include <gtest/gtest.h>
 

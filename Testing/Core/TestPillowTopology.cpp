@@ -1,7 +1,7 @@
 // The pillow control-net topology: 32 curves, 24 faces, shared control points counted exactly,
 // and the point locator reproducing a piecewise-linear map.
-#include "PillowTopology.h"
-#include "TetLocator.h"
+#include "layout/PillowTopology.h"
+#include "mesh/TetLocator.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

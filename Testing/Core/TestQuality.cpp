@@ -1,9 +1,9 @@
 // det J, scaled Jacobian and the quality report against exact answers: affine maps (linear
 // precision), the pillowed unit cube, a warped cubic solid checked by independent quadrature,
 // a folded and a mirrored solid.
-#include "GaussLegendre.h"
-#include "PillowLayout.h"
-#include "Quality.h"
+#include "analysis/Quality.h"
+#include "base/GaussLegendre.h"
+#include "layout/PillowLayout.h"
 #include "QualityTestSolids.h"
 
 #include <gtest/gtest.h>

@@ -1,15 +1,15 @@
 // Units and position do not matter: the same solid or mesh scaled by 1e-6 and 1e6 and moved
 // 1e6 away from the origin gives the same quality and certificate, boundary fitting error,
 // segmentation, cube parameterization, pillow partition and fitted solids.
-#include "BoundaryDistance.h"
-#include "CubeSegmentation.h"
-#include "FitMetrics.h"
-#include "GismoXml.h"
-#include "MeshValidation.h"
-#include "PillowFitting.h"
-#include "Quality.h"
+#include "analysis/BoundaryDistance.h"
+#include "analysis/FitMetrics.h"
+#include "analysis/Quality.h"
+#include "fitting/PillowFitting.h"
+#include "io/GismoXml.h"
+#include "mesh/MeshValidation.h"
+#include "parameterization/VolumeParameterization.h"
+#include "segmentation/CubeSegmentation.h"
 #include "TestBoxMeshes.h"
-#include "VolumeParameterization.h"
 
 #include <gtest/gtest.h>
 

@@ -4,11 +4,11 @@
 // stays certified, the outer boundary (or, when it may move, the 8 cube corners) stays bit for
 // bit, the same input gives the same output; held to the surface (SurfaceHold), the volume and
 // the outer faces move less than with tangent-plane slides.
-#include "InitialSolids.h"
-#include "NormalDisplacement.h"
-#include "PillowFitting.h"
-#include "Quality.h"
-#include "ScaledJacobianBarrier.h"
+#include "analysis/Quality.h"
+#include "fitting/InitialSolids.h"
+#include "fitting/NormalDisplacement.h"
+#include "fitting/PillowFitting.h"
+#include "fitting/ScaledJacobianBarrier.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Choosing the automatic segmentation by its harmonic map (SegmentationChoice.h): below the
 // measuring threshold the first, as segmentBoundary + parameterizeVolume give it; measured, the
 // least crushed candidate, with its crushedVolumeShare; never one that crushes too much more.
+#include "partition/SegmentationChoice.h"
 #include "TestBoxMeshes.h"
-#include "SegmentationChoice.h"
 
 #include <gtest/gtest.h>
 

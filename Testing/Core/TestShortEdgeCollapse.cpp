@@ -1,8 +1,8 @@
 // Short-edge collapse before meshing: needles cut into an icosphere vanish and give back the
 // icosphere's counts, closed and with its volume; a collapse that would change the topology
 // (the tetrahedron's) is refused.
-#include "ShortEdgeCollapse.h"
-#include "SurfaceRepair.h"
+#include "mesh/ShortEdgeCollapse.h"
+#include "mesh/SurfaceRepair.h"
 #include "TestSurfaces.h"
 
 #include <gtest/gtest.h>

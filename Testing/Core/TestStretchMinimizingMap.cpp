@@ -2,7 +2,7 @@
 // onto itself untouched (an isometry has no stretch to remove), and a tall narrow bump on a
 // square, which the mean-value map squeezes into a speck of the parameter square, gets a
 // parameter area much closer to its share of the surface, with every triangle kept positive.
-#include "StretchMinimizingMap.h"
+#include "parameterization/StretchMinimizingMap.h"
 
 #include <gtest/gtest.h>
 

@@ -4,11 +4,11 @@
 // as it is and scaled by 1.01 about its centre (every point of the unit cube's boundary is
 // then 0.005 inside the larger cube's, whose corners are 0.005·√3 from the unit cube), and the
 // pipeline's bound from block coordinates slid along the outer faces (planar and warped).
-#include "BoundaryDistance.h"
-#include "GismoXml.h"
-#include "PillowLayout.h"
-#include "PillowPartition.h"
-#include "SurfaceDistance.h"
+#include "analysis/BoundaryDistance.h"
+#include "io/GismoXml.h"
+#include "layout/PillowLayout.h"
+#include "mesh/SurfaceDistance.h"
+#include "partition/PillowPartition.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // soups, flipped triangles, holes, pinches, a torus), self-intersections created by moving a
 // vertex across its ring, and the crossing pairs of the bundled scanned models
 // (moai 2, venus 26, igea 1, mannequin 0; README of the models).
-#include "SurfaceRepair.h"
+#include "mesh/SurfaceRepair.h"
+#include "mesh/TriangleIntersection.h"
 #include "TestSurfaces.h"
-#include "TriangleIntersection.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Closed test surfaces with known counts, shared by the core and filter tests.
 #pragma once
 
-#include "TetMesh.h"
+#include "mesh/TetMesh.h"
 
 #include <array>
 #include <cmath>

@@ -1,9 +1,9 @@
 // Tangential relaxation: shape and nearest-point identities; needles cut into an icosphere
 // relax to even triangles with every vertex still on the input surface; repairSurface relaxes
 // only a surface with more than its share of needles.
-#include "SurfaceDistance.h"
-#include "SurfaceRepair.h"
-#include "TangentialRelaxation.h"
+#include "mesh/SurfaceDistance.h"
+#include "mesh/SurfaceRepair.h"
+#include "mesh/TangentialRelaxation.h"
 #include "TestSurfaces.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // Labels carried between two surfaces with the same triangles: found whatever the order of the
 // triangles, of their corners and of the vertices, and across vertices split at one point; a
 // moved vertex loses exactly its triangles.
+#include "mesh/TriangleLabels.h"
 #include "TestSurfaces.h"
-#include "TriangleLabels.h"
 
 #include <gtest/gtest.h>
 

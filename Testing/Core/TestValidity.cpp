@@ -1,9 +1,9 @@
 // Propositions 1-3 and the minimum cone on known answers; the fast Prop. 3 test against the
 // exhaustive one; local re-checks of single moves against full checks.
-#include "ElementUntangle.h"
-#include "MinimumCone.h"
-#include "SolidFit.h"
-#include "Validity.h"
+#include "fitting/ElementUntangle.h"
+#include "fitting/SolidFit.h"
+#include "validity/MinimumCone.h"
+#include "validity/Validity.h"
 
 #include <gtest/gtest.h>
 #include <cmath>

@@ -1,10 +1,10 @@
 // Volume parameterization onto the unit cube (VolumeParameterization.h): linear precision on
 // the cube itself, exact boundary conditions, and a bijection (no inverted tet, volume 1) on a
 // warped cube and on an ellipsoid.
+#include "mesh/TetEdgeSplit.h"
+#include "parameterization/MeanValueMap.h"
+#include "parameterization/VolumeParameterization.h"
 #include "TestBoxMeshes.h"
-#include "MeanValueMap.h"
-#include "TetEdgeSplit.h"
-#include "VolumeParameterization.h"
 
 #include <gtest/gtest.h>
 

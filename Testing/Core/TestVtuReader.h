@@ -4,7 +4,7 @@
 // DEFLATE decoder (RFC 1950/1951) the compressed blocks need. Throws std::runtime_error.
 #pragma once
 
-#include "TetMesh.h"
+#include "mesh/TetMesh.h"
 
 #include <array>
 #include <cstdint>

@@ -2,10 +2,10 @@
 // per-node scaled Jacobian, against the Core evaluation of the same solids.
 #include "PillowDataConversion.h"
 
-#include "BSpline.h"
-#include "BezierExtraction.h"
-#include "PillowLayout.h"
-#include "Quality.h"
+#include "analysis/Quality.h"
+#include "layout/PillowLayout.h"
+#include "spline/BezierExtraction.h"
+#include "spline/BSpline.h"
 
 #include <vtkCellData.h>
 #include <vtkCellType.h>

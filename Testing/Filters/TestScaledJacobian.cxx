@@ -2,8 +2,8 @@
 // the outputs, the knot lines of two cells, and bad input (one error, empty outputs).
 #include "vtkScaledJacobian.h"
 
+#include "layout/PillowLayout.h"
 #include "PillowDataConversion.h"
-#include "PillowLayout.h"
 
 #include <vtkCellData.h>
 #include <vtkCommand.h>

@@ -2,10 +2,10 @@
 // (TetGen switch Y), repairs reported in field data "InputNotes", tet meshes validated and
 // normalized, bad input (the corpus Testing/Data/bad/*.vtu and in-memory cases) giving one
 // error message and an empty output.
-#include "MeshValidation.h"
-#include "PillowMeshConversion.h"
-#include "SurfaceRepair.h"
 #include "../Core/TestSurfaces.h"
+#include "mesh/MeshValidation.h"
+#include "mesh/SurfaceRepair.h"
+#include "PillowMeshConversion.h"
 #include "vtkTetGenMesh.h"
 
 #include <vtkCommand.h>

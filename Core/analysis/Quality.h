@@ -1,0 +1,49 @@
+// Quality of B-spline solids: det J and scaled Jacobian, the certified sign of det J on every
+// Bézier element, and the statistics of the contract's `quality` object.
+#pragma once
+
+#include "spline/BSpline.h"
+
+#include <string>
+#include <vector>
+
+namespace pillow
+{
+
+/// det J = H_u · (H_v × H_w) for a Jacobian with columns H_u, H_v, H_w.
+double jacobianDeterminant(const Eigen::Matrix3d& J);
+
+/// Scaled Jacobian det J / (|H_u| |H_v| |H_w|) in [-1, 1]; 0 where a column vanishes.
+double scaledJacobian(const Eigen::Matrix3d& J);
+
+struct QualityOptions
+{
+  int maxSubdivision = 6;  // de Casteljau subdivision depth per element for the certificate
+  int gaussPoints = 4;     // Gauss–Legendre points per direction per element
+  int threads = 0;         // worker threads over elements; 0: std::thread::hardware_concurrency()
+};
+
+struct QualityReport
+{
+  double minScaledJacobian = 0;  // sampled per element: {0,1/2,1}^3 and the Gauss points
+  double avgScaledJacobian = 0;  // volume-weighted (Gauss quadrature of SJ·|det J|)
+  double lowSJVolumeRatio = 0;   // share of volume with SJ in (0, 0.2]
+  double volume = 0;             // ∫|det J|: exact on certified elements, else Gauss
+  bool certifiedPositive = false; // det J > 0 proven on every Bézier element
+  int elements = 0;
+  int uncertifiedElements = 0;   // elements where positivity could not be proven
+  int negativeElements = 0;      // elements with a point where det J <= 0 was found
+  std::string sampling;          // how minScaledJacobian was sampled
+  double jacobianLowerBound = 0; // certified: det J >= this everywhere (min over all elements)
+  int maxCertificateDepth = 0;   // deepest subdivision the certificate needed
+};
+
+/// Quality of a set of solids (every Bézier element of every patch, in parallel; the result does
+/// not depend on the thread count). Throws std::invalid_argument on an inconsistent patch.
+QualityReport assessQuality(const std::vector<BSplineSolid>& patches,
+  const QualityOptions& options = {});
+
+/// The report as the contract's JSON `quality` object (one line).
+std::string qualityJson(const QualityReport& q);
+
+} // namespace pillow

@@ -1,0 +1,114 @@
+#include "spline/Bernstein.h"
+
+#include <algorithm>
+#include <vector>
+
+namespace pillow
+{
+
+namespace
+{
+int flat(const std::array<int, 3>& p, int a, int b, int c)
+{
+  return a + (p[0] + 1) * (b + (p[1] + 1) * c);
+}
+
+// de Casteljau on one row sequence, in place: returns the value; fills left/right if given.
+void casteljau(Eigen::MatrixXd& q, double t, Eigen::MatrixXd* left, Eigen::MatrixXd* right)
+{
+  const int n = static_cast<int>(q.rows()) - 1;
+  if (left)
+    left->row(0) = q.row(0);
+  if (right)
+    right->row(n) = q.row(n);
+  for (int r = 1; r <= n; ++r)
+  {
+    for (int i = 0; i + r <= n; ++i)
+      q.row(i) = (1.0 - t) * q.row(i) + t * q.row(i + 1);
+    if (left)
+      left->row(r) = q.row(0);
+    if (right)
+      right->row(n - r) = q.row(n - r);
+  }
+}
+} // namespace
+
+Eigen::RowVectorXd evaluateBernstein3(const Eigen::MatrixXd& coefs, const std::array<int, 3>& p,
+  const Eigen::Vector3d& s)
+{
+  const Eigen::Index dim = coefs.cols();
+  Eigen::MatrixXd plane((p[1] + 1) * (p[2] + 1), dim);
+  Eigen::MatrixXd line(p[0] + 1, dim);
+  for (int c = 0; c <= p[2]; ++c)
+    for (int b = 0; b <= p[1]; ++b)
+    {
+      for (int a = 0; a <= p[0]; ++a)
+        line.row(a) = coefs.row(flat(p, a, b, c));
+      casteljau(line, s[0], nullptr, nullptr);
+      plane.row(b + (p[1] + 1) * c) = line.row(0);
+    }
+  Eigen::MatrixXd col(p[2] + 1, dim);
+  Eigen::MatrixXd l2(p[1] + 1, dim);
+  for (int c = 0; c <= p[2]; ++c)
+  {
+    for (int b = 0; b <= p[1]; ++b)
+      l2.row(b) = plane.row(b + (p[1] + 1) * c);
+    casteljau(l2, s[1], nullptr, nullptr);
+    col.row(c) = l2.row(0);
+  }
+  casteljau(col, s[2], nullptr, nullptr);
+  return col.row(0);
+}
+
+void subdivideBernstein3(const double* coefs, const std::array<int, 3>& p, int dir, double t, double* left,
+  double* right, std::vector<double>& scratch)
+{
+  // casteljau's arithmetic on whole slabs: with the array viewed as (lower, along, upper), the
+  // lines of one upper index are `lower` contiguous values per step along dir, so the inner
+  // loop is contiguous (the certificate subdivides in its inner loop).
+  const int n = p[dir];
+  const int lower = dir == 0 ? 1 : (dir == 1 ? p[0] + 1 : (p[0] + 1) * (p[1] + 1));
+  const int upper = (p[0] + 1) * (p[1] + 1) * (p[2] + 1) / (lower * (n + 1));
+  // The copies are plain loops: along the first direction they are one value each, where a
+  // library copy costs a call per value.
+  auto copy = [lower](const double* from, double* to) {
+    for (int m = 0; m < lower; ++m)
+      to[m] = from[m];
+  };
+  std::vector<double>& q = scratch;
+  q.resize(static_cast<size_t>(n + 1) * lower);
+  for (int u = 0; u < upper; ++u)
+  {
+    const size_t base = static_cast<size_t>(u) * (n + 1) * lower;
+    const double* in = coefs + base;
+    double* l = left + base;
+    double* r = right + base;
+    std::copy(in, in + q.size(), q.begin());
+    copy(q.data(), l);
+    copy(q.data() + n * lower, r + n * lower);
+    for (int k = 1; k <= n; ++k)
+    {
+      for (int i = 0; i + k <= n; ++i)
+      {
+        double* a = q.data() + i * lower;
+        const double* b = a + lower;
+        for (int m = 0; m < lower; ++m)
+          a[m] = (1.0 - t) * a[m] + t * b[m];
+      }
+      copy(q.data(), l + k * lower);
+      copy(q.data() + (n - k) * lower, r + (n - k) * lower);
+    }
+  }
+}
+
+std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
+  const std::array<int, 3>& p, int dir, double t)
+{
+  Eigen::MatrixXd L(coefs.rows(), coefs.cols()), R(coefs.rows(), coefs.cols());
+  std::vector<double> scratch;
+  for (Eigen::Index col = 0; col < coefs.cols(); ++col)
+    subdivideBernstein3(coefs.col(col).data(), p, dir, t, L.col(col).data(), R.col(col).data(), scratch);
+  return { L, R };
+}
+
+} // namespace pillow
