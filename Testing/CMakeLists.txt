@@ -1,5 +1,7 @@
 # Core unit tests (GoogleTest, one ctest test per TEST), VTK filter regression tests and
-# pvpython pipeline tests.
+# pvpython pipeline tests. Labels: core, filters, python, client_server, render, asan.
+# `./pillow test` runs all but asan: label render (Xvfb, Python/CMakeLists.txt) with up to
+# three tries, the rest once.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 

@@ -1,6 +1,8 @@
 # pvpython pipeline tests. test_*.py run under pvpython + pytest (no display needed);
-# cs_*.py the same against a pvserver; render_*.py run under pvbatch inside Xvfb (rendering;
-# retried by `ctest --repeat`).
+# cs_*.py the same against a pvserver; render_*.py (and the GUI test below) under Xvfb, label
+# render: the one label `./pillow test` lets retry (up to three tries, each retry named in its
+# output), since about 1-3 % of X connections to Xvfb fail at random here. Only tests that
+# render under Xvfb carry label render; every other test has to pass the first time.
 set(pillow_plugin "${CMAKE_BINARY_DIR}/lib/paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins/PillowSplines/PillowSplines.so")
 set(pillow_py_env
   "PILLOW_PLUGIN=${pillow_plugin}"
