@@ -116,9 +116,10 @@ double projectedDistance(const BSplineSurface& s, const Eigen::Vector3d& p, Eige
 }
 
 // Gauss–Newton steps of the per-stage bound (CubeFaces::bound), from the vertex's own
-// parameters, near the foot point, and the relative shortening not worth a step. On venus
-// (54k outer-face vertices) that is 3.9 surface evaluations a vertex, the maximum as after 30
-// steps; without the tolerance, 5 steps took 11, their last, failing, steps halving 20 times.
+// parameters, near the foot point, and the relative shortening not worth a step. The vertex's
+// own parameters start close, so a few surface evaluations a vertex reach the maximum that many
+// more steps would; without the tolerance, the last, failing steps keep halving for nothing
+// (MEASUREMENTS.md, boundary-distance).
 constexpr int kBoundSteps = 10;
 constexpr double kBoundTolerance = 1e-9;
 

@@ -1,7 +1,8 @@
 // Near-degenerate needles of a triangle surface (two vertices almost at one point, as marching
-// cubes leaves where the surface passes close to a grid node) become tets of about 1e-11 of a
-// typical one's volume once meshed, which no cube map keeps positive in double precision (a
-// 30k dumbbell: 19 such tets left inverted). Collapsing those edges before meshing removes them.
+// cubes leaves where the surface passes close to a grid node) become tets many orders of
+// magnitude smaller than a typical one once meshed, which no cube map keeps positive in double
+// precision: they are the last tets left inverted (MEASUREMENTS.md, short-edge-share).
+// Collapsing those edges before meshing removes them.
 #pragma once
 
 #include "mesh/TetMesh.h"

@@ -25,14 +25,14 @@ struct SurfaceRepairOptions
   /// Vertices closer than mergeTolerance * (bounding-box diagonal) are one vertex.
   double mergeTolerance = 1e-9;
   /// Edges shorter than this share of the mean edge length are collapsed (ShortEdgeCollapse.h;
-  /// 0: kept). None of the shared models has an edge under 0.06 of its mean; marching-cubes
-  /// surfaces have them by the hundred. Not the default: it mends the bent capsule's cube map
-  /// but the elongated ellipsoid's fails with it (557 tets stay inverted at 3.5k surface
-  /// vertices; README).
+  /// 0: kept). Scanned and modelled surfaces have hardly any such edges; marching-cubes
+  /// surfaces have them by the hundred. Not the default: the collapse mends some cube maps but
+  /// others fail with it, for a reason not found (MEASUREMENTS.md, short-edge-share).
   double shortEdgeShare = 0;
   /// Tangential relaxation after the collapse. Marching-cubes surfaces have 2 to 11 % of their
-  /// triangles below shape 0.05 (triangleShape); the shared models at most 0.12 % (igea 19 of
-  /// 16.5k), so by default they stay as given.
+  /// triangles below shape 0.05 (triangleShape), scanned and modelled surfaces a small fraction
+  /// of one percent, so by default only the former are relaxed and the others stay as given
+  /// (MEASUREMENTS.md, surface-relaxation).
   SurfaceRelaxation relaxation = SurfaceRelaxation::whereNeedles;
   double needleShape = 0.05;
   double needleShare = 0.01;

@@ -3,9 +3,10 @@
 // point of the input surface, so the triangles get even while the surface keeps its geometry
 // and topology. Why: marching cubes leaves needles (a vertex almost on an edge or another
 // vertex, shape 1e-4), TetGen keeps the surface's triangles as the boundary, and the tets
-// on them are too thin for the cube map (a 30k dumbbell: 107 tets left inverted; relaxed,
-// none after 5 s). Collapsing the short edges (ShortEdgeCollapse.h) also mends the needles
-// but takes TetGen's inner points away (the elongated ellipsoid then folds).
+// on them are too thin for the cube map: it stays tangled, where the relaxed surface's maps
+// untangle in seconds (MEASUREMENTS.md, surface-relaxation). Collapsing the short edges
+// (ShortEdgeCollapse.h) also mends the needles, but it takes TetGen's inner points away and
+// some cube maps fail with it.
 //
 //   TangentialRelaxationReport r = relaxTangentially(surface);   // surface.vertices in place
 #pragma once

@@ -29,12 +29,12 @@ struct FoldoverFreeOptions
 {
   /// Weight θ of the volume term against the shape term.
   double theta = 0.5;
-  /// L-BFGS solves (each followed by a smaller ε) at the most. On the octopus the inverted
-  /// tets drop from 142 to a handful in the first solves and then stay at 1 to 10; the
-  /// refinement round after it splits the edges of what is left.
+  /// L-BFGS solves (each followed by a smaller ε) at the most. The inverted tets drop to a
+  /// handful in the first solves and then stay at a few; the refinement round after it splits
+  /// the edges of what is left (MEASUREMENTS.md, GlobalUntangle).
   int maxSolves = 20;
-  /// Solves without fewer inverted tets before giving up (venus: the one global run ends where
-  /// refinement must take over anyway; all 20 solves cost 15 s there).
+  /// Solves without fewer inverted tets before giving up: where the solves stall, refinement
+  /// must take over anyway, and running all of them costs seconds for nothing.
   int patience = 5;
   /// L-BFGS iterations per solve at the most.
   int maxIterations = 300;
@@ -46,9 +46,10 @@ struct FoldoverFreeOptions
   /// lower (HUGE_VAL: every tet).
   double seedDet = 0;
   /// ε of the first solve on a map valid on entry. 0 would be a barrier (χ = 0 at det J <= 0),
-  /// but from the harmonic map of the hand (tets at 1e-17 of their volume share) no step of
-  /// it is accepted; ε regularizes the compressed tets so they can move, and the solves then
-  /// shrink it as after an untangling until the map is valid again (9 solves there).
+  /// but from a harmonic map that crushes a protrusion (tets at a tiny fraction of their volume
+  /// share) no step of it is accepted; ε regularizes the compressed tets so they can move, and
+  /// the solves then shrink it as after an untangling until the map is valid again
+  /// (MEASUREMENTS.md, distortion-iterations).
   double validEps = 1e-3;
   /// Workers of the energy's terms (0: all cores); the map does not depend on it.
   int threads = 0;

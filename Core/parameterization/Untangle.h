@@ -48,8 +48,9 @@ struct UntangleOptions
   /// targets would move vertices far to make the tets isotropic.
   std::vector<Eigen::Matrix3d> referenceEdges;
   /// The δ-regularized energy lets a tet cross to inverted on the way down, and a stalled run
-  /// can end with more tets inverted than a state it passed (bent capsule: 8 on entry, 13 on
-  /// exit). true: the state with the fewest is returned; false: the last one.
+  /// can end with more tets inverted than a state it passed, even than on entry
+  /// (MEASUREMENTS.md, persistent-untangle). true: the state with the fewest is returned;
+  /// false: the last one.
   bool keepFewestInverted = false;
 };
 

@@ -459,9 +459,9 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     const std::vector<GuardTriangle> guards =
       options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
     UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, freedom, untangle, guards);
-    // A handful of inverted tets the refinement below removes more cheaply than a global run
-    // (venus: 3 left, 5 global solves gain nothing in 4.5 s, 18 edge splits and 0.5 s of local
-    // untangling then leave none); in the last round the global run is tried in any case.
+    // A handful of inverted tets the refinement below removes more cheaply than a global run,
+    // whose solves gain nothing on so few (MEASUREMENTS.md, GlobalUntangle); in the last round
+    // the global run is tried in any case.
     const bool handful = r.invertedAfter <= options.foldoverFreeAbove && round < options.refineRounds;
     if (r.invertedAfter > 0 && options.foldoverFree && !handful)
     {
@@ -483,7 +483,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     // Refinement that does not lower the count feeds on itself (where the boundary map
     // crowds whole regions into a point, split tets stay inverted): stop there. Persistent,
     // only where it multiplies the count: a round may leave a few more than the last, whose
-    // splits the next round repairs (bent capsule: 4, 5, 0).
+    // splits the next round repairs (MEASUREMENTS.md, persistent-untangle).
     fewestInverted = round ? std::min(fewestInverted, r.invertedAfter) : r.invertedAfter;
     const bool feeds = persistent ? r.invertedAfter > 2 * fewestInverted + options.foldoverFreeAbove
                                   : r.invertedAfter > lastInverted;
@@ -532,7 +532,8 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
 {
   // The stretch-minimized boundary map asks more of the harmonic interior, and untangling can
   // fail where it succeeds with the mean-value map (ref. [20]); the persistent untangling
-  // costs far more (penguin: 30-50 s failing on the stretched map). So the tries, in order:
+  // costs far more, most of all where it fails (MEASUREMENTS.md, stretch-rounds). So the
+  // tries, in order:
   // stretched, mean-value, stretched persistently, mean-value persistently; the first that
   // leaves no tet inverted is kept, else the one that leaves the fewest.
   VolumeParameterizationOptions meanValue = options;

@@ -46,10 +46,10 @@ struct VolumeParameterizationOptions
   int foldoverFreeAbove = 5;
   /// Beyond the paper: where untangling and refinement leave tets inverted, all of it again,
   /// persistent: each local untangling returns its state with the fewest inverted tets (the
-  /// δ-regularized energy lets tets cross on the way down, bent capsule: 8 on entry, 13 on
-  /// exit), and refinement goes on through a round that leaves a few more than the best
-  /// (there: 4, 5, 0). Kept if it leaves fewer. Not the first try: the octopus's map changes
-  /// with it, and its BlockCoords then keep a fold.
+  /// δ-regularized energy lets tets cross on the way down), and refinement goes on through a
+  /// round that leaves a few more than the best, whose splits the next round can repair. Kept
+  /// if it leaves fewer. Not the first try: it can change a map the plain untangling makes
+  /// valid, whose BlockCoords then keep a fold (MEASUREMENTS.md, persistent-untangle).
   bool persistentRetry = true;
   /// Beyond ref. [20]: rounds of stretch-minimizing reweighting of each patch's mean-value map
   /// (StretchMinimizingMap.h), which spreads protrusions the mean-value map crowds into a
@@ -61,19 +61,20 @@ struct VolumeParameterizationOptions
   /// map (FoldoverFreeMap.h's shape + volume energy against the physical tets, started from
   /// the valid map, kept only if valid again), the boundary sliding as in untangling. Why: a
   /// harmonic function decays exponentially into a protrusion whose sides all lie on one cube
-  /// face, so the fingers' and wings' interiors get a parameter volume far below their share
-  /// (hand: 1e-17 of it) and their faces specks; the volume term gives each tet its share back,
+  /// face, so the fingers' and wings' interiors get a parameter volume many orders of magnitude
+  /// below their share and their faces specks; the volume term gives each tet its share back,
   /// the guard triangles' term the boundary. 0: the harmonic map as untangled (ref. [20]).
   int distortionIterations = 300;
   /// ... only where the harmonic map crushes at least this share of the volume (inclusive;
-  /// crushedShareKept: the map of the try being lowered). The shared models whose maps crush
-  /// under 0.001 of it (venus 0, moai 0.0003) meet every fitting target as the harmonic map is,
-  /// and lowering venus's would take its partition from 18 s to 241 s; the least crushing
-  /// model that misses a target, spot, crushes 0.013. 0: every map.
+  /// crushedShareKept: the map of the try being lowered). Maps that crush well under this
+  /// share meet the fitting targets as the harmonic map is, and lowering them anyway costs many
+  /// times the partition's time; the measured maps whose fits miss a target crush more than
+  /// this (MEASUREMENTS.md, distortion-iterations). 0: every map.
   double distortionAbove = 0.005;
   /// ... over the vertices within foldoverFreeOptions.rings of the tets whose parameter volume
-  /// is below this share of their physical one: on the hand that is nearly all, on mannequin a
-  /// third of the vertices (its run 2.6 s instead of 12 s over all, HUGE_VAL).
+  /// is below this share of their physical one: where the map crushes only part of the volume
+  /// the solves move only that part, for a fraction of the time of all vertices (HUGE_VAL)
+  /// (MEASUREMENTS.md, distortion-iterations).
   double distortionBelow = 0.1;
   /// A tet is crushed where its parameter volume is below this share of its physical one
   /// (the cube's volume 1 spread like the physical volume); VolumeParameterization::crushedShare.
@@ -100,7 +101,7 @@ struct VolumeParameterization
   double crushedShare = 0;          // share of the physical volume in tets the first try's
                                     // harmonic map crushes (crushedBelow) or inverts: a
                                     // protrusion all on one cube face decays to a sheet there
-                                    // (penguin as first segmented: 0.17, mostly its head)
+                                    // (a bulb on a neck in one patch: most of the bulb)
   double crushedShareKept = 0;      // ... of the try kept (differs where a fallback is kept),
                                     // which distortionAbove gates
   UntangleReport untangle;          // the last local untangling; invertedAfter after the
