@@ -1,6 +1,7 @@
 // Beyond the paper: how far surfaces move off where they were, along their normals. The quality
-// pass (PillowFitting.h, pillowRaiseJacobian) slides the outer control points; straight moves
-// in the tangent plane leave a curved surface outwards, and the volume grows (blub: +0.68%).
+// pass (JacobianPass.h, pillowRaiseJacobian) slides the outer control points; straight moves
+// in the tangent plane leave a curved surface outwards, and the volume grows with the surface's
+// curvature (Testing/MEASUREMENTS.md).
 // With S0 the reference surfaces and n0 their unit normals at the samples u_s (gauss points
 // per span and direction),
 //   E_n(X) = Σ_s ((S(u_s) − S0(u_s)) · n0_s)²,

@@ -1,5 +1,5 @@
 // Beyond the paper: a barrier energy on low scaled Jacobian, for raising the worst elements of
-// valid solids by moving their control points (PillowFitting.h, pillowRaiseJacobian). At the
+// valid solids by moving their control points (JacobianPass.h, pillowRaiseJacobian). At the
 // samples q of a lattice in each solid, per direction and element the abscissae of the quality
 // report (Quality.h): {0, 1/2, 1} and the gaussPoints Gauss–Legendre nodes, so the lattice
 // holds every sample of the report (and their mixed tensor products),
