@@ -1,7 +1,7 @@
 #include "fitting/SmoothFairStage.h"
 
 #include "fitting/InitialSolids.h"
-#include "fitting/SmoothFair.h"
+#include "fitting/InterfaceEdgePairs.h"
 #include "fitting/StageProblem.h"
 
 #include <cmath>

@@ -1,7 +1,6 @@
 // Propositions 1-3 and the minimum cone on known answers; the fast Prop. 3 test against the
 // exhaustive one; local re-checks of single moves against full checks.
 #include "fitting/ElementUntangle.h"
-#include "fitting/SolidFit.h"
 #include "validity/MinimumCone.h"
 #include "validity/Validity.h"
 
