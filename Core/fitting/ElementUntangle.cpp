@@ -1,6 +1,6 @@
 #include "fitting/ElementUntangle.h"
 
-#include "validity/Validity.h"
+#include "validity/CertifiedValidity.h"
 
 #include <algorithm>
 

@@ -6,9 +6,10 @@
 // energies are already scale-free.
 #pragma once
 
+#include "spline/BSpline.h"
 #include "spline/ControlGrid.h"
 #include "spline/KnotVector.h"
-#include "validity/Validity.h"
+#include "validity/EdgeList.h"
 
 #include <Eigen/Sparse>
 #include <vector>

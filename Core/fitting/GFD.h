@@ -6,7 +6,7 @@
 // configuration is re-checked in full (a combined move that breaks validity is backtracked).
 #pragma once
 
-#include "validity/Validity.h"
+#include "validity/ValidityConstraint.h"
 
 #include <functional>
 #include <string>

@@ -1,5 +1,7 @@
 #include "fitting/InterfaceEdgePairs.h"
 
+#include "validity/ObjectGrid.h"
+
 #include <stdexcept>
 
 namespace pillow

@@ -60,7 +60,8 @@ int flat(const std::array<int, 3>& N, int a, int b, int c)
 // The largest |difference| of the given order (1 or 2) along each direction. Along d the
 // differences of one slab (fixed later indices) start at contiguous indices, all but the last
 // `order` layers of the slab, so each slab is one vectorized pass: this runs for every piece
-// of a certificate, and the scalar loop it replaces was a fifth of the solids stage's time.
+// of every certificate, in the validity checks' inner loops, where a scalar loop would weigh
+// on the whole solids stage.
 std::array<double, 3> largestDifferences(const double* x, const std::array<int, 3>& N, int order)
 {
   using Segment = Eigen::Map<const Eigen::ArrayXd>;

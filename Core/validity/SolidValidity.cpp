@@ -1,5 +1,8 @@
 #include "validity/SolidValidity.h"
 
+#include "validity/CertifiedValidity.h"
+#include "validity/ConeValidity.h"
+
 namespace pillow
 {
 

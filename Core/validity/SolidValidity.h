@@ -2,9 +2,13 @@
 // sub-grid (ConeValidity), or det J > 0 certified on every Bézier element (CertifiedValidity).
 #pragma once
 
-#include "validity/Validity.h"
+#include "spline/BSpline.h"
+#include "spline/ControlGrid.h"
+#include "validity/Propositions.h"
+#include "validity/ValidityConstraint.h"
 
 #include <memory>
+#include <vector>
 
 namespace pillow
 {

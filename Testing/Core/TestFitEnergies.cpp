@@ -2,6 +2,7 @@
 // (thin-plate integrals of polynomials, affine maps), and the sparse basis matrices.
 #include "fitting/FitEnergies.h"
 #include "fitting/LeastSquaresFit.h"
+#include "validity/ObjectGrid.h"
 
 #include <gtest/gtest.h>
 #include <functional>

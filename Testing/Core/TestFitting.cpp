@@ -11,6 +11,8 @@
 #include "fitting/PillowFitting.h"
 #include "fitting/StageProblem.h"
 #include "validity/CertifiedJacobian.h"
+#include "validity/ObjectGrid.h"
+#include "validity/ObjectPropositions.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,9 @@
 // Algorithm 1 on problems with known minimizers: unconstrained and constrained quadratics,
 // fixed points, validity kept, determinism.
 #include "fitting/GFD.h"
-#include "validity/Validity.h"
+#include "validity/ConeValidity.h"
+#include "validity/ObjectGrid.h"
+#include "validity/ObjectPropositions.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,12 @@
 // Propositions 1-3 and the minimum cone on known answers; the fast Prop. 3 test against the
 // exhaustive one; local re-checks of single moves against full checks.
 #include "fitting/ElementUntangle.h"
+#include "validity/CertifiedValidity.h"
+#include "validity/ConeValidity.h"
 #include "validity/MinimumCone.h"
-#include "validity/Validity.h"
+#include "validity/ObjectGrid.h"
+#include "validity/ObjectPropositions.h"
+#include "validity/Propositions.h"
 
 #include <gtest/gtest.h>
 #include <cmath>
