@@ -6,6 +6,18 @@
 
 vtkStandardNewMacro(vtkCurveFit);
 
+vtkCurveFit::vtkCurveFit()
+{
+  const pillow::PillowFitOptions o;
+  for (int d = 0; d < 4; ++d)
+    this->Grid[d] = o.grid[d];
+  this->Degree = o.degree;
+  this->KnotUniformShare = o.knotUniformShare;
+  this->LambdaC = o.weights.lambdaC;
+  this->ParameterCorrection = o.parameterCorrection;
+  this->CorrectionReach = o.correctionReach;
+}
+
 void vtkCurveFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.parameterCorrection = this->ParameterCorrection;

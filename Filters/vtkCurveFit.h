@@ -41,7 +41,7 @@ public:
   vtkGetMacro(CorrectionReach, double);
 
 protected:
-  vtkCurveFit() = default;
+  vtkCurveFit(); // every property from pillow::PillowFitOptions{}
   ~vtkCurveFit() override = default;
 
   const char* GetStageName() override { return "curves"; }
@@ -50,12 +50,12 @@ protected:
   void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
     const pillow::PillowFitOptions& options) override;
 
-  int Grid[4] = { 0, 0, 0, 0 };
-  int Degree = 3;
-  double KnotUniformShare = 0.3;
-  double LambdaC = 1e-4;
-  int ParameterCorrection = 2;
-  double CorrectionReach = 0.005;
+  int Grid[4];
+  int Degree;
+  double KnotUniformShare;
+  double LambdaC;
+  int ParameterCorrection;
+  double CorrectionReach;
 
 private:
   vtkCurveFit(const vtkCurveFit&) = delete;

@@ -155,6 +155,10 @@ vtkPillowFitFilter::vtkPillowFitFilter()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
+  const pillow::PillowFitOptions o;
+  this->Validity = o.validity == pillow::PillowValidity::Certified;
+  this->MaxIterations = o.maxIterations;
+  this->WeightSearch = o.weightSearch == pillow::GFDWeightSearch::ViolatingPoints;
 }
 
 int vtkPillowFitFilter::FillInputPortInformation(int, vtkInformation* info)
@@ -169,6 +173,7 @@ int vtkPillowFitFilter::RequestData(
   vtkMultiBlockDataSet* input = vtkMultiBlockDataSet::GetData(inputVector[0]);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   const std::string stage = this->GetStageName();
+  this->StageError.clear();
   try
   {
     // 1. What the previous stage handed on: the partition, and the solids after the first stage.
@@ -265,7 +270,8 @@ int vtkPillowFitFilter::RequestData(
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro(<< stage << " stage: " << e.what());
+    this->StageError = stage + " stage: " + e.what();
+    vtkErrorMacro(<< this->StageError);
     output->Initialize();
   }
   return 1;
@@ -274,7 +280,8 @@ int vtkPillowFitFilter::RequestData(
 void vtkPillowFitFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Validity: " << (this->Validity ? "certified" : "paper") << "\n";
+  os << indent << "Validity: " << this->Validity << " (" << (this->Validity ? "certified" : "paper") << ")\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
-  os << indent << "WeightSearch: " << (this->WeightSearch ? "violating points" : "all points") << "\n";
+  os << indent << "WeightSearch: " << this->WeightSearch << " ("
+     << (this->WeightSearch ? "violating points" : "all points") << ")\n";
 }

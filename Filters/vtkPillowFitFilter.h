@@ -49,8 +49,11 @@ public:
   vtkSetClampMacro(WeightSearch, int, 0, 1);
   vtkGetMacro(WeightSearch, int);
 
+  /// The last run's error line ("" after a success), as vtkErrorMacro reported it.
+  const char* GetStageError() { return this->StageError.c_str(); }
+
 protected:
-  vtkPillowFitFilter();
+  vtkPillowFitFilter(); // the common properties from pillow::PillowFitOptions{}
   ~vtkPillowFitFilter() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
@@ -66,9 +69,10 @@ protected:
   virtual void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
     const pillow::PillowFitOptions& options) = 0;
 
-  int Validity = 1;
-  int MaxIterations = 300;
-  int WeightSearch = 1;
+  int Validity;
+  int MaxIterations;
+  int WeightSearch;
+  std::string StageError;
 
 private:
   vtkPillowFitFilter(const vtkPillowFitFilter&) = delete;

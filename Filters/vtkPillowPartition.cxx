@@ -4,14 +4,10 @@
 #include "mesh/MeshValidation.h"
 #include "mesh/SurfaceTopology.h"
 #include "mesh/TriangleLabels.h"
-#include "parameterization/VolumeParameterization.h"
-#include "partition/PillowPartition.h"
-#include "partition/SegmentationChoice.h"
+#include "partition/PartitionRecipe.h"
 #include "PillowMeshConversion.h"
 #include "PillowPartitionData.h"
 #include "segmentation/ChainStraightening.h"
-#include "segmentation/CubeSegmentation.h"
-#include "segmentation/SegmentationFromLabels.h"
 
 #include <vtkCellData.h>
 #include <vtkDataSet.h>
@@ -32,11 +28,9 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <memory>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkPillowPartition);
@@ -64,13 +58,6 @@ void addField(vtkDataObject* data, const char* name, T value)
   data->GetFieldData()->AddArray(a);
 }
 
-std::string percent(double share)
-{
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f%%", 100 * share);
-  return text;
-}
-
 // PatchId of the boundary triangles of `boundary` from a labelled surface whose points are the
 // boundary's points (matched by exact coordinates, as a surface written by output 2 is).
 std::vector<int> labelsFromSurface(vtkPolyData* poly, const pillow::TetBoundary& boundary)
@@ -93,6 +80,21 @@ vtkPillowPartition::vtkPillowPartition()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
+  const pillow::PartitionOptions o;
+  const pillow::VolumeParameterizationOptions& p = o.parameterization;
+  this->SegmentationMethod = static_cast<int>(o.segmentationMethod);
+  this->RelocateCorners = static_cast<int>(o.relocateCorners);
+  this->ChooseSegmentation = o.chooseSegmentation;
+  this->SplitConstrainedEdges = p.splitConstrainedEdges;
+  this->SlideBoundary = p.slideBoundary;
+  this->GlobalUntangle = p.foldoverFree;
+  this->StretchRounds = p.stretchRounds;
+  this->DistortionIterations = p.distortionIterations;
+  this->DistortionAbove = p.distortionAbove;
+  this->RefineRounds = p.refineRounds;
+  this->MaxUntangleSweeps = p.untangle.maxSweeps;
+  this->PersistentUntangle = p.persistentRetry;
+  this->SnapToCutPlanes = static_cast<int>(o.snapping);
 }
 
 int vtkPillowPartition::FillInputPortInformation(int port, vtkInformation* info)
@@ -115,6 +117,90 @@ int vtkPillowPartition::FillOutputPortInformation(int port, vtkInformation* info
   return 1;
 }
 
+pillow::PartitionOptions vtkPillowPartition::GetPartitionOptions() const
+{
+  pillow::PartitionOptions o;
+  pillow::VolumeParameterizationOptions& p = o.parameterization;
+  o.segmentationMethod = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
+  o.relocateCorners = static_cast<pillow::CornerRelocation>(this->RelocateCorners);
+  o.chooseSegmentation = this->ChooseSegmentation;
+  p.splitConstrainedEdges = this->SplitConstrainedEdges;
+  p.slideBoundary = this->SlideBoundary;
+  p.refineRounds = this->RefineRounds;
+  p.foldoverFree = this->GlobalUntangle;
+  p.untangle.maxSweeps = this->MaxUntangleSweeps;
+  p.stretchRounds = this->StretchRounds;
+  p.distortionIterations = this->DistortionIterations;
+  p.distortionAbove = this->DistortionAbove;
+  p.persistentRetry = this->PersistentUntangle;
+  o.snapping = static_cast<pillow::CutSnapping>(this->SnapToCutPlanes);
+  return o;
+}
+
+vtkSmartPointer<vtkMultiBlockDataSet> vtkPillowPartition::BlocksOf(
+  const pillow::PartitionRun& run, const pillow::TetBoundary& boundary) const
+{
+  const pillow::ChosenParameterization& chosen = run.chosen;
+  const pillow::VolumeParameterization& param = chosen.param;
+  const pillow::PillowPartitionResult& partition = run.partition;
+  vtkSmartPointer<vtkMultiBlockDataSet> blocks = pillow::vtk::partitionToVTK(partition);
+  int folded = 0;
+  for (const auto& b : partition.blocks)
+    folded += b.foldedTets;
+  addField<vtkIntArray>(blocks, "SplitEdges", param.splitEdges);
+  addField<vtkIntArray>(blocks, "InvertedHarmonic", param.invertedHarmonic);
+  addField<vtkIntArray>(blocks, "InvertedAfterUntangle", param.untangle.invertedAfter);
+  addField<vtkIntArray>(blocks, "UntangleSweeps", param.untangle.sweeps);
+  addField<vtkIntArray>(blocks, "UntangleRounds", param.untangleRounds);
+  addField<vtkIntArray>(blocks, "RefinedEdges", param.refinedEdges);
+  addField<vtkIntArray>(blocks, "SplitInnerFaces", param.splitInnerFaces);
+  addField<vtkIntArray>(blocks, "SplitCapFaces", param.splitFaces);
+  addField<vtkIntArray>(blocks, "GlobalUntangleRuns", param.foldoverFreeRuns);
+  addField<vtkIntArray>(blocks, "SlidBoundaryVertices", param.untangle.slidVertices);
+  addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
+  addField<vtkDoubleArray>(blocks, "FaceStretchMeanValue", param.faceStretchMeanValue);
+  addField<vtkDoubleArray>(blocks, "FaceStretch", param.faceStretch);
+  addField<vtkIntArray>(blocks, "MeanValueFallback", param.meanValueFallback);
+  addField<vtkDoubleArray>(blocks, "CrushedShareFirst", chosen.crushedFirst);
+  addField<vtkDoubleArray>(blocks, "CrushedShare", param.crushedShare);
+  addField<vtkDoubleArray>(blocks, "CrushedShareKept", param.crushedShareKept);
+  addField<vtkIntArray>(blocks, "SegmentationCandidate", chosen.candidate);
+  addField<vtkIntArray>(blocks, "SegmentationCandidates", chosen.candidates);
+  addField<vtkStringArray>(blocks, "SegmentationMethod", chosen.segmentation.method);
+  addField<vtkDoubleArray>(blocks, "MinVolumeRatioUntangled", param.minVolumeRatioBefore);
+  addField<vtkDoubleArray>(blocks, "MinVolumeRatio", param.minVolumeRatio);
+  addField<vtkIntArray>(blocks, "DistortionLowered", param.distortionLowered);
+  addField<vtkIntArray>(blocks, "PersistentUntangle", param.persistentRetry);
+  addField<vtkIntArray>(blocks, "SnappedCut", partition.snappedCut);
+  addField<vtkIntArray>(blocks, "CornersRelocated", run.cornersRelocated);
+  addField<vtkIntArray>(blocks, "SegmentationChosen", run.segmentationChosen);
+  vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
+  widest->SetName("WidestCornerAngles");
+  for (const pillow::CornerSectors& c :
+    pillow::cornerSectors(boundary.surface, pillow::surfaceTopology(boundary.surface), chosen.segmentation))
+    widest->InsertNextValue(c.widest());
+  blocks->GetFieldData()->AddArray(widest);
+  return blocks;
+}
+
+pillow::PartitionAcceptance vtkPillowPartition::GetAcceptance(const pillow::TetBoundary&)
+{
+  return {};
+}
+
+void vtkPillowPartition::DisplayNote(const pillow::PartitionNote& note)
+{
+  vtkOutputWindowDisplayText(("PillowPartition: " + note.text + "\n").c_str());
+}
+
+std::string vtkPillowPartition::FailureText(const std::vector<pillow::PartitionAttemptError>& errors)
+{
+  std::vector<std::string> messages;
+  for (const pillow::PartitionAttemptError& e : errors)
+    messages.push_back(e.message);
+  return "PillowPartition: " + pillow::attemptsFailedMessage(messages);
+}
+
 int vtkPillowPartition::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -124,21 +210,21 @@ int vtkPillowPartition::RequestData(
   vtkUnstructuredGrid* parameterized = vtkUnstructuredGrid::GetData(outputVector, 1);
   vtkPolyData* boundaryOut = vtkPolyData::GetData(outputVector, 2);
 
+  // The stages' seconds: validation and output here, the recipe's (summed over its attempts)
+  // in between.
   using Clock = std::chrono::steady_clock;
   auto start = Clock::now();
-  std::vector<std::pair<const char*, double>> stages;
-  auto stage = [&](const char* name, double progress) {
+  std::vector<std::pair<std::string, double>> stages;
+  auto stage = [&](const std::string& name, double seconds, double progress) {
+    vtkLogF(INFO, "PillowPartition: %s %.3f s", name.c_str(), seconds);
+    this->UpdateProgress(progress);
+  };
+  auto lap = [&](const char* name, double progress) {
     const auto now = Clock::now();
     const double seconds = std::chrono::duration<double>(now - start).count();
     start = now;
-    // A second try (RelocateCorners auto) adds to its stages' times.
-    auto same = std::find_if(stages.begin(), stages.end(), [&](const auto& st) { return std::string(st.first) == name; });
-    if (same != stages.end())
-      same->second += seconds;
-    else
-      stages.emplace_back(name, seconds);
-    vtkLogF(INFO, "PillowPartition: %s %.3f s", name, seconds);
-    this->UpdateProgress(progress);
+    stages.emplace_back(name, seconds);
+    stage(name, seconds, progress);
   };
 
   try
@@ -152,130 +238,24 @@ int vtkPillowPartition::RequestData(
     if (!valid.ok)
       throw std::runtime_error(valid.message);
     const pillow::TetBoundary boundary = pillow::boundaryOfTetMesh(mesh);
-    stage("validation", 0.05);
+    std::vector<int> labels;
+    if (patches)
+      labels = labelsFromSurface(patches, boundary);
+    lap("validation", 0.05);
 
-    pillow::VolumeParameterizationOptions options;
-    options.splitConstrainedEdges = this->SplitConstrainedEdges;
-    options.slideBoundary = this->SlideBoundary;
-    options.refineRounds = this->RefineRounds;
-    options.foldoverFree = this->GlobalUntangle;
-    options.untangle.maxSweeps = this->MaxUntangleSweeps;
-    options.stretchRounds = this->StretchRounds;
-    options.distortionIterations = this->DistortionIterations;
-    options.distortionAbove = this->DistortionAbove;
-    options.persistentRetry = this->PersistentUntangle;
-    // Segmentation, cube map and pillow cut, with the corners relocated or as labelled.
-    struct Attempt
-    {
-      pillow::ChosenParameterization chosen;
-      pillow::PillowPartitionResult partition;
-    };
-    auto attempt = [&](bool relocate) {
-      pillow::SegmentationOptions segmentationOptions;
-      segmentationOptions.method = static_cast<pillow::SegmentationMethod>(this->SegmentationMethod);
-      segmentationOptions.relocateCorners = relocate;
-      const pillow::CubeSegmentation first = patches
-        ? pillow::segmentationFromLabels(boundary.surface, labelsFromSurface(patches, boundary))
-        : pillow::segmentBoundary(boundary.surface, segmentationOptions);
-      stage("segmentation", 0.2);
+    pillow::PartitionEvents events;
+    events.stage = stage;
+    events.note = [this](const pillow::PartitionNote& note) { this->DisplayNote(note); };
+    const pillow::PartitionRun run = pillow::runPartition(
+      mesh, boundary, patches ? &labels : nullptr, this->GetPartitionOptions(), events, this->GetAcceptance(boundary));
+    stages.insert(stages.end(), run.stageSeconds.begin(), run.stageSeconds.end());
+    start = Clock::now();
 
-      pillow::SegmentationChoiceOptions choice; // given labels stand as given
-      if (patches || !this->ChooseSegmentation)
-        choice.measureAbove = HUGE_VAL;
-      Attempt a{ pillow::parameterizeChoosingSegmentation(mesh, boundary, first, segmentationOptions, options, choice), {} };
-      const pillow::VolumeParameterization& param = a.chosen.param;
-      if (a.chosen.candidate > 0)
-        vtkOutputWindowDisplayText(("PillowPartition: the first segmentation's harmonic map crushes " +
-          percent(a.chosen.crushedFirst) + " of the volume; kept candidate " + std::to_string(a.chosen.candidate + 1) +
-          " of " + std::to_string(a.chosen.candidates) + " (" + a.chosen.segmentation.method + "), which crushes " +
-          percent(param.crushedShare) + "\n").c_str());
-      if (param.meanValueFallback)
-        vtkOutputWindowDisplayText("PillowPartition: the stretch-minimized boundary map left tets inverted; kept the mean-value map\n");
-      if (param.persistentRetry)
-        vtkOutputWindowDisplayText("PillowPartition: untangling left tets inverted; untangled again keeping each run's fewest inverted, and refining on\n");
-      if (param.untangle.invertedAfter > 0)
-        throw std::runtime_error("volume parameterization: " + std::to_string(param.untangle.invertedAfter) +
-          " tets stay inverted after untangling and " + std::to_string(param.refinedEdges) + " edge splits (" + std::to_string(param.untangle.frozenInverted) +
-          " of them with no vertex free to move)");
-      stage("parameterization", 0.6);
-
-      a.partition = pillow::partitionPillow(param.mesh, param.cubeCoords, static_cast<pillow::CutSnapping>(this->SnapToCutPlanes));
-      stage("partition", 0.9);
-      return a;
-    };
-    // Auto: as `pillow run`, the corners as labelled where the partition fails with them
-    // relocated (the octopus).
-    bool relocated = this->RelocateCorners != 0 && !patches;
-    std::unique_ptr<Attempt> kept;
-    try
-    {
-      kept = std::make_unique<Attempt>(attempt(relocated));
-    }
-    catch (const std::exception& withRelocated)
-    {
-      if (this->RelocateCorners != 2 || !relocated)
-        throw;
-      vtkOutputWindowDisplayText((std::string("PillowPartition: with the corners relocated, ") +
-        withRelocated.what() + "; trying them as labelled\n").c_str());
-      relocated = false;
-      try
-      {
-        kept = std::make_unique<Attempt>(attempt(false));
-      }
-      catch (const std::exception& asLabelled)
-      {
-        throw std::runtime_error(std::string(asLabelled.what()) + " as labelled (with relocated corners: " +
-          withRelocated.what() + ")");
-      }
-    }
-    const pillow::ChosenParameterization& chosen = kept->chosen;
-    const pillow::CubeSegmentation& segmentation = chosen.segmentation;
-    const pillow::VolumeParameterization& param = chosen.param;
-    const pillow::PillowPartitionResult& partition = kept->partition;
-    if (partition.snappedCut)
-      vtkOutputWindowDisplayText(this->SnapToCutPlanes == 2
-          ? "PillowPartition: cut with the vertices near the cut planes snapped onto them\n"
-          : "PillowPartition: the cut left BlockCoords folded; cut again with the vertices near the cut planes snapped onto them\n");
-
-    blocks->ShallowCopy(pillow::vtk::partitionToVTK(partition));
-    int folded = 0;
-    for (const auto& b : partition.blocks)
-      folded += b.foldedTets;
-    addField<vtkIntArray>(blocks, "SplitEdges", param.splitEdges);
-    addField<vtkIntArray>(blocks, "InvertedHarmonic", param.invertedHarmonic);
-    addField<vtkIntArray>(blocks, "InvertedAfterUntangle", param.untangle.invertedAfter);
-    addField<vtkIntArray>(blocks, "UntangleSweeps", param.untangle.sweeps);
-    addField<vtkIntArray>(blocks, "UntangleRounds", param.untangleRounds);
-    addField<vtkIntArray>(blocks, "RefinedEdges", param.refinedEdges);
-    addField<vtkIntArray>(blocks, "SplitInnerFaces", param.splitInnerFaces);
-    addField<vtkIntArray>(blocks, "SplitCapFaces", param.splitFaces);
-    addField<vtkIntArray>(blocks, "GlobalUntangleRuns", param.foldoverFreeRuns);
-    addField<vtkIntArray>(blocks, "SlidBoundaryVertices", param.untangle.slidVertices);
-    addField<vtkIntArray>(blocks, "FoldedBlockTets", folded);
-    addField<vtkDoubleArray>(blocks, "FaceStretchMeanValue", param.faceStretchMeanValue);
-    addField<vtkDoubleArray>(blocks, "FaceStretch", param.faceStretch);
-    addField<vtkIntArray>(blocks, "MeanValueFallback", param.meanValueFallback);
-    addField<vtkDoubleArray>(blocks, "CrushedShareFirst", chosen.crushedFirst);
-    addField<vtkDoubleArray>(blocks, "CrushedShare", param.crushedShare);
-    addField<vtkDoubleArray>(blocks, "CrushedShareKept", param.crushedShareKept);
-    addField<vtkIntArray>(blocks, "SegmentationCandidate", chosen.candidate);
-    addField<vtkIntArray>(blocks, "SegmentationCandidates", chosen.candidates);
-    addField<vtkStringArray>(blocks, "SegmentationMethod", segmentation.method);
-    addField<vtkDoubleArray>(blocks, "MinVolumeRatioUntangled", param.minVolumeRatioBefore);
-    addField<vtkDoubleArray>(blocks, "MinVolumeRatio", param.minVolumeRatio);
-    addField<vtkIntArray>(blocks, "DistortionLowered", param.distortionLowered);
-    addField<vtkIntArray>(blocks, "PersistentUntangle", param.persistentRetry);
-    addField<vtkIntArray>(blocks, "SnappedCut", partition.snappedCut);
-    addField<vtkIntArray>(blocks, "CornersRelocated", relocated);
-    vtkNew<vtkDoubleArray> widest; // per cube corner, its widest patch angle at the grid scale
-    widest->SetName("WidestCornerAngles");
-    for (const pillow::CornerSectors& c :
-      pillow::cornerSectors(boundary.surface, pillow::surfaceTopology(boundary.surface), segmentation))
-      widest->InsertNextValue(c.widest());
-    blocks->GetFieldData()->AddArray(widest);
+    const pillow::VolumeParameterization& param = run.chosen.param;
+    blocks->ShallowCopy(this->BlocksOf(run, boundary));
     vtkNew<vtkIntArray> patchIds;
     patchIds->SetName("PatchId");
-    for (int p : segmentation.patchOfTriangle)
+    for (int p : run.chosen.segmentation.patchOfTriangle)
       patchIds->InsertNextValue(p);
 
     parameterized->ShallowCopy(pillow::vtk::toUnstructuredGrid(param.mesh));
@@ -287,16 +267,28 @@ int vtkPillowPartition::RequestData(
     for (Eigen::Index v = 0; v < boundary.tetVertex.size(); ++v)
       surfaceCube.row(v) = param.cubeCoords.row(boundary.tetVertex(v));
     boundaryOut->GetPointData()->AddArray(pointArray(surfaceCube, "CubeCoords"));
-    stage("output", 1.0);
-    for (const auto& [name, seconds] : stages)
-      addField<vtkDoubleArray>(blocks, (std::string("Seconds_") + name).c_str(), seconds);
+    lap("output", 1.0);
+    vtkNew<vtkFieldData> seconds;
+    for (const auto& [name, s] : stages)
+    {
+      vtkNew<vtkDoubleArray> a;
+      a->SetName(("Seconds_" + name).c_str());
+      a->InsertNextValue(s);
+      seconds->AddArray(a);
+      blocks->GetFieldData()->AddArray(a);
+    }
+    this->WriteLaterStage(seconds, outputVector);
   }
   catch (const std::exception& e)
   {
+    const auto* failure = dynamic_cast<const pillow::PartitionFailure*>(&e);
+    const std::string text = this->FailureText(failure ? failure->errors()
+                                                       : std::vector<pillow::PartitionAttemptError>{ { false, false, false, e.what() } });
     blocks->Initialize();
     parameterized->Initialize();
     boundaryOut->Initialize();
-    vtkErrorMacro("PillowPartition: " << e.what());
+    this->ClearLaterStage(outputVector);
+    vtkErrorMacro(<< text);
   }
   return 1;
 }

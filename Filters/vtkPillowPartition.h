@@ -15,12 +15,31 @@
  * segmentation and feed it back into input 1.
  * Counts (split edges, inverted tets, folded block tets) and per-stage seconds are field
  * data of output 0 and go to the log. Bad input: one error line, empty outputs.
+ *
+ * The recipe, its retry and every default are Core's (partition/PartitionRecipe.h,
+ * pillow::runPartition, pillow::PartitionOptions); this filter reads, calls it and writes.
  */
 #pragma once
 
 #include "PillowFiltersModule.h"
 
 #include <vtkMultiBlockDataSetAlgorithm.h>
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkFieldData;
+
+namespace pillow
+{
+struct PartitionAcceptance;
+struct PartitionAttemptError;
+struct PartitionNote;
+struct PartitionOptions;
+struct PartitionRun;
+struct TetBoundary;
+}
 
 class PILLOWFILTERS_EXPORT vtkPillowPartition : public vtkMultiBlockDataSetAlgorithm
 {
@@ -35,7 +54,7 @@ public:
   vtkGetMacro(SegmentationMethod, int);
 
   /// Automatic segmentation: slide corners with a patch angle over 150° or next to another
-  /// corner along a curve (pillow::SegmentationOptions::relocateCorners): 0 never (the
+  /// corner along a curve (pillow::PartitionOptions::relocateCorners): 0 never (the
   /// corners as labelled), 1 always, 2 auto (the default, as `pillow run`: relocated, and as
   /// labelled where the partition fails so). Field data CornersRelocated says which was kept.
   vtkSetClampMacro(RelocateCorners, int, 0, 2);
@@ -43,7 +62,8 @@ public:
 
   /// Automatic segmentation: where the first segmentation's harmonic map crushes over 5% of
   /// the volume, measure every candidate and keep the least crushed
-  /// (pillow::parameterizeChoosingSegmentation; default on; off: the first, as before).
+  /// (pillow::parameterizeChoosingSegmentation; default on; off: the first, as before). Field
+  /// data SegmentationChosen says whether the partition kept chose so.
   vtkSetMacro(ChooseSegmentation, bool);
   vtkGetMacro(ChooseSegmentation, bool);
   vtkBooleanMacro(ChooseSegmentation, bool);
@@ -105,26 +125,42 @@ public:
   vtkGetMacro(MaxUntangleSweeps, int);
 
 protected:
-  vtkPillowPartition();
+  vtkPillowPartition(); // every property from pillow::PartitionOptions{}
   ~vtkPillowPartition() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int SegmentationMethod = 0;
-  int RelocateCorners = 2;
-  bool ChooseSegmentation = true;
-  bool SplitConstrainedEdges = true;
-  bool SlideBoundary = true;
-  bool GlobalUntangle = true;
-  int StretchRounds = 10;
-  int DistortionIterations = 300;
-  double DistortionAbove = 0.005;
-  int RefineRounds = 8;
-  int MaxUntangleSweeps = 200;
-  bool PersistentUntangle = true;
-  int SnapToCutPlanes = 1;
+  /// The recipe's options as the properties set them.
+  pillow::PartitionOptions GetPartitionOptions() const;
+  /// Output 0 for a run: the 7 blocks and the field data of its counts (the stages' seconds
+  /// are added by RequestData).
+  vtkSmartPointer<vtkMultiBlockDataSet> BlocksOf(
+    const pillow::PartitionRun& run, const pillow::TetBoundary& boundary) const;
+
+  /// Hooks of a filter that runs a later stage on each partition (vtkPillowStart): the check
+  /// the recipe retries on (none here), how a note is shown, the one error line of failed
+  /// attempts (an input error comes as one attempt's), and that stage's outputs.
+  virtual pillow::PartitionAcceptance GetAcceptance(const pillow::TetBoundary& boundary);
+  virtual void DisplayNote(const pillow::PartitionNote& note);
+  virtual std::string FailureText(const std::vector<pillow::PartitionAttemptError>& errors);
+  virtual void WriteLaterStage(vtkFieldData* /*stageSeconds*/, vtkInformationVector* /*outputVector*/) {}
+  virtual void ClearLaterStage(vtkInformationVector* /*outputVector*/) {}
+
+  int SegmentationMethod;
+  int RelocateCorners;
+  bool ChooseSegmentation;
+  bool SplitConstrainedEdges;
+  bool SlideBoundary;
+  bool GlobalUntangle;
+  int StretchRounds;
+  int DistortionIterations;
+  double DistortionAbove;
+  int RefineRounds;
+  int MaxUntangleSweeps;
+  bool PersistentUntangle;
+  int SnapToCutPlanes;
 
 private:
   vtkPillowPartition(const vtkPillowPartition&) = delete;

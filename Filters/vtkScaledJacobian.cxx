@@ -54,6 +54,9 @@ void fillStatistics(vtkTable* table, const pillow::QualityReport& q)
 vtkScaledJacobian::vtkScaledJacobian()
 {
   this->SetNumberOfOutputPorts(3);
+  const pillow::QualityOptions o;
+  this->MaxSubdivision = o.maxSubdivision;
+  this->GaussPoints = o.gaussPoints;
 }
 
 int vtkScaledJacobian::FillInputPortInformation(int, vtkInformation* info)

@@ -42,9 +42,9 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int MaxSubdivision = 6;
-  int GaussPoints = 4;
-  int KnotLinePoints = 16;
+  int MaxSubdivision;     // pillow::QualityOptions{}
+  int GaussPoints;        // pillow::QualityOptions{}
+  int KnotLinePoints = 16; // this filter's own: output 2 only
 
 private:
   vtkScaledJacobian(const vtkScaledJacobian&) = delete;

@@ -32,6 +32,10 @@ vtkSingleSolidFit::vtkSingleSolidFit()
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
+  const pillow::PillowFitOptions o;
+  for (int d = 0; d < 4; ++d)
+    this->Grid[d] = o.grid[d];
+  this->Degree = o.degree;
 }
 
 int vtkSingleSolidFit::FillInputPortInformation(int, vtkInformation* info)

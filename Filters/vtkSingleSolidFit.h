@@ -29,14 +29,14 @@ public:
   vtkGetMacro(Degree, int);
 
 protected:
-  vtkSingleSolidFit();
+  vtkSingleSolidFit(); // grid and degree of pillow::PillowFitOptions{}: compared alike
   ~vtkSingleSolidFit() override = default;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  int Grid[4] = { 0, 0, 0, 0 };
-  int Degree = 3;
+  int Grid[4];
+  int Degree;
 
 private:
   vtkSingleSolidFit(const vtkSingleSolidFit&) = delete;

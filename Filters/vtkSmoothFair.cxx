@@ -6,6 +6,15 @@
 
 vtkStandardNewMacro(vtkSmoothFair);
 
+vtkSmoothFair::vtkSmoothFair()
+{
+  const pillow::PillowFitOptions o;
+  this->LambdaF = o.weights.lambdaF;
+  this->JacobianTarget = o.jacobianTarget;
+  this->JacobianMovesBoundary = o.jacobianMovesBoundary;
+  this->SurfaceHold = o.jacobianSurfaceHold;
+}
+
 void vtkSmoothFair::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.weights.lambdaF = this->LambdaF;

@@ -34,7 +34,7 @@ public:
   vtkGetMacro(SurfaceHold, double);
 
 protected:
-  vtkSmoothFair() = default;
+  vtkSmoothFair(); // every property from pillow::PillowFitOptions{}
   ~vtkSmoothFair() override = default;
 
   const char* GetStageName() override { return "smooth"; }
@@ -43,10 +43,10 @@ protected:
   void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
     const pillow::PillowFitOptions& options) override;
 
-  double LambdaF = 0.1;
-  double JacobianTarget = 0.3;
-  bool JacobianMovesBoundary = true;
-  double SurfaceHold = 1;
+  double LambdaF;
+  double JacobianTarget;
+  bool JacobianMovesBoundary;
+  double SurfaceHold;
 
 private:
   vtkSmoothFair(const vtkSmoothFair&) = delete;

@@ -6,6 +6,15 @@
 
 vtkStandardNewMacro(vtkSurfaceFit);
 
+vtkSurfaceFit::vtkSurfaceFit()
+{
+  const pillow::PillowFitOptions o;
+  this->LambdaS = o.weights.lambdaS;
+  this->MuS = o.weights.muS;
+  this->ParameterCorrection = o.parameterCorrection;
+  this->CorrectionReach = o.correctionReach;
+}
+
 void vtkSurfaceFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.parameterCorrection = this->ParameterCorrection;

@@ -29,7 +29,7 @@ public:
   vtkGetMacro(CorrectionReach, double);
 
 protected:
-  vtkSurfaceFit() = default;
+  vtkSurfaceFit(); // every property from pillow::PillowFitOptions{}
   ~vtkSurfaceFit() override = default;
 
   const char* GetStageName() override { return "surfaces"; }
@@ -38,10 +38,10 @@ protected:
   void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
     const pillow::PillowFitOptions& options) override;
 
-  double LambdaS = 1e-4;
-  double MuS = 1e-4;
-  int ParameterCorrection = 2;
-  double CorrectionReach = 0.005;
+  double LambdaS;
+  double MuS;
+  int ParameterCorrection;
+  double CorrectionReach;
 
 private:
   vtkSurfaceFit(const vtkSurfaceFit&) = delete;

@@ -6,6 +6,14 @@
 
 vtkStandardNewMacro(vtkTBSFit);
 
+vtkTBSFit::vtkTBSFit()
+{
+  const pillow::PillowFitOptions o;
+  this->LambdaH = o.weights.lambdaH;
+  this->MuH = o.weights.muH;
+  this->SurfaceRefit = o.surfaceRefit;
+}
+
 void vtkTBSFit::ConfigureOptions(pillow::PillowFitOptions& options)
 {
   options.weights.lambdaH = this->LambdaH;

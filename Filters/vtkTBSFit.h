@@ -27,7 +27,7 @@ public:
   vtkBooleanMacro(SurfaceRefit, bool);
 
 protected:
-  vtkTBSFit() = default;
+  vtkTBSFit(); // every property from pillow::PillowFitOptions{}
   ~vtkTBSFit() override = default;
 
   const char* GetStageName() override { return "solids"; }
@@ -36,9 +36,9 @@ protected:
   void RunStage(pillow::PillowFit& fit, const pillow::PillowPartitionResult& partition,
     const pillow::PillowFitOptions& options) override;
 
-  double LambdaH = 1e-4;
-  double MuH = 1e-4;
-  bool SurfaceRefit = false;
+  double LambdaH;
+  double MuH;
+  bool SurfaceRefit;
 
 private:
   vtkTBSFit(const vtkTBSFit&) = delete;

@@ -31,6 +31,14 @@ vtkTetGenMesh::vtkTetGenMesh()
 {
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
+  const pillow::TetGenOptions tetgen;
+  this->MaxRadiusEdgeRatio = tetgen.maxRadiusEdgeRatio;
+  this->MinDihedralAngle = tetgen.minDihedralAngle;
+  this->MaxVolume = tetgen.maxVolume;
+  const pillow::SurfaceRepairOptions repair;
+  this->ShortEdgeShare = repair.shortEdgeShare;
+  this->SurfaceRelaxation = static_cast<int>(repair.relaxation);
+  this->Repair = repair.repair;
 }
 
 int vtkTetGenMesh::FillInputPortInformation(int port, vtkInformation* info)

@@ -71,12 +71,12 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  double MaxRadiusEdgeRatio = 1.5;
-  double MinDihedralAngle = 0.0;
-  double MaxVolume = 0.0;
-  double ShortEdgeShare = 0.0;
-  int SurfaceRelaxation = 1;
-  bool Repair = true;
+  double MaxRadiusEdgeRatio; // pillow::TetGenOptions{} (PillowTetGen.h)
+  double MinDihedralAngle;
+  double MaxVolume;
+  double ShortEdgeShare;     // pillow::SurfaceRepairOptions{}
+  int SurfaceRelaxation;
+  bool Repair;
 
 private:
   vtkTetGenMesh(const vtkTetGenMesh&) = delete;

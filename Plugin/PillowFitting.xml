@@ -162,7 +162,7 @@
       </IntVectorProperty>
       <DoubleVectorProperty name="SurfaceHold" command="SetSurfaceHold" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="1000"/>
-        <Documentation>Beyond the paper, with JacobianMovesBoundary: the weight of the outer surface's displacement along its normals (at 4 Gauss points per knot span and direction) in the quality pass. The outer control points then move freely, and this term keeps the surface where SurfaceFit left it: a shift of the whole boundary by one control-net edge costs this weight, against a mean barrier. 0: the outer points slide in their tangent planes instead. Those straight moves leave a curved surface outwards, so the volume grows (hand +2.7%, blub +0.68% in the pass).</Documentation>
+        <Documentation>Beyond the paper, with JacobianMovesBoundary: the weight of the outer surface's displacement along its normals (at 4 Gauss points per knot span and direction) in the quality pass. The outer control points then move freely, and this term keeps the surface where SurfaceFit left it: a shift of the whole boundary by one control-net edge costs this weight, against a mean barrier. 0: the outer points slide in their tangent planes instead. Those straight moves leave a curved surface outwards, so the volume grows.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="Validity" command="SetValidity" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">

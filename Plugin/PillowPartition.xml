@@ -74,7 +74,8 @@
           of its parallel curves): no valid solid starts there. Auto (as `pillow run`): relocated,
           and as labelled where the partition fails with them relocated (field data
           CornersRelocated says which was kept). Never: the corners as labelled; try it when
-          CurveFit reports no valid initial solids (`pillow run` retries so by itself).
+          CurveFit reports no valid initial solids (PillowStart, as `pillow run`, retries so by
+          itself).
           Field data WidestCornerAngles: per cube corner, its widest patch angle (degrees).
         </Documentation>
       </IntVectorProperty>
@@ -87,7 +88,7 @@
           the volume (tets left with under 1/1000 of their share of the cube), measure every
           segmentation the automatic construction can make and keep the least crushed, if it
           crushes under two thirds as much and its untangling leaves no more tets inverted (a
-          bulb on a neck held by one patch, like a penguin's head, decays to a sheet in the
+          bulb on a neck held by one patch, like a head, decays to a sheet in the
           harmonic map and the solids miss it). Field data
           SegmentationMethod, SegmentationCandidate (0: the first), SegmentationCandidates,
           CrushedShareFirst, CrushedShare. Off: the first segmentation, as before.
@@ -124,7 +125,7 @@
           Where local untangling leaves tets inverted, untangle all free vertices at once
           (foldover-free map of Garanzha et al. 2021, the physical tets as reference shapes),
           before any refinement round. Needed where the boundary map squeezes a long arm into
-          a sliver of one cube face (the octopus). Off: local untangling and refinement only.
+          a sliver of one cube face. Off: local untangling and refinement only.
         </Documentation>
       </IntVectorProperty>
 
@@ -197,7 +198,7 @@
           Lower the distortion only where the harmonic map crushes at least this share of the
           volume (tets left with under 1/1000 of their share of the cube, field data
           CrushedShareKept for the boundary map kept): protrusions. Maps that crush less are kept as untangled, which costs
-          nothing (venus: the partition 18 s instead of 241 s). 0: every map.
+          nothing (lowering a large mesh's map can take minutes). 0: every map.
         </Documentation>
       </DoubleVectorProperty>
 

@@ -87,9 +87,9 @@
           their midpoints before meshing, where the surface stays a manifold of the same
           topology and no triangle round them turns by more than 60 degrees. Such needles (as
           marching cubes leaves them) mesh into tets 1e-11 of the mean volume, which no cube map
-          keeps positive in double precision. None of the shared models has one. 0 (default):
-          kept; 0.05 mends the cube map of marching-cubes surfaces such as a bent capsule, but
-          an elongated ellipsoid's fails with it.
+          keeps positive in double precision. 0 (default): kept, as meshed surfaces rarely have
+          them; about 0.05 mends the cube map of some marching-cubes surfaces and spoils that of
+          others, so it is not the default.
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SurfaceRelaxation" command="SetSurfaceRelaxation"
@@ -105,9 +105,8 @@
           shape round it or flip a triangle), so the triangles get even and the surface keeps
           its geometry. Where needles (default): only when more than 1% of the triangles have a
           shape below 0.05 (4 sqrt(3) area over the summed squared edges), as marching cubes
-          leaves them; their tets are too thin for the cube map. None of the shared models has
-          that many, so they mesh as given. Creases are not kept: a relaxed vertex may slide
-          across one.
+          leaves them; their tets are too thin for the cube map. Surfaces with fewer mesh as
+          given. Creases are not kept: a relaxed vertex may slide across one.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1"

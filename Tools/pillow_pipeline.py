@@ -1,7 +1,8 @@
 """The PillowSplines filter chain as a ParaView pipeline (pvbatch/pvpython, builtin session).
 
-reader -> [TetGenMesh] -> PillowPartition -> CurveFit -> SurfaceFit -> TBSFit -> SmoothFair
-       -> ScaledJacobian, or PillowPartition -> SingleSolidFit -> ScaledJacobian (--method single).
+reader -> [TetGenMesh] -> PillowStart (PillowPartition and CurveFit, the partition retried where
+the curves cannot start) -> SurfaceFit -> TBSFit -> SmoothFair -> ScaledJacobian, or PillowStart
+(the partition only) -> SingleSolidFit -> ScaledJacobian (--method single).
 Used by run.py (./pillow run), demo.py and bench.py.
 """
 import argparse
@@ -55,6 +56,47 @@ def _grid(text):
 
 SNAPPING = {"never": 0, "where-folded": 1, "always": 2}  # PillowPartition.SnapToCutPlanes
 RELAXATION = {"never": 0, "where-needles": 1, "always": 2}  # TetGenMesh.SurfaceRelaxation
+RELOCATION = {"never": 0, "always": 1, "auto": 2}  # PillowPartition.RelocateCorners
+ON_OFF = {"off": 0, "on": 1}
+FIT_STAGES = ("PillowStart", "SurfaceFit", "TBSFit", "SmoothFair")  # their common settings
+# Each of run's options that sets filter properties: its dest, the proxies run gives it to, the
+# property, and the property's value for the option's. run builds its filters from this table,
+# and Testing/Python/test_defaults.py checks run's defaults against the filters' by it.
+OPTION_PROPERTIES = [
+    ("grid", ("PillowStart", "SingleSolidFit"), "Grid", lambda g: list(g) if g else [0, 0, 0, 0]),
+    ("degree", ("PillowStart", "SingleSolidFit"), "Degree", int),
+    ("validity", FIT_STAGES, "Validity", {"paper": 0, "certified": 1}.get),
+    ("weight_search", FIT_STAGES, "WeightSearch", {"paper": 0, "violations": 1}.get),
+    ("knot_uniform_share", ("PillowStart",), "KnotUniformShare", float),
+    ("parameter_correction", ("PillowStart", "SurfaceFit"), "ParameterCorrection", int),
+    ("correction_reach", ("PillowStart", "SurfaceFit"), "CorrectionReach", float),
+    ("surface_hold", ("SmoothFair",), "SurfaceHold", float),
+    ("surface_refit", ("TBSFit",), "SurfaceRefit", ON_OFF.get),
+    ("relocate_corners", ("PillowStart",), "RelocateCorners", RELOCATION.get),
+    ("segmentation_choice", ("PillowStart",), "ChooseSegmentation", {"first": 0, "least-crushed": 1}.get),
+    ("stretch_rounds", ("PillowStart",), "StretchRounds", int),
+    ("distortion_iterations", ("PillowStart",), "DistortionIterations", int),
+    ("distortion_above", ("PillowStart",), "DistortionAbove", float),
+    ("persistent_untangle", ("PillowStart",), "PersistentUntangle", ON_OFF.get),
+    ("snap_to_cut_planes", ("PillowStart",), "SnapToCutPlanes", SNAPPING.get),
+    ("short_edge_share", ("TetGenMesh",), "ShortEdgeShare", float),
+    ("surface_relaxation", ("TetGenMesh",), "SurfaceRelaxation", RELAXATION.get),
+]
+WEIGHT_PROPERTIES = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
+                     "lambda_h": "LambdaH", "mu_h": "MuH", "lambda_f": "LambdaF"}
+# PillowPartition's stages, its field data Seconds_<stage> (summed over the recipe's attempts).
+PARTITION_STAGES = ("validation", "segmentation", "parameterization", "partition", "output")
+
+
+def option_properties(proxy, opts):
+    """The properties run sets on its filter `proxy` from its options."""
+    return {prop: value(getattr(opts, dest)) for dest, proxies, prop, value in OPTION_PROPERTIES
+            if proxy in proxies}
+
+
+def weight_properties(weights, opts):
+    """The --weights file's weights among `weights` (keys of WEIGHT_KEYS), as properties."""
+    return {WEIGHT_PROPERTIES[w]: opts.weights[w] for w in weights if w in opts.weights}
 
 
 class _DefaultsShown(argparse.HelpFormatter):
@@ -209,13 +251,26 @@ class _Messages:
         vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
         vtkLogger.LogToFile(self.path, vtkLogger.TRUNCATE, vtkLogger.VERBOSITY_WARNING)
         self.offset = 0
+        self.warnings = []
 
-    def take_error(self):
-        """The most telling new error: the first from one of our filters, else the first one."""
+    def _new_lines(self):
         with open(self.path, encoding="utf-8", errors="replace") as f:
             f.seek(self.offset)
             lines = f.readlines()
             self.offset = f.tell()
+        self.warnings += [l.split("WARN| ", 1)[1].strip() for l in lines if "WARN| " in l]
+        return lines
+
+    def take_warnings(self, cls):
+        """The new warnings of the filter class cls, their text."""
+        self._new_lines()
+        ours = [w.split("): ", 1)[1] for w in self.warnings if w.startswith(cls + " (") and "): " in w]
+        self.warnings = []
+        return ours
+
+    def take_error(self):
+        """The most telling new error: the first from one of our filters, else the first one."""
+        lines = self._new_lines()
         errors = [l.split("ERR| ", 1)[1].strip() for l in lines if "ERR| " in l]
         ours = [e for e in errors if e.startswith(OUR_CLASSES)]
         chosen = (ours or errors or [None])[0]
@@ -240,11 +295,13 @@ def load_plugin(ns):
 
 
 def _update(proxy, messages, what, port=0):
+    """Updates proxy; its error as PillowError "what: error", or as the filter words it where
+    what is None (PillowStart names the part that failed)."""
     proxy.UpdatePipeline()
     err = messages.take_error()
     info = proxy.GetDataInformation(port)
     if err or info.GetNumberOfPoints() == 0:
-        raise PillowError("%s: %s" % (what, err or "empty output"))
+        raise PillowError(err if err and what is None else "%s: %s" % (what or "partition failed", err or "empty output"))
     return info
 
 
@@ -306,7 +363,7 @@ def _run_chain_into(opts, work):
         start = time.time()
         try:
             return fn()
-        finally:  # a stage run twice (see corner relocation below) counts both times
+        finally:
             stage_seconds[name] = round(stage_seconds.get(name, 0) + time.time() - start, 3)
 
     reader = _open(pv, opts.mesh, "")
@@ -319,93 +376,51 @@ def _run_chain_into(opts, work):
     if info.GetDataSetTypeAsString() == "vtkPolyData" or opts.mesh.lower().endswith(SURFACE_EXTENSIONS):
         # The patches label the surface as given; TetGenMesh carries them through its repairs
         # and relaxation to its Boundary output, the mesh's boundary.
-        mesh = ns["TetGenMesh"](Input=reader, ShortEdgeShare=opts.short_edge_share,
-                                SurfaceRelaxation=RELAXATION[opts.surface_relaxation],
+        mesh = ns["TetGenMesh"](Input=reader, **option_properties("TetGenMesh", opts),
                                 **({"Patches": patches} if patches else {}))
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
         if patches:
             patches = pv.OutputPort(mesh, 1)
-    partition_args = {"Input": mesh, "StretchRounds": opts.stretch_rounds,
-                      "DistortionIterations": opts.distortion_iterations,
-                      "DistortionAbove": opts.distortion_above,
-                      "PersistentUntangle": int(opts.persistent_untangle == "on"),
-                      "SnapToCutPlanes": SNAPPING[opts.snap_to_cut_planes]}
-    if patches:
-        partition_args["Patches"] = patches
-    # Every fitting stage has its own constraint settings; grid and degree are the first's.
-    stage_props = {"Validity": 1 if opts.validity == "certified" else 0,
-                   "WeightSearch": 1 if opts.weight_search == "violations" else 0}
-    fit_props = {"Degree": opts.degree, "KnotUniformShare": opts.knot_uniform_share}
-    correction_props = {"ParameterCorrection": opts.parameter_correction,
-                        "CorrectionReach": opts.correction_reach}
-    if opts.grid:
-        fit_props["Grid"] = opts.grid
-    weight_props = {"lambda_c": "LambdaC", "lambda_s": "LambdaS", "mu_s": "MuS",
-                    "lambda_h": "LambdaH", "mu_h": "MuH", "lambda_f": "LambdaF"}
     chain = [("curves", "CurveFit", ("lambda_c",)),
              ("surfaces", "SurfaceFit", ("lambda_s", "mu_s")),
              ("solids", "TBSFit", ("lambda_h", "mu_h")),
              ("smooth", "SmoothFair", ("lambda_f",))]
 
     def stage_proxy(stage, proxy_name, weights, upstream):
-        props = dict(stage_props, **(fit_props if stage == "curves" else {}),
-                     **(correction_props if stage in ("curves", "surfaces") else {}),
-                     **({"SurfaceHold": opts.surface_hold} if stage == "smooth" else {}),
-                     **({"SurfaceRefit": int(opts.surface_refit == "on")} if stage == "solids" else {}))
-        for w in weights:
-            if w in opts.weights:
-                props[weight_props[w]] = opts.weights[w]
-        return ns[proxy_name](Input=upstream, **props)
+        return ns[proxy_name](Input=upstream, **option_properties(proxy_name, opts),
+                              **weight_properties(weights, opts))
 
     kinks = {}  # stage -> [mean, max] G1 kink angle after it (the smoothing must lower them)
     held = {}   # stage -> faces whose fit the validity held (SurfaceFit; TBSFit: still held)
 
-    def run_stage(stage, proxy):
-        timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage))
-        solids = proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
+    def record_stage(stage, solids):
         kinks[stage] = [_field(solids, "G1KinkMean"), _field(solids, "G1KinkMax")]
         faces = solids.GetFieldData().GetArray("HeldFaces")
         held[stage] = [int(faces.GetTuple1(i)) for i in range(faces.GetNumberOfTuples())] if faces else []
+
+    def run_stage(stage, proxy):
+        timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage))
+        record_stage(stage, proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0))
         return proxy
 
-    # Corners relocated first (PillowPartition.RelocateCorners): measured on every shared model,
-    # the min scaled Jacobian rises on five (moai 0.0006 -> 0.114, mannequin 0.207 -> 0.281)
-    # and drops by at most 0.02 on three. Where the partition or the initial solids (the
-    # curves stage) fail so, the corners as segmented are tried (the octopus).
+    # The partition and the curves stage in one filter: its recipe (Core's runPartition) tries
+    # the corners relocated first, then as labelled, and a segmentation chosen by its harmonic map
+    # before the first one, where the partition or the curves stage (its initial solids) fails.
     fits_pillow = opts.method != "single" and opts.until != "partition"
-    relocations = {"auto": [1, 0], "always": [1], "never": [0]}[opts.relocate_corners]
-    if opts.patches:
-        relocations = [0]
-    # A segmentation chosen by its harmonic map (ChooseSegmentation) whose initial solids fail is
-    # followed by the first segmentation, with the same corners, before the corners change.
-    choices = [1, 0] if opts.segmentation_choice == "least-crushed" and not patches else [0]
-    errors, switched = [], False
-    for relocate, choose in [(r, c) for r in relocations for c in choices]:
-        if choose == 0 and len(choices) == 2 and not switched:
-            continue  # the chosen one was the first: the same partition again
-        partition = ns["PillowPartition"](RelocateCorners=relocate, ChooseSegmentation=choose,
-                                          **partition_args)
-        curves = stage_proxy(*chain[0], partition) if fits_pillow else None
-        switched = False
-        try:
-            timed("partition", lambda: _update(partition, messages, "partition failed"))
-            blocks = partition.GetClientSideObject().GetOutputDataObject(0)
-            switched = _field(blocks, "SegmentationCandidate", 0) > 0
-            if curves:
-                run_stage("curves", curves)
-            break
-        except PillowError as e:
-            errors.append(str(e))
-            if switched:
-                print("pillow: the chosen segmentation's initial solids failed; trying the first one",
-                      file=sys.stderr)
-            for proxy in (curves, partition):
-                if proxy:
-                    pv.Delete(proxy)
-    else:
-        distinct = list(dict.fromkeys(errors))
-        raise PillowError(distinct[-1] if len(distinct) == 1 else
-                          "%s as labelled (with relocated corners: %s)" % (distinct[-1], distinct[0]))
+    partition = ns["PillowStart"](Input=mesh, FitCurves=int(fits_pillow), **({"Patches": patches} if patches else {}),
+                                  **option_properties("PillowStart", opts), **weight_properties(("lambda_c",), opts))
+    wall = time.time()
+    try:
+        _update(partition, messages, None)
+    finally:
+        for note in messages.take_warnings("vtkPillowStart"):  # a chosen segmentation that failed
+            print("pillow: " + note, file=sys.stderr)
+    # The partition's stages (summed over its attempts) and the rest, the curves stage's.
+    blocks = partition.GetClientSideObject().GetOutputDataObject(0)
+    stage_seconds["partition"] = round(sum(_field(blocks, "Seconds_" + s, 0) for s in PARTITION_STAGES), 3)
+    if fits_pillow:
+        stage_seconds["curves"] = round(time.time() - wall - stage_seconds["partition"], 3)
+        record_stage("curves", partition.GetClientSideObject().GetOutputDataObject(3).GetBlock(0))
     pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
 
     report = {
@@ -420,12 +435,12 @@ def _run_chain_into(opts, work):
         "surface_hold": opts.surface_hold,
         "correction_reach": opts.correction_reach,
         "knot_uniform_share": opts.knot_uniform_share,
-        "corners_relocated": bool(relocate),
+        "corners_relocated": bool(_field(blocks, "CornersRelocated", 0)),
         "stretch_rounds": opts.stretch_rounds,
         "boundary_map": _boundary_map(partition, opts.stretch_rounds),
         "distortion": _distortion(partition, opts),
         "segmentation": _segmentation(partition, "given" if patches else
-                                      ("least-crushed" if choose else "first")),
+                                      ("least-crushed" if _field(blocks, "SegmentationChosen", 0) else "first")),
     }
     if opts.until == "partition":
         report.update(status="ok", stage_seconds=stage_seconds,
@@ -433,18 +448,18 @@ def _run_chain_into(opts, work):
         _write_json(os.path.join(work, "report.json"), report)
         return report
 
+    last, port = partition, 3  # the solids: PillowStart's curves, or the last stage's
     if opts.method == "single":
-        last = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1), Degree=opts.degree,
-                                    **({"Grid": opts.grid} if opts.grid else {}))
+        last, port = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1),
+                                          **option_properties("SingleSolidFit", opts)), 0
         timed("single", lambda: _update(last, messages, "single-solid fit failed"))
-    else:
-        last = curves
-        if opts.until != "curves":
-            for stage, proxy_name, weights in chain[1:]:
-                last = run_stage(stage, stage_proxy(stage, proxy_name, weights, last))
-                if stage == opts.until:
-                    break
-    sj = ns["ScaledJacobian"](Input=last)
+    elif opts.until != "curves":
+        for stage, proxy_name, weights in chain[1:]:
+            last = run_stage(stage, stage_proxy(stage, proxy_name, weights, pv.OutputPort(last, port)))
+            port = 0
+            if stage == opts.until:
+                break
+    sj = ns["ScaledJacobian"](Input=pv.OutputPort(last, port))
     timed("quality", lambda: _update(sj, messages, "quality analysis failed"))
 
     # The input's volume (tets, or the surface TetGen meshed), for the solids' volume error.
@@ -453,7 +468,7 @@ def _run_chain_into(opts, work):
     input_volume = volume_array.GetValue(0) if volume_array else None
     pv.Delete(integral)
 
-    fit_data = sm.Fetch(last)
+    fit_data = sm.Fetch(last, idx=port)
     solids_block = fit_data.GetBlock(0) if fit_data.IsA("vtkMultiBlockDataSet") else fit_data
     if fit_data.IsA("vtkMultiBlockDataSet") and fit_data.GetNumberOfBlocks() > 1:
         _write_partition(fit_data.GetBlock(1), os.path.join(work, "partition.vtm"))
@@ -502,7 +517,7 @@ def _run_chain_into(opts, work):
     report["total_seconds"] = round(time.time() - t0, 3)
     report["peak_rss_mb"] = round(peak_rss_mb(), 1)
     if certified:
-        writer = ns["GismoWriter"](Input=last, FileName=os.path.join(work, "solids.xml"))
+        writer = ns["GismoWriter"](Input=pv.OutputPort(last, port), FileName=os.path.join(work, "solids.xml"))
         writer.UpdatePipeline()
         err = messages.take_error()
         if err or not os.path.isfile(os.path.join(work, "solids.xml")):

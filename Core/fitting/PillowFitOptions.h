@@ -70,12 +70,12 @@ struct PillowFitOptions
   // With it, the weight κ of the outer surface's normal displacement (NormalDisplacement.h):
   // the outer points move freely and the term holds the surface where SurfaceFit left it.
   // 0: they slide in their tangent planes instead, whose straight moves leave a curved surface
-  // outwards (hand's volume +2.7% in the pass, blub's +0.68%).
+  // outwards, so the volume grows (Testing/MEASUREMENTS.md#surface-hold).
   double jacobianSurfaceHold = 1;
   // Beyond the paper: after the 7 solids, the faces the surfaces stage's validity held (its
   // GFD stopped with no feasible descent step: the sampled interior behind them would fold)
   // are fitted again against the fitted interior, then the solids that hold them. false: the
-  // paper's one pass of each stage; measured in the README (TBSFit SurfaceRefit), not the default.
+  // paper's one pass of each stage; measured in Testing/MEASUREMENTS.md#surface-refit, not the default.
   bool surfaceRefit = false;
   // Workers of the curve, face and solid fits (0: all cores). The solids do not depend on it:
   // the fits run side by side only where they share no element.

@@ -1,11 +1,10 @@
 #include "partition/BlockCoordsUnfold.h"
 
-#include "mesh/TetEdgeSplit.h"
 #include "parameterization/Untangle.h"
 #include "parameterization/VolumeParameterization.h"
+#include "partition/BlockFoldRepair.h"
 
 #include <algorithm>
-#include <bitset>
 #include <cmath>
 #include <functional>
 #include <unordered_map>
@@ -39,8 +38,8 @@ BlockFace sharedFace(int block, int other)
 // Axes a vertex on the block faces `faces` may move along: all inside the block; on faces
 // that are all `sliding`, the axes in all of them (two in a face, one along an edge); none on
 // any other face. The outer face slides only at the vertices of folded tets: sliding it
-// everywhere near the folds moved the boundary parameterization enough to make the fitted
-// boundary bulge (2.6% -> 10% of the diagonal off the demo's surface).
+// everywhere near the folds moves the boundary parameterization enough to make the fitted
+// boundary bulge off the surface.
 char freeAxesOf(unsigned faces, unsigned sliding)
 {
   if (faces & ~sliding)
@@ -84,8 +83,8 @@ using Tets = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>;
 // The shape a tet of block b should have in block coordinates: its cube-coordinate shape
 // under the block map linearized at its centroid, fattened in its thinnest direction to at
 // least 1% of its largest extent. The harmonic map compresses whole regions on purpose; the
-// untangler's default target, the regular tet, would move vertices far (up to 0.5 in block
-// coordinates on blub) to make them isotropic, and so would a regular target for a sliver.
+// untangler's default target, the regular tet, would move vertices far (across much of the
+// block) to make them isotropic, and so would a regular target for a sliver.
 Eigen::Matrix3d referenceEdges(int b, const Eigen::MatrixX3d& cube, const Tets& tets, Eigen::Index t)
 {
   Eigen::Matrix3d e;
@@ -113,16 +112,16 @@ Eigen::Matrix3d referenceEdges(int b, const Eigen::MatrixX3d& cube, const Tets& 
 // without progress before it gives up, and whether the outer-face vertices of folded tets
 // slide. Most folds go at the quick effort; the few left get the thorough one, on regions
 // that are small by then; what is still left, at outer faces and block edges, may slide
-// there. Sliding from the start is no better: the repairs take other paths (moai: 17 left
-// instead of 0).
+// there. Sliding from the start is no better: the repairs then take other paths, which can
+// leave more folded.
 struct Effort
 {
   int rings, sweeps, patience;
   bool slideOuter;
 };
 constexpr Effort kQuick{ 2, 30, 3, false }, kThorough{ 3, 50, 20, false }, kSliding{ 3, 50, 20, true };
-// The thorough effort is for a handful of slivers; more (the octopus's long arms, where the
-// cube map itself is strained) are beyond a local repair and would only cost time.
+// The thorough effort is for a handful of slivers; more (long thin parts, where the cube map
+// itself is strained) are beyond a local repair and would only cost time.
 constexpr int kThoroughAtMost = 12;
 // Rounds of splitting what no untangling repairs; each halves the longest edges left folded.
 constexpr int kRefineRounds = 4;
@@ -231,253 +230,6 @@ void unfoldAlone(int b, PillowSubVolume& sv, const BlockVertexIds& ids, const Ef
   auto reference = [&](Eigen::Index t) { return referenceEdges(b, sv.cubeCoords, sv.mesh.tets, t); };
   if (untangleNearFolds(sv.mesh.tets, x, freeAxes, std::vector<char>(ids.faces.size(), 1), effort, reference))
     moveVertices(b, sv, x, sv.blockCoords);
-}
-
-// Per vertex: the tets round it.
-std::vector<std::vector<int>> tetsAround(const Tets& tets, Eigen::Index vertices)
-{
-  std::vector<std::vector<int>> around(static_cast<size_t>(vertices));
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
-    for (int k = 0; k < 4; ++k)
-      around[tets(t, k)].push_back(static_cast<int>(t));
-  return around;
-}
-
-// What the untangler leaves folded are near-flat slivers (volume ~1e-7 of their neighbours'):
-// one of their own vertices, moving alone, is pushed across the plane of the opposite face,
-// a step along the volume gradient kept only if every tet round the vertex stays positive
-// (each is linear in the moved vertex, so the check is exact).
-void pushSlivers(int b, PillowSubVolume& sv, const BlockVertexIds& ids)
-{
-  const Tets& tets = sv.mesh.tets;
-  const std::vector<std::vector<int>> around = tetsAround(tets, sv.blockCoords.rows());
-  Eigen::MatrixX3d& x = sv.blockCoords;
-  auto volume = [&](int t) { return signedTetVolume(x, tets, t); };
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
-    for (int k = 0; k < 4 && volume(static_cast<int>(t)) <= 0; ++k)
-    {
-      const int v = tets(t, k);
-      if (ids.faces[v] != 0)
-        continue; // on a block face: shared with a neighbour, or on the outer boundary
-      const Eigen::RowVector3d p = x.row(v);
-      Eigen::RowVector3d grad; // of tet t's volume in v's position
-      const double v0 = volume(static_cast<int>(t));
-      double scale = 0;
-      for (int i = 0; i < 3; ++i)
-      {
-        x(v, i) = p[i] + 1.0;
-        grad[i] = volume(static_cast<int>(t)) - v0;
-        x(v, i) = p[i];
-      }
-      double shortest = HUGE_VAL; // edge at v: a push never goes further than a tenth of it
-      for (int u : around[v])
-      {
-        scale = std::max(scale, std::abs(volume(u)));
-        for (int j = 0; j < 4; ++j)
-          if (tets(u, j) != v)
-            shortest = std::min(shortest, (x.row(tets(u, j)) - p).norm());
-      }
-      if (grad.squaredNorm() == 0)
-        continue;
-      // Target volumes from a thousandth of the largest round the vertex down: the first
-      // position keeping all of them positive (and in the block) is kept.
-      for (double target = 1e-3 * scale; target > 1e-9 * scale; target *= 0.1)
-      {
-        const Eigen::RowVector3d step = (target - v0) / grad.squaredNorm() * grad;
-        if (step.norm() > 0.1 * shortest)
-          continue;
-        x.row(v) = p + step;
-        bool valid = x.row(v).minCoeff() >= 0 && x.row(v).maxCoeff() <= 1;
-        for (size_t i = 0; valid && i < around[v].size(); ++i)
-          valid = volume(around[v][i]) > 0;
-        if (valid)
-          break;
-        x.row(v) = p;
-      }
-      if (x.row(v) != p)
-        sv.cubeCoords.row(v) = blockToCube(b, x.row(v).transpose()).transpose();
-    }
-}
-
-// A tet's signed volume over the cube of its root-mean-square edge length: the same for any
-// scale, so slivers of small and large tets weigh alike in a max-min.
-double signedShape(const Eigen::MatrixX3d& x, const Tets& tets, int t)
-{
-  double squares = 0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = i + 1; j < 4; ++j)
-      squares += (x.row(tets(t, i)) - x.row(tets(t, j))).squaredNorm();
-  return signedTetVolume(x, tets, t) / std::pow(squares / 6, 1.5);
-}
-
-// A vertex on a block edge, not a corner, lies in two or three blocks (the edge's), fixed in
-// every untangling above: it can only move along the edge, and all its blocks with it. Where a
-// folded tet has one, a 1D search along the edge, between its neighbours there, puts it where
-// the fewest of the tets round it in all its blocks are folded and, of those, the worst shape
-// is best. It repairs what no other vertex can: a triangle folded in a face that ends at the
-// edge, folding the tets on both sides of the face; where it only improves the worst shape,
-// the sliding pass after it can finish the repair (octopus: 5 -> 1 folded). Returns how many
-// vertices moved.
-int slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
-  const std::array<BlockVertexIds, kPillowBlocks>& ids)
-{
-  struct Occurrence
-  {
-    int block, local;
-  };
-  auto onEdge = [](unsigned faces) { return std::bitset<6>(faces).count() == 2; };
-  std::array<std::vector<std::vector<int>>, kPillowBlocks> around;
-  std::unordered_map<int, std::vector<Occurrence>> occurrences; // of the edge vertices
-  for (int b = 0; b < kPillowBlocks; ++b)
-  {
-    around[b] = tetsAround(blocks[b].mesh.tets, blocks[b].blockCoords.rows());
-    for (size_t v = 0; v < ids[b].faces.size(); ++v)
-      if (onEdge(ids[b].faces[v]))
-        occurrences[ids[b].cutVertex[v]].push_back({ b, static_cast<int>(v) });
-  }
-  int moved = 0;
-  auto freeAxis = [](unsigned faces) {
-    int axis = 0;
-    while (faces >> (2 * axis) & 3u)
-      ++axis;
-    return axis;
-  };
-  for (int b0 = 0; b0 < kPillowBlocks; ++b0)
-  {
-    const PillowSubVolume& sv = blocks[b0];
-    for (Eigen::Index t = 0; t < sv.mesh.tets.rows(); ++t)
-      for (int k = 0; k < 4 && signedTetVolume(sv.blockCoords, sv.mesh.tets, t) <= 0; ++k)
-      {
-        const int v0 = sv.mesh.tets(t, k);
-        const unsigned faces = ids[b0].faces[v0];
-        if (!onEdge(faces))
-          continue;
-        const std::vector<Occurrence>& at = occurrences[ids[b0].cutVertex[v0]];
-        const int axis = freeAxis(faces);
-        // Its two neighbours on the edge (or at the edge's ends) bound the search, wherever
-        // v is now: a fold may have put it beyond one of them.
-        double lo = HUGE_VAL, hi = -HUGE_VAL; // none or one neighbour: an empty range
-        for (int u : around[b0][v0])
-          for (int j = 0; j < 4; ++j)
-          {
-            const int w = sv.mesh.tets(u, j);
-            if (w == v0 || (ids[b0].faces[w] & faces) != faces)
-              continue;
-            lo = std::min(lo, sv.blockCoords(w, axis));
-            hi = std::max(hi, sv.blockCoords(w, axis));
-          }
-        if (!(lo < hi))
-          continue;
-        const double s0 = sv.blockCoords(v0, axis);
-        auto place = [&](double s) { // v at s along the edge, in every block of the edge
-          Eigen::Vector3d y = sv.blockCoords.row(v0).transpose();
-          y[axis] = s;
-          const Eigen::Vector3d cube = blockToCube(b0, y);
-          for (const Occurrence& o : at)
-          {
-            PillowSubVolume& ob = blocks[o.block];
-            const int a = freeAxis(ids[o.block].faces[o.local]);
-            ob.blockCoords(o.local, a) = o.block == b0 ? s : std::clamp(cubeToBlock(o.block, cube)[a], 0.0, 1.0);
-            ob.cubeCoords.row(o.local) = cube.transpose();
-          }
-        };
-        auto score = [&]() { // folded tets round v, worst shape
-          std::pair<int, double> r{ 0, HUGE_VAL };
-          for (const Occurrence& o : at)
-            for (int u : around[o.block][o.local])
-            {
-              const double q = signedShape(blocks[o.block].blockCoords, blocks[o.block].mesh.tets, u);
-              r.first += q <= 0;
-              r.second = std::min(r.second, q);
-            }
-          return r;
-        };
-        std::vector<std::pair<Eigen::RowVector3d, Eigen::RowVector3d>> kept;
-        for (const Occurrence& o : at)
-          kept.emplace_back(blocks[o.block].blockCoords.row(o.local), blocks[o.block].cubeCoords.row(o.local));
-        const std::pair<int, double> now = score();
-        std::pair<int, double> best = now;
-        double bestS = s0;
-        constexpr int kSamples = 64;
-        for (int i = 1; i < kSamples; ++i)
-        {
-          const double s = lo + (hi - lo) * i / kSamples;
-          place(s);
-          const std::pair<int, double> r = score();
-          if (r.first < best.first || (r.first == best.first && r.second > best.second))
-          {
-            best = r;
-            bestS = s;
-          }
-        }
-        if (best != now)
-        {
-          place(bestS);
-          ++moved;
-        }
-        else
-          for (size_t i = 0; i < at.size(); ++i)
-          {
-            blocks[at[i].block].blockCoords.row(at[i].local) = kept[i].first;
-            blocks[at[i].block].cubeCoords.row(at[i].local) = kept[i].second;
-          }
-      }
-  }
-  return moved;
-}
-
-// The last resort for a tet still folded: a long tet over which the frustum map bends, e.g.
-// from the outer face to three nearly collinear vertices deep inside (octopus). Its longest
-// edge inside the block is split at the midpoint of the cube segment (physically the midpoint
-// too: the parameterization is linear on the edge), and the new vertex gets the exact block
-// map, so the pieces follow its bend. Edges on a block face are not split: the neighbour
-// shares them.
-void splitFoldedTets(int b, PillowSubVolume& sv, BlockVertexIds& ids)
-{
-  const Tets& tets = sv.mesh.tets;
-  std::vector<std::array<int, 2>> edges;
-  for (Eigen::Index t = 0; t < tets.rows(); ++t)
-  {
-    if (signedTetVolume(sv.blockCoords, tets, t) > 0)
-      continue;
-    double longest = 0;
-    std::array<int, 2> edge{ -1, -1 };
-    for (int i = 0; i < 4; ++i)
-      for (int j = i + 1; j < 4; ++j)
-      {
-        const int p = tets(t, i), q = tets(t, j);
-        const double length = (sv.blockCoords.row(p) - sv.blockCoords.row(q)).norm();
-        if ((ids.faces[p] & ids.faces[q]) == 0 && length > longest)
-        {
-          longest = length;
-          edge = { std::min(p, q), std::max(p, q) };
-        }
-      }
-    if (edge[0] >= 0 && std::find(edges.begin(), edges.end(), edge) == edges.end())
-      edges.push_back(edge);
-  }
-  if (edges.empty())
-    return;
-  TetEdgeSplitter splitter(sv.mesh, TetFaceLabels::Constant(tets.rows(), 4, -1));
-  const Eigen::Index before = sv.blockCoords.rows();
-  std::vector<Eigen::Vector3d> cube;
-  for (const auto& e : edges)
-  {
-    splitter.split(e[0], e[1]);
-    cube.push_back(0.5 * (sv.cubeCoords.row(e[0]) + sv.cubeCoords.row(e[1])).transpose());
-  }
-  sv.mesh = splitter.mesh();
-  sv.cubeCoords.conservativeResize(sv.mesh.vertices.rows(), 3);
-  sv.blockCoords.conservativeResize(sv.mesh.vertices.rows(), 3);
-  for (size_t i = 0; i < cube.size(); ++i)
-  {
-    const Eigen::Index v = before + static_cast<Eigen::Index>(i);
-    sv.cubeCoords.row(v) = cube[i].transpose();
-    sv.blockCoords.row(v) = cubeToBlock(b, cube[i]).transpose();
-    ids.faces.push_back(0);
-    // An id in no other block: the cut mesh's are >= 0, the blocks' new ones distinct.
-    ids.cutVertex.push_back(-1 - b - kPillowBlocks * static_cast<int>(ids.cutVertex.size()));
-  }
 }
 
 // Blocks a and b (adjacent) untangled together in a's chart, seeded by the folded tets at
@@ -598,8 +350,8 @@ void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
     pass(kSliding);
   if (folded() > 0 && slideEdgeVertices(blocks, ids) > 0 && folded() > 0)
     pass(kSliding);
-  // A split round's pieces can fold anew, and the pass after it may not repair them all (an
-  // elongated ellipsoid: 22 -> 17 -> 31): a round that leaves no fewer is undone, and ends it.
+  // A split round's pieces can fold anew, and the pass after it may not repair them all (the
+  // count can grow): a round that leaves no fewer is undone, and ends it.
   for (int round = 0, total = folded(); round < kRefineRounds && total > 0; ++round)
   {
     const auto keptBlocks = blocks;

@@ -434,9 +434,9 @@ PillowPartitionResult partitionPillow(const TetMesh& mesh, const Eigen::MatrixX3
     throw std::runtime_error("pillow partition: " + std::to_string(inverted) +
       " tets are inverted or flat in the cube parameterization");
 
-  // Snapping first would do as well on the shared models but the octopus (0 -> 3 left: the
-  // repair of the last few folds depends on where it starts); the elongated ellipsoid of 8k
-  // vertices needs it (15 -> 0).
+  // The cut as mapped first: the repair of the last few folds depends on where it starts, and
+  // from a snapped cut it can leave folds the plain cut's repair does not; where the plain cut
+  // leaves some, the snapped one can repair them.
   const bool snapFirst = snapping == CutSnapping::Always;
   PillowPartitionResult result = extractBlocks(cutPillow(mesh, cubeCoords, snapFirst));
   result.snappedCut = snapFirst;

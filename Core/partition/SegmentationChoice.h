@@ -1,10 +1,10 @@
 // Beyond the paper: choosing the automatic segmentation by what the harmonic volume map makes
 // of it. segmentBoundary keeps the first construction that gives six cube-like patches; on a
-// shape with a bulb at one end that can be a patch holding the bulb and its neck (penguin: the
-// head with the back), whose harmonic map decays to a sheet inside the bulb, so the solids miss
-// it (volume error 16%). Where the first segmentation's map crushes a large share of the
-// volume, every candidate (segmentationCandidates) is measured (crushedVolumeShare, one
-// harmonic solve each) and the least crushed is parameterized instead.
+// shape with a bulb at one end that can be a patch holding the bulb and its neck, whose
+// harmonic map decays to a sheet inside the bulb, so the solids miss it. Where the first
+// segmentation's map crushes a large share of the volume, every candidate
+// (segmentationCandidates) is measured (crushedVolumeShare, one harmonic solve each) and the
+// least crushed is parameterized instead.
 //
 //   ChosenParameterization c = parameterizeChoosingSegmentation(mesh, boundary,
 //     segmentBoundary(boundary.surface), {}, {});   // c.segmentation, c.param
@@ -19,12 +19,13 @@ namespace pillow
 struct SegmentationChoiceOptions
 {
   /// The other candidates are measured only where the first's harmonic map crushes more than
-  /// this share of the volume (venus, moai, mannequin, igea: under 0.001; spot 0.013, blub 0.032,
-  /// hand 0.12, penguin 0.17). HUGE_VAL: the first, as segmentBoundary (no choice).
+  /// this share of the volume: a segmentation that leaves a whole part of the shape a sheet,
+  /// not the few crushed tets of a sharp feature, which every segmentation has (and a harmonic
+  /// solve per candidate is not free). HUGE_VAL: the first, as segmentBoundary (no choice).
   double measureAbove = 0.05;
   /// ... and the least crushed is kept only where it crushes less than this share of the
-  /// first's (hand's best candidate 0.115 against 0.119 is noise, the penguin's 0.079 against
-  /// 0.174 is the head), and its parameterization leaves no more tets inverted.
+  /// first's (a few percent less is noise, not a part the first segmentation lost), and its
+  /// parameterization leaves no more tets inverted.
   double keepBelow = 2.0 / 3.0;
 };
 
