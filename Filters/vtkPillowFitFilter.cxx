@@ -216,7 +216,7 @@ int vtkPillowFitFilter::RequestData(
       fit.topology = pillow::topologyOfSolids(fit.solids);
       fit.log = fieldString(solidsData, "Log");
       fit.surfaceStage = surfaceStage(solidsData, static_cast<int>(fit.topology.faces.size()));
-      options.grid = fit.topology.grid;
+      std::copy(fit.topology.grid.begin(), fit.topology.grid.end(), options.grid.begin());
       options.degree = fit.topology.degree;
     }
 

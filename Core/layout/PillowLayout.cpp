@@ -71,22 +71,27 @@ std::array<int, 3> blockGridSizes(int block, const std::array<int, 4>& grid)
   return { grid[ax[0]], grid[ax[1]], grid[3] };
 }
 
-std::vector<BSplineSolid> pillowedUnitCube()
+BlockLayout pillowLayout()
 {
-  std::vector<BSplineSolid> out;
-  const KnotVector lin = KnotVector::uniformClamped(1, 2);
+  BlockLayout layout;
+  layout.numClasses = 4;
   for (int b = 0; b < kPillowBlocks; ++b)
   {
-    BSplineSolid h;
-    h.basis = { lin, lin, lin };
-    h.coefs.resize(8, 3);
-    for (int k = 0; k < 2; ++k)
-      for (int j = 0; j < 2; ++j)
-        for (int i = 0; i < 2; ++i)
-          h.coefs.row(h.index(i, j, k)) = blockToCube(b, Eigen::Vector3d(i, j, k)).transpose();
-    out.push_back(std::move(h));
+    std::array<std::array<bool, 2>, 3> outer{};
+    if (b == 0)
+      layout.axisClass.push_back({ 0, 1, 2 });
+    else
+    {
+      const auto ax = frustumFaceAxes(b);
+      layout.axisClass.push_back({ ax[0], ax[1], 3 });
+      outer[2][0] = true;
+    }
+    layout.outerSide.push_back(outer);
   }
-  return out;
+  layout.toDomain = blockToCube;
+  return layout;
 }
+
+std::vector<BSplineSolid> pillowedUnitCube() { return layoutSolids(pillowLayout()); }
 
 } // namespace pillow

@@ -8,6 +8,7 @@
 //   The map is the blend (1-c)·Outer(a,b) + c·Inner(a,b) of the two squares.
 #pragma once
 
+#include "layout/BlockLayout.h"
 #include "spline/BSpline.h"
 
 #include <vector>
@@ -38,6 +39,10 @@ int blockOfCubePoint(const Eigen::Vector3d& cube);
 /// Control-point counts (u, v, w) of a block for the contract's grid M,N,K,L: the core is
 /// M×N×K, a frustum takes the core's counts along its face axes and L along its layer.
 std::array<int, 3> blockGridSizes(int block, const std::array<int, 4>& grid);
+
+/// The pillow partition as a block layout: blockToCube as its map, direction classes x, y, z
+/// (the cube axes) and 3 (across the pillow layer), each frustum's side c = 0 on the boundary.
+BlockLayout pillowLayout();
 
 /// The pillowed unit cube as 7 trilinear solids (exact images of the block maps).
 std::vector<BSplineSolid> pillowedUnitCube();

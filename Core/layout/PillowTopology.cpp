@@ -11,10 +11,8 @@ namespace pillow
 
 std::array<KnotVector, 3> blockKnots(const PillowTopology& topo, int block)
 {
-  if (block == 0)
-    return { topo.knots[0], topo.knots[1], topo.knots[2] };
-  const auto ax = frustumFaceAxes(block);
-  return { topo.knots[ax[0]], topo.knots[ax[1]], topo.knots[3] };
+  const std::array<int, 3>& c = topo.axisClass[block];
+  return { topo.knots[c[0]], topo.knots[c[1]], topo.knots[c[2]] };
 }
 
 namespace
@@ -23,7 +21,7 @@ using Key = std::array<long long, 3>;
 
 Key keyOf(const Eigen::Vector3d& x)
 {
-  // Cube points of shared control points agree to rounding; 1e-9 separates distinct ones.
+  // Domain points of shared control points agree to rounding; 1e-9 separates distinct ones.
   return { std::llround(x[0] * 1e9), std::llround(x[1] * 1e9), std::llround(x[2] * 1e9) };
 }
 
@@ -58,19 +56,31 @@ PillowTopology buildPillowTopology(const std::array<int, 4>& grid, int degree)
 
 PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots)
 {
+  return buildTopology(pillowLayout(), std::vector<KnotVector>(knots.begin(), knots.end()));
+}
+
+PillowTopology buildTopology(const BlockLayout& layout, const std::vector<KnotVector>& knots)
+{
+  if (static_cast<int>(knots.size()) != layout.numClasses || knots.empty())
+    throw std::invalid_argument("the layout has " + std::to_string(layout.numClasses) +
+      " direction classes, given " + std::to_string(knots.size()) + " knot vectors");
   for (const KnotVector& kv : knots)
     if (!kv.isValidClamped() || kv.degree != knots[0].degree || kv.front() != 0.0 || kv.back() != 1.0)
       throw std::invalid_argument("pillow knot vectors must be clamped on [0,1] with one degree");
   PillowTopology t;
   t.degree = knots[0].degree;
   t.knots = knots;
-  for (int d = 0; d < 4; ++d)
-    t.grid[d] = knots[d].numBasis();
-  const std::array<int, 4>& grid = t.grid;
+  for (const KnotVector& kv : knots)
+    t.grid.push_back(kv.numBasis());
+  t.axisClass = layout.axisClass;
+  const int blocks = layout.numBlocks();
+  t.sizes.resize(blocks);
+  t.globalId.resize(blocks);
   std::map<Key, int> ids;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < blocks; ++b)
   {
-    t.sizes[b] = blockGridSizes(b, grid);
+    for (int d = 0; d < 3; ++d)
+      t.sizes[b][d] = t.grid[layout.axisClass[b][d]];
     const auto kv = blockKnots(t, b);
     const std::array<std::vector<double>, 3> g = { kv[0].greville(), kv[1].greville(),
       kv[2].greville() };
@@ -81,7 +91,7 @@ PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots)
         for (int i = 0; i < n[0]; ++i)
         {
           const int local = i + n[0] * (j + n[1] * k);
-          const Key key = keyOf(blockToCube(b, Eigen::Vector3d(g[0][i], g[1][j], g[2][k])));
+          const Key key = keyOf(layout.toDomain(b, Eigen::Vector3d(g[0][i], g[1][j], g[2][k])));
           auto it = ids.emplace(key, t.numGlobal);
           if (it.second)
             ++t.numGlobal;
@@ -89,7 +99,7 @@ PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots)
         }
   }
   std::map<std::vector<int>, int> seenCurves, seenFaces;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < blocks; ++b)
   {
     const auto& n = t.sizes[b];
     auto entity = [&](std::array<int, 3> fixedAt) {
@@ -112,8 +122,9 @@ PillowTopology buildPillowTopology(const std::array<KnotVector, 4>& knots)
             ijk[e.free[1]] = s1;
           e.globalIds.push_back(t.globalId[b][ijk[0] + n[0] * (ijk[1] + n[1] * ijk[2])]);
         }
-      // Outer: the entity lies on the cube's boundary (the frustum's layer side c = 0).
-      e.outer = b > 0 && fixedAt[2] == 0;
+      // Outer: the entity lies on a side of the block on the domain's boundary.
+      for (int d = 0; d < 3; ++d)
+        e.outer |= fixedAt[d] >= 0 && layout.outerSide[b][d][fixedAt[d]];
       return e;
     };
     for (int d = 0; d < 3; ++d)
