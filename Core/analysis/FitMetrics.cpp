@@ -95,6 +95,27 @@ FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
   return e;
 }
 
+FitError layoutFittingError(const std::vector<BSplineSolid>& solids, const PillowPartitionResult& partition)
+{
+  Eigen::Index n = 0;
+  for (const auto& b : partition.blocks)
+    n += b.mesh.vertices.rows();
+  Eigen::MatrixX3d vertices(n, 3), local(n, 3);
+  std::vector<int> block(n);
+  n = 0;
+  for (size_t b = 0; b < partition.blocks.size(); ++b)
+  {
+    const PillowSubVolume& sub = partition.blocks[b];
+    vertices.middleRows(n, sub.mesh.vertices.rows()) = sub.mesh.vertices;
+    local.middleRows(n, sub.blockCoords.rows()) = sub.blockCoords;
+    std::fill(block.begin() + n, block.begin() + n + sub.mesh.vertices.rows(), static_cast<int>(b));
+    n += sub.mesh.vertices.rows();
+  }
+  return errorOver(vertices, [&](Eigen::Index i) {
+    return evaluateSolid(solids[block[i]], local.row(i).transpose().cwiseMax(0.0).cwiseMin(1.0), 0).x;
+  });
+}
+
 FitError singleFittingError(const BSplineSolid& solid, const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3d& cubeCoords)
 {

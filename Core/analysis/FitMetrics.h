@@ -31,6 +31,11 @@ FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
   const PillowPartitionResult& partition, std::vector<Eigen::VectorXd>* vertexError = nullptr);
 
+/// Fitting error of the solids of any block layout over every vertex of the partition's
+/// sub-volumes, each evaluated in its own block at its block coordinates (the layout's
+/// parameters; for the pillow, pillowFittingError's cube parameters are the paper's u_i).
+FitError layoutFittingError(const std::vector<BSplineSolid>& solids, const PillowPartitionResult& partition);
+
 /// Fitting error of one solid over the whole cube (the `single` method).
 FitError singleFittingError(const BSplineSolid& solid, const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3d& cubeCoords);

@@ -28,7 +28,7 @@ std::vector<std::vector<int>> earlierSharingElements(const PillowTopology& topo,
       owner[row] = static_cast<int>(e);
   const int p = topo.degree;
   std::vector<std::set<int>> shared(entities.size());
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < topo.numBlocks(); ++b)
   {
     const auto& n = topo.sizes[b];
     auto ownerAt = [&](int i, int j, int k) {

@@ -9,10 +9,10 @@ namespace pillow
 std::vector<BSplineSolid> initialSolids(const PillowTopology& topo,
   const PillowPartitionResult& partition)
 {
-  std::vector<BSplineSolid> solids(kPillowBlocks);
+  std::vector<BSplineSolid> solids(topo.numBlocks());
   Eigen::MatrixX3d global(topo.numGlobal, 3);
   std::vector<bool> done(topo.numGlobal, false);
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < topo.numBlocks(); ++b)
   {
     const PillowSubVolume& sub = partition.blocks[b];
     const TetLocator locator(sub.blockCoords, sub.mesh.tets);
@@ -39,7 +39,7 @@ std::vector<BSplineSolid> initialSolids(const PillowTopology& topo,
 void scatterGlobal(const PillowTopology& topo, const Eigen::MatrixX3d& global,
   std::vector<BSplineSolid>& solids)
 {
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < topo.numBlocks(); ++b)
   {
     const auto& ids = topo.globalId[b];
     solids[b].coefs.resize(static_cast<Eigen::Index>(ids.size()), 3);
@@ -51,7 +51,7 @@ void scatterGlobal(const PillowTopology& topo, const Eigen::MatrixX3d& global,
 Eigen::MatrixX3d gatherGlobal(const PillowTopology& topo, const std::vector<BSplineSolid>& solids)
 {
   Eigen::MatrixX3d global(topo.numGlobal, 3);
-  for (int b = kPillowBlocks - 1; b >= 0; --b) // the first block wins: it is written last
+  for (int b = topo.numBlocks() - 1; b >= 0; --b) // the first block wins: it is written last
   {
     const auto& ids = topo.globalId[b];
     for (size_t l = 0; l < ids.size(); ++l)

@@ -34,7 +34,7 @@ std::set<int> failingElementPoints(const PillowFit& fit)
 {
   const int p = fit.topology.degree;
   std::set<int> points;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < fit.topology.numBlocks(); ++b)
   {
     const auto n = fit.topology.sizes[b];
     const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
@@ -124,7 +124,28 @@ int smoothInvalidElements(PillowFit& fit, const PillowFitOptions& options,
   return bad;
 }
 
+// §5.2 on fit.topology, its log begun: samples the solids and repairs them where they fail the
+// validity condition. cubeCorners: the topology is the pillow's, whose 8 cube corners the
+// corner spreading knows (options.spreadCorners).
+void sampleValidInitialSolids(PillowFit& fit, const PillowPartitionResult& partition,
+  const PillowFitOptions& options, bool cubeCorners);
+
 } // namespace
+
+PillowFit initialSolidsOn(const PillowTopology& topology, const PillowPartitionResult& partition,
+  const PillowFitOptions& options)
+{
+  if (static_cast<int>(partition.blocks.size()) != topology.numBlocks())
+    throw std::invalid_argument("the partition has " + std::to_string(partition.blocks.size()) +
+      " blocks, the layout " + std::to_string(topology.numBlocks()));
+  PillowFit fit;
+  fit.topology = topology;
+  logLine(fit, "initial solids: " + std::to_string(topology.numBlocks()) + " blocks, " +
+    std::to_string(topology.faces.size()) + " faces, " + std::to_string(topology.curves.size()) +
+    " curves, degree " + std::to_string(topology.degree));
+  sampleValidInitialSolids(fit, partition, options, false);
+  return fit;
+}
 
 PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options)
 {
@@ -139,13 +160,22 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
     std::copy(axes.begin(), axes.end(), knots.begin());
   }
   fit.topology = buildPillowTopology(knots);
-  fit.solids = initialSolids(fit.topology, partition);
   std::ostringstream s;
   s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
     << ", degree " << options.degree;
   if (options.knotUniformShare < 1)
     s << ", knots by the outer surface's area (uniform share " << options.knotUniformShare << ")";
   logLine(fit, s.str());
+  sampleValidInitialSolids(fit, partition, options, true);
+  return fit;
+}
+
+namespace
+{
+void sampleValidInitialSolids(PillowFit& fit, const PillowPartitionResult& partition,
+  const PillowFitOptions& options, bool cubeCorners)
+{
+  fit.solids = initialSolids(fit.topology, partition);
 
   // §5.2: the GFD needs a valid start. Where the sampled solids fail the validity condition,
   // they are repaired (smoothInvalidElements).
@@ -154,7 +184,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   if (bad == 0)
   {
     logLine(fit, "initial solids valid");
-    return fit;
+    return;
   }
   const int before = bad;
   const auto grids = solidGrids(fit.topology);
@@ -170,7 +200,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
   const ControlPoints sampledX = X;
   int rounds = 0;
   bad = smoothInvalidElements(fit, options, neighbours, X, bad, rounds);
-  if (bad > 0 && options.spreadCorners)
+  if (bad > 0 && options.spreadCorners && cubeCorners)
   {
     // Beyond the paper: corners whose curves do not span the tangent plane, spread first,
     // then the same repair from there; the better of the two is kept.
@@ -239,7 +269,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
     // Where they are: the message should point at the place in the model.
     std::ostringstream where, first;
     first.precision(4);
-    for (int b = 0; b < kPillowBlocks; ++b)
+    for (int b = 0; b < fit.topology.numBlocks(); ++b)
     {
       int n = 0, u = 0;
       const std::vector<ElementCertificate> cert = certifySolid(fit.solids[b], kCertifyDepth);
@@ -266,7 +296,7 @@ PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const Pill
       first.str() + " after repair (try a finer --grid or another PillowPartition RelocateCorners" +
       (options.validity == PillowValidity::Paper ? " or the certified validity)" : ")"));
   }
-  return fit;
 }
+} // namespace
 
 } // namespace pillow

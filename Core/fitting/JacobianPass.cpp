@@ -21,17 +21,20 @@ namespace
 // control-net edge costs as much as a mean barrier of μ.
 constexpr double kJacobianProximity = 0.01;
 
-// E_n of the quality pass (NormalDisplacement.h) on the solids' outer boundary as it is now:
-// frustum b's outer face is its side w = 0, whose control points are the block's first layer.
+// E_n of the quality pass (NormalDisplacement.h) on the solids' outer boundary as it is now: the
+// outer faces of the topology, each the side of its block whose local coordinate d is fixedAt[d]
+// (for the pillow, frustum b's side w = 0), its points in the order of boundarySurface's.
 std::shared_ptr<NormalDisplacement> outerSurfaceHold(const PillowFit& fit)
 {
   std::vector<BSplineSurface> surfaces;
   std::vector<std::vector<int>> rows;
-  for (int b = 1; b < kPillowBlocks; ++b)
+  for (const PillowEntity& f : fit.topology.faces)
   {
-    surfaces.push_back(boundarySurface(fit.solids[b], 5));
-    const auto& ids = fit.topology.globalId[b];
-    rows.emplace_back(ids.begin(), ids.begin() + surfaces.back().coefs.rows());
+    if (!f.outer)
+      continue;
+    const int d = f.fixedAt[0] >= 0 ? 0 : f.fixedAt[1] >= 0 ? 1 : 2;
+    surfaces.push_back(boundarySurface(fit.solids[f.block], 1 + 2 * d + f.fixedAt[d]));
+    rows.push_back(f.globalIds);
   }
   return std::make_shared<NormalDisplacement>(surfaces, rows, fit.topology.numGlobal);
 }

@@ -27,7 +27,7 @@ void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, co
   // E_smooth (Prop. 4 pairs across every interface, rows of the concatenated solids mapped to
   // global rows) and E_fair of every solid (eq. 25).
   std::vector<int> concatToGlobal;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < fit.topology.numBlocks(); ++b)
     concatToGlobal.insert(concatToGlobal.end(), fit.topology.globalId[b].begin(), fit.topology.globalId[b].end());
   std::vector<EdgePair> pairs = interfaceEdgePairs(computeTopology(fit.solids));
   for (EdgePair& p : pairs)
@@ -41,7 +41,7 @@ void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, co
     });
   const double L2 = std::pow(boundingBoxDiagonal(X), 2);
   SparseMatrix K(fit.topology.numGlobal, fit.topology.numGlobal);
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < fit.topology.numBlocks(); ++b)
   {
     const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
     K += toGlobalSquare(FairnessOperator(bases, 4).assemble(), fit.topology.globalId[b], fit.topology.numGlobal);
@@ -55,7 +55,7 @@ void pillowSmoothFair(PillowFit& fit, const PillowPartitionResult& partition, co
     return (Y.array() * KY.array()).sum();
   });
   sp.hessian = 2.0 * K;
-  for (int b = 0; b < kPillowBlocks && options.smoothFitWeight > 0; ++b)
+  for (int b = 0; b < fit.topology.numBlocks() && options.smoothFitWeight > 0; ++b)
   {
     const std::vector<KnotVector> bases(fit.solids[b].basis.begin(), fit.solids[b].basis.end());
     addFitTerm(sp, fit, bases, solidData(b, partition), fit.topology.globalId[b], options.smoothFitWeight);

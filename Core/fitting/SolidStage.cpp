@@ -26,10 +26,11 @@ int fitBlocks(PillowFit& fit, const PillowPartitionResult& partition, const Pill
   // The problems are independent: each moves the inner points of its block only, whose
   // energy terms and elements are the block's own. So they run side by side, each with the
   // validity constraint of its own solid, and the result does not depend on the schedule.
-  std::vector<ControlPoints> fitted(kPillowBlocks);
-  std::vector<std::vector<char>> fixed(kPillowBlocks); // per block, its problem's fixed rows
-  std::vector<int> iterations(kPillowBlocks, 0);
-  std::vector<std::string> errors(kPillowBlocks);
+  const int blocks = fit.topology.numBlocks();
+  std::vector<ControlPoints> fitted(blocks);
+  std::vector<std::vector<char>> fixed(blocks); // per block, its problem's fixed rows
+  std::vector<int> iterations(blocks, 0);
+  std::vector<std::string> errors(blocks);
   std::atomic<int> done{ 0 };
   WorkerPool pool(options.threads);
   pool.run(static_cast<int>(which.size()), [&](int worker, int task) {
@@ -91,7 +92,7 @@ std::vector<int> blocksOfFaces(const PillowTopology& topology, const std::vector
         onFace[e.globalIds[u + e.sizes[0] * v]] = 1;
   }
   std::vector<int> blocks;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < topology.numBlocks(); ++b)
     if (std::any_of(topology.globalId[b].begin(), topology.globalId[b].end(),
           [&](int id) { return onFace[id] != 0; }))
       blocks.push_back(b);
@@ -112,10 +113,10 @@ void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, con
 {
   const std::vector<int> held = options.surfaceRefit ? fit.surfaceStage.heldFaces : std::vector<int>{};
   const double split = held.empty() ? 1.0 : 0.5;
-  std::vector<int> all(kPillowBlocks);
+  std::vector<int> all(fit.topology.numBlocks());
   std::iota(all.begin(), all.end(), 0);
   const int iterations = fitBlocks(fit, partition, progressPart(options, 0, split), all);
-  logLine(fit, "solids: 7 fitted, " + std::to_string(iterations) + " GFD iterations");
+  logLine(fit, "solids: " + std::to_string(all.size()) + " fitted, " + std::to_string(iterations) + " GFD iterations");
   if (held.empty())
     return;
   // The surfaces stage moved each face only as far as the sampled interior behind it stayed

@@ -16,8 +16,8 @@ constexpr double kLeastSquaresFairness = 1e-6;
 
 std::vector<ControlGrid> solidGrids(const PillowTopology& topo)
 {
-  std::vector<ControlGrid> grids(kPillowBlocks);
-  for (int b = 0; b < kPillowBlocks; ++b)
+  std::vector<ControlGrid> grids(topo.numBlocks());
+  for (int b = 0; b < topo.numBlocks(); ++b)
   {
     grids[b].dim = 3;
     grids[b].sizes = topo.sizes[b];

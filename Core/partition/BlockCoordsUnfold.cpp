@@ -234,7 +234,7 @@ void unfoldAlone(int b, PillowSubVolume& sv, const BlockVertexIds& ids, const Ef
 
 // Blocks a and b (adjacent) untangled together in a's chart, seeded by the folded tets at
 // their interface, whose vertices slide in it.
-void unfoldPair(int a, int b, std::array<PillowSubVolume, kPillowBlocks>& blocks,
+void unfoldPair(int a, int b, std::vector<PillowSubVolume>& blocks,
   const std::array<BlockVertexIds, kPillowBlocks>& ids, const Effort& effort)
 {
   PillowSubVolume& A = blocks[a];
@@ -311,7 +311,7 @@ void unfoldPair(int a, int b, std::array<PillowSubVolume, kPillowBlocks>& blocks
 }
 } // namespace
 
-void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
+void unfoldBlockCoords(std::vector<PillowSubVolume>& blocks,
   std::array<BlockVertexIds, kPillowBlocks>& ids)
 {
   auto foldedIn = [&](int b) { return countInvertedTets(blocks[b].blockCoords, blocks[b].mesh.tets); };

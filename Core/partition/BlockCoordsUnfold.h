@@ -34,7 +34,7 @@ InterfaceGlue interfaceGlue(int a, int b);
 /// moved vertices get their cubeCoords from the new blockCoords. What no untangling repairs
 /// has its inner edges split: blocks (and ids) may gain vertices and tets, never on a block
 /// face. Sets each block's foldedTets to what stays folded.
-void unfoldBlockCoords(std::array<PillowSubVolume, kPillowBlocks>& blocks,
+void unfoldBlockCoords(std::vector<PillowSubVolume>& blocks,
   std::array<BlockVertexIds, kPillowBlocks>& ids);
 
 } // namespace pillow

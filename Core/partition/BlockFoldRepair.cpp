@@ -93,7 +93,7 @@ double signedShape(const Eigen::MatrixX3d& x, const Tets& tets, int t)
 }
 } // namespace
 
-int slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
+int slideEdgeVertices(std::vector<PillowSubVolume>& blocks,
   const std::array<BlockVertexIds, kPillowBlocks>& ids)
 {
   struct Occurrence

@@ -21,7 +21,7 @@ void pushSlivers(int b, PillowSubVolume& sv, const BlockVertexIds& ids);
 /// is best. It repairs what no other vertex can: a triangle folded in a face that ends at the
 /// edge, folding the tets on both sides of the face; where it only improves the worst shape,
 /// a sliding pass after it can finish the repair. Returns how many vertices moved.
-int slideEdgeVertices(std::array<PillowSubVolume, kPillowBlocks>& blocks,
+int slideEdgeVertices(std::vector<PillowSubVolume>& blocks,
   const std::array<BlockVertexIds, kPillowBlocks>& ids);
 
 /// The last resort for a tet still folded: a long tet over which the frustum map bends, e.g.

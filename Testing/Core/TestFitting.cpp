@@ -10,6 +10,7 @@
 #include "fitting/PillowFitData.h"
 #include "fitting/PillowFitting.h"
 #include "fitting/StageProblem.h"
+#include "layout/PillowedPolycube.h"
 #include "validity/CertifiedJacobian.h"
 #include "validity/ObjectGrid.h"
 #include "validity/ObjectPropositions.h"
@@ -89,12 +90,14 @@ enum class Where
   Volume
 };
 
-/// The largest distance between the solids and the map at 5 parameters per direction of every
-/// block: on its 12 edges (two of them at 0 or 1), its 6 faces (one) or anywhere.
-double deviationFrom(const std::vector<BSplineSolid>& solids, const Map& place, Where where)
+/// The largest distance between the solids and the map (through the layout's block maps) at 5
+/// parameters per direction of every block: on its 12 edges (two of them at 0 or 1), its 6
+/// faces (one) or anywhere.
+double deviationFrom(const std::vector<BSplineSolid>& solids, const Map& place, Where where,
+  const BlockLayout& layout = pillowLayout())
 {
   double worst = 0;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < layout.numBlocks(); ++b)
     for (int k = 0; k <= 4; ++k)
       for (int j = 0; j <= 4; ++j)
         for (int i = 0; i <= 4; ++i)
@@ -103,7 +106,7 @@ double deviationFrom(const std::vector<BSplineSolid>& solids, const Map& place, 
           if ((where == Where::Edges && atSide < 2) || (where == Where::Faces && atSide < 1))
             continue;
           const Eigen::Vector3d u(i / 4.0, j / 4.0, k / 4.0);
-          worst = std::max(worst, (evaluateSolid(solids[b], u, 0).x - place(blockToCube(b, u))).norm());
+          worst = std::max(worst, (evaluateSolid(solids[b], u, 0).x - place(layout.toDomain(b, u))).norm());
         }
   return worst;
 }
@@ -123,7 +126,7 @@ std::vector<char> movableRows(const PillowTopology& t, Where what)
         for (int u = 1; u + 1 < f.sizes[0]; ++u)
           movable[f.globalIds[u + f.sizes[0] * v]] = 1;
   if (what == Where::Volume)
-    for (int b = 0; b < kPillowBlocks; ++b)
+    for (int b = 0; b < t.numBlocks(); ++b)
     {
       const auto n = t.sizes[b];
       for (int k = 1; k + 1 < n[2]; ++k)
@@ -146,12 +149,12 @@ int strayRows(const PillowFit& before, const PillowFit& after, Where what)
   return stray;
 }
 
-/// The exact solids of a multilinear image of the pillowed cube on the fit's knots: the map at
+/// The exact solids of a multilinear image of the layout's blocks on the fit's knots: the map at
 /// the Greville abscissae (linear precision, per direction).
-std::vector<BSplineSolid> exactSolids(const PillowFit& fit, const Map& place)
+std::vector<BSplineSolid> exactSolids(const PillowFit& fit, const Map& place, const BlockLayout& layout = pillowLayout())
 {
   std::vector<BSplineSolid> exact = fit.solids;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < layout.numBlocks(); ++b)
   {
     BSplineSolid& h = exact[b];
     const std::array<std::vector<double>, 3> g = { h.basis[0].greville(), h.basis[1].greville(),
@@ -159,7 +162,7 @@ std::vector<BSplineSolid> exactSolids(const PillowFit& fit, const Map& place)
     const auto n = h.sizes();
     for (int l = 0; l < h.numCoefs(); ++l) // local index i + n0 (j + n1 k)
       h.coefs.row(l) =
-        place(blockToCube(b, Eigen::Vector3d(g[0][l % n[0]], g[1][l / n[0] % n[1]], g[2][l / (n[0] * n[1])])))
+        place(layout.toDomain(b, Eigen::Vector3d(g[0][l % n[0]], g[1][l / n[0] % n[1]], g[2][l / (n[0] * n[1])])))
           .transpose();
   }
   return exact;
@@ -179,7 +182,7 @@ double innerDataRms(const std::vector<BSplineSolid>& solids, const PillowPartiti
 {
   double sum = 0;
   Eigen::Index count = 0;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  for (int b = 0; b < static_cast<int>(p.blocks.size()); ++b)
   {
     const FitData data = solidData(b, p);
     for (Eigen::Index r = 0; r < data.points.rows(); ++r)
@@ -219,6 +222,9 @@ TEST(Fitting, StagesReproduceAnAffineImageOfThePillowedCube)
   const std::vector<BSplineSolid> exact = exactSolids(fit, affine);
   const double start = maxCoefDifference(fit.solids, exact);
   const FitError e0 = pillowFittingError(fit.solids, p);
+  // The layouts' measure (block coordinates) is the pillow's (cube coordinates through the
+  // block maps) where the partition is unfolded, as here.
+  EXPECT_NEAR(layoutFittingError(fit.solids, p).rmsRel, e0.rmsRel, 1e-12 * e0.rmsRel + 1e-15);
   PillowFit curves = fit;
   pillowFitCurves(curves, p, o);
   EXPECT_EQ(strayRows(fit, curves, Where::Edges), 0);
@@ -403,6 +409,95 @@ TEST(Fitting, SmoothFairStageKeepsValidityAndBoundariesAndLowersEq25)
   }
   // Beyond the paper, the fitting term keeps the smoothed solids nearer the data.
   EXPECT_LT(error[1], 0.5 * error[0]);
+}
+
+// The stages on a layout of more than seven blocks, the pillowed 2×1×1 box (2 cores, 10 frusta,
+// 5 direction classes), sampled from an affine image of it, E_fit alone: as on the pillowed
+// cube, each stage brings the points it moves onto the exact solids and leaves every other point
+// bit for bit. The solids tile the image (volume 2 det A), certified, and meet on the layout's
+// 31 inner faces, its 10 outer squares the boundary.
+TEST(Fitting, StagesReproduceAnAffineImageOfAPillowedBox)
+{
+  const PillowedPolycube box = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 } });
+  const PillowPartitionResult p = test::syntheticPartition(box.layout, 8, affine);
+  const PillowTopology t =
+    buildTopology(box.layout, std::vector<KnotVector>(box.layout.numClasses, KnotVector::uniformClamped(3, 5)));
+  const PillowFitOptions o = pureFitOptions();
+  PillowFit fit = initialSolidsOn(t, p, o);
+  ASSERT_EQ(fit.solids.size(), 12u);
+  EXPECT_NE(fit.log.find("initial solids valid"), std::string::npos) << fit.log;
+  const std::vector<BSplineSolid> exact = exactSolids(fit, affine, box.layout);
+  const double start = maxCoefDifference(fit.solids, exact);
+  PillowFit curves = fit;
+  pillowFitCurves(curves, p, o);
+  EXPECT_EQ(strayRows(fit, curves, Where::Edges), 0);
+  PillowFit faces = curves;
+  pillowFitSurfaces(faces, p, o);
+  EXPECT_EQ(strayRows(curves, faces, Where::Faces), 0);
+  PillowFit solids = faces;
+  pillowFitSolids(solids, p, o);
+  EXPECT_EQ(strayRows(faces, solids, Where::Volume), 0);
+  EXPECT_GT(start, 1e-4);
+  EXPECT_LT(deviationFrom(curves.solids, affine, Where::Edges, box.layout), 1e-9);
+  EXPECT_LT(deviationFrom(faces.solids, affine, Where::Faces, box.layout), 1e-9);
+  EXPECT_LT(maxCoefDifference(solids.solids, exact), 1e-9);
+  EXPECT_LT(layoutFittingError(solids.solids, p).maxRel, 1e-9);
+  const QualityReport q = assessQuality(solids.solids);
+  EXPECT_TRUE(q.certifiedPositive);
+  EXPECT_NEAR(q.volume, 2 * kShear.determinant(), 1e-9);
+  const MultiPatch mp = computeTopology(solids.solids);
+  EXPECT_EQ(mp.interfaces.size(), 31u);
+  EXPECT_EQ(mp.boundaries.size(), 10u);
+  // One partition block per layout block.
+  EXPECT_THROW(initialSolidsOn(t, test::syntheticPillowPartition(4, affine), o), std::invalid_argument);
+}
+
+// The whole chain on a curved image of the pillowed L-shape (17 blocks, 6 direction classes),
+// the product's options: every stage's solids certified, each stage moving only its own points,
+// eq. 25 lowering the kinks, the quality pass keeping the boundary where the faces put it.
+TEST(Fitting, ChainOnACurvedPillowedLShape)
+{
+  const PillowedPolycube l = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } });
+  const Map bend = [](const Eigen::Vector3d& c) {
+    return Eigen::Vector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
+      c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
+  };
+  const PillowPartitionResult p = test::syntheticPartition(l.layout, 8, bend);
+  const PillowTopology t =
+    buildTopology(l.layout, std::vector<KnotVector>(l.layout.numClasses, KnotVector::uniformClamped(3, 5)));
+  PillowFitOptions o;
+  o.maxIterations = 40;
+  PillowFit fit = initialSolidsOn(t, p, o);
+  ASSERT_EQ(fit.solids.size(), 17u);
+  const double e0 = layoutFittingError(fit.solids, p).rmsRel;
+  PillowFit curves = fit;
+  pillowFitCurves(curves, p, o);
+  EXPECT_EQ(strayRows(fit, curves, Where::Edges), 0);
+  PillowFit faces = curves;
+  pillowFitSurfaces(faces, p, o);
+  EXPECT_EQ(strayRows(curves, faces, Where::Faces), 0);
+  PillowFit solids = faces;
+  pillowFitSolids(solids, p, o);
+  EXPECT_EQ(strayRows(faces, solids, Where::Volume), 0);
+  PillowFit smooth = solids;
+  pillowSmoothFair(smooth, p, o);
+  EXPECT_EQ(strayRows(solids, smooth, Where::Volume), 0);
+  const KinkStats k0 = g1Kinks(computeTopology(solids.solids)), k = g1Kinks(computeTopology(smooth.solids));
+  const double e = layoutFittingError(solids.solids, p).rmsRel;
+  std::cout << "fitting error " << e0 << " -> " << e << "; mean kink " << k0.meanDeg << " -> " << k.meanDeg << "°\n";
+  EXPECT_LT(e, 0.5 * e0);
+  EXPECT_LT(k.meanDeg, k0.meanDeg);
+  for (const PillowFit* f : { &fit, &curves, &faces, &solids, &smooth })
+    EXPECT_TRUE(assessQuality(f->solids).certifiedPositive);
+  PillowFit raised = smooth;
+  pillowRaiseJacobian(raised, o);
+  const QualityReport q0 = assessQuality(smooth.solids), q = assessQuality(raised.solids);
+  EXPECT_TRUE(q.certifiedPositive);
+  EXPECT_GE(q.minScaledJacobian, q0.minScaledJacobian);
+  EXPECT_NEAR(q.volume, q0.volume, 1e-3 * q0.volume);
+  const MultiPatch mp = computeTopology(raised.solids);
+  EXPECT_EQ(mp.interfaces.size(), 44u);
+  EXPECT_EQ(mp.boundaries.size(), 14u);
 }
 
 TEST(Fitting, SingleMethodLeastSquaresReproducesCubicSolid)

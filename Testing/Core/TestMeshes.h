@@ -1,8 +1,10 @@
 // Procedural tet meshes for tests: the unit cube as an n×n×n grid of cubes, 6 tets each
 // (Kuhn/Freudenthal split along the main diagonal, all positively oriented, conforming), and
-// synthetic pillow partitions made of such meshes.
+// synthetic partitions of a block layout made of such meshes.
 #pragma once
 
+#include "layout/BlockLayout.h"
+#include "layout/PillowLayout.h"
 #include "mesh/TetMesh.h"
 #include "partition/PillowPartition.h"
 
@@ -65,27 +67,35 @@ inline double signedVolume(const Eigen::MatrixX3d& x, const TetMesh& m, int t)
   return (b - a).dot((c - a).cross(d - a)) / 6.0;
 }
 
-/// A synthetic pillow partition: every block meshed as unitCubeTetMesh(n) in its own
-/// parameters, with cube coordinates from the exact block map and positions place(cube).
-inline PillowPartitionResult syntheticPillowPartition(int n,
+/// A synthetic partition of a layout's blocks: every block meshed as unitCubeTetMesh(n) in its
+/// own parameters, with domain coordinates from the exact block map and positions place(domain).
+inline PillowPartitionResult syntheticPartition(const BlockLayout& layout, int n,
   const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place)
 {
   PillowPartitionResult p;
-  for (int b = 0; b < kPillowBlocks; ++b)
+  p.blocks.resize(layout.numBlocks());
+  const TetMesh m = unitCubeTetMesh(n);
+  for (int b = 0; b < layout.numBlocks(); ++b)
   {
-    const TetMesh m = unitCubeTetMesh(n);
     p.blocks[b].blockCoords = m.vertices;
     p.blocks[b].mesh.tets = m.tets;
     p.blocks[b].cubeCoords.resize(m.vertices.rows(), 3);
     p.blocks[b].mesh.vertices.resize(m.vertices.rows(), 3);
     for (int v = 0; v < m.vertices.rows(); ++v)
     {
-      const Eigen::Vector3d c = blockToCube(b, m.vertices.row(v).transpose());
+      const Eigen::Vector3d c = layout.toDomain(b, m.vertices.row(v).transpose());
       p.blocks[b].cubeCoords.row(v) = c.transpose();
       p.blocks[b].mesh.vertices.row(v) = place(c).transpose();
     }
   }
   return p;
+}
+
+/// The same for the pillow's 7 blocks, cube coordinates from blockToCube.
+inline PillowPartitionResult syntheticPillowPartition(int n,
+  const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place)
+{
+  return syntheticPartition(pillowLayout(), n, place);
 }
 
 /// The outer-face vertices of a partition (block coordinate c = 0 of blocks 1..6), as f(block,
