@@ -1,5 +1,5 @@
 # Core unit tests (GoogleTest, one ctest test per TEST), VTK filter regression tests and
-# pvpython pipeline tests. Labels: core, filters, python, client_server, render, asan.
+# pvpython pipeline tests. Labels: core, filters, python, client_server, render, iga, asan.
 # `./pillow test` runs all but asan: label render (Xvfb, Python/CMakeLists.txt) with up to
 # three tries, the rest once.
 find_package(GTest REQUIRED)
@@ -18,6 +18,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME core.layering COMMAND Python3::Interpreter
   "${CMAKE_CURRENT_SOURCE_DIR}/Layout/check_core_layering.py" "${CMAKE_SOURCE_DIR}/Core" ${PILLOW_CORE_AREAS})
 set_tests_properties(core.layering PROPERTIES LABELS core)
+
+# G+Smo itself reads the files we write (Iga/gismo_client.py): pygismo, from the venv that
+# `./pillow test` makes under the build folder. Label iga.
+add_test(NAME iga.gismo_client COMMAND "${CMAKE_BINARY_DIR}/venv/bin/python"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Iga/gismo_client.py" "${CMAKE_SOURCE_DIR}" $<TARGET_FILE:pillow-cli>)
+set_tests_properties(iga.gismo_client PROPERTIES LABELS iga TIMEOUT 300)
 
 if(PILLOW_WITH_PARAVIEW)
   add_subdirectory(Filters)

@@ -6,6 +6,7 @@
 #include "base/XmlTree.h"
 #include "io/GismoXml.h"
 #include "layout/PillowLayout.h"
+#include "layout/PillowedPolycube.h"
 
 #include <gtest/gtest.h>
 
@@ -503,6 +504,32 @@ TEST(GismoXml, CommittedPillowedCubeFile)
 {
   expectDataFileMatches("Testing/Data/pillowed_cube.xml", formatGismoXml(computeTopology(pillowedUnitCube())),
     true);
+}
+
+// A layout of more blocks in G+Smo's format: the pillowed L-shaped polycube's 17 trilinear blocks
+// meet on its 44 inner faces, with its 14 outer squares as the boundary, and the file reads back
+// with the same topology. Committed as Testing/Data/pillowed_lshape.xml, which G+Smo's own
+// reader is given too (Testing/Python/test_gismo_client.py).
+TEST(GismoXml, PillowedPolycubeTopology)
+{
+  const PillowedPolycube l = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } });
+  const MultiPatch mp = computeTopology(layoutSolids(l.layout));
+  ASSERT_EQ(mp.patches.size(), 17u);
+  ASSERT_EQ(mp.interfaces.size(), 44u);
+  ASSERT_EQ(mp.boundaries.size(), 14u);
+  expectConsistent(mp);
+  const MultiPatch back = parseGismoXml(formatGismoXml(mp));
+  EXPECT_EQ(back.boundaries, mp.boundaries);
+  ASSERT_EQ(back.interfaces.size(), mp.interfaces.size());
+  for (size_t i = 0; i < mp.interfaces.size(); ++i)
+  {
+    EXPECT_EQ(back.interfaces[i].first, mp.interfaces[i].first);
+    EXPECT_EQ(back.interfaces[i].second, mp.interfaces[i].second);
+    EXPECT_EQ(back.interfaces[i].dirMap, mp.interfaces[i].dirMap);
+    EXPECT_EQ(back.interfaces[i].dirOrientation, mp.interfaces[i].dirOrientation);
+  }
+  EXPECT_NEAR(assessQuality(back.patches).volume, 3.0, 1e-12);
+  expectDataFileMatches("Testing/Data/pillowed_lshape.xml", formatGismoXml(mp), true);
 }
 
 TEST(GismoXml, BundledSampleSolids)
