@@ -52,6 +52,35 @@ Cell boundarySides(const std::set<Cell>& cells, const Cell& v)
   return sides;
 }
 
+// Per axis d, whether vertex v lies on a concave edge of the polycube perpendicular to d: an edge
+// segment from v along another axis e with three of the four cells around it in the polycube.
+// The copy then moves only half the offset along d, so the cores meeting at the edge keep a
+// convex corner there (at the full offset their corner's two edges would be collinear).
+std::array<bool, 3> onConcaveEdge(const std::set<Cell>& cells, const Cell& v)
+{
+  std::array<bool, 3> halve{ false, false, false };
+  for (int e = 0; e < 3; ++e)
+  {
+    const int a = (e + 1) % 3, b = (e + 2) % 3;
+    for (int de = -1; de <= 0; ++de)
+    {
+      int filled = 0;
+      for (int da = -1; da <= 0; ++da)
+        for (int db = -1; db <= 0; ++db)
+        {
+          Cell c = v;
+          c[e] += de;
+          c[a] += da;
+          c[b] += db;
+          filled += cells.count(c) > 0;
+        }
+      if (filled == 3)
+        halve[a] = halve[b] = true;
+    }
+  }
+  return halve;
+}
+
 Eigen::Vector3d trilinear(const std::array<Eigen::Vector3d, 8>& c, const Eigen::Vector3d& s)
 {
   Eigen::Vector3d x = Eigen::Vector3d::Zero();
@@ -117,9 +146,10 @@ PillowedPolycube pillowPolycube(const PolycubeCells& cellList, double offset)
     if (it == copies.end())
     {
       const Cell sides = boundarySides(cells, v);
+      const std::array<bool, 3> halve = onConcaveEdge(cells, v);
       Eigen::Vector3d x(v[0], v[1], v[2]);
       for (int d = 0; d < 3; ++d)
-        x[d] -= sides[d] * offset;
+        x[d] -= sides[d] * offset * (halve[d] ? 0.5 : 1.0);
       it = copies.emplace(v, x).first;
     }
     return it->second;

@@ -6,8 +6,9 @@
 // is the 7-block pillow of PillowLayout.h (same blocks, order, axes and direction classes).
 //
 // A vertex's copy moves inward by the offset along every axis across which it lies on a boundary
-// square, so corners, edges and faces of the polycube, convex or concave, keep a layer of equal
-// thickness. Blocks sharing a face share its four corners, so the layout is conforming; the
+// square, so convex corners, edges and faces keep a layer of equal thickness; by half of it
+// across a concave edge, where the full offset would leave the cores meeting there a flat
+// corner (two of its edges collinear, det J = 0). Blocks sharing a face share its four corners, so the layout is conforming; the
 // blocks are trilinear maps of their eight corners and tile the polycube exactly.
 #pragma once
 

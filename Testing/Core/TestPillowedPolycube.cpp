@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -120,6 +121,30 @@ TEST(PillowedPolycube, LShape)
   // boundary squares; classes: x of the column and of the arm, y of the row and of the arm,
   // z, the layer.
   expectPillowedPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, 6, 32, 72, 58, 14);
+}
+
+// Blocks of every shape of cell complex keep their corners convex, concave edges and corners
+// included (the copies there move half the offset): the least scaled Jacobian of the blocks
+// stays well above 0, and they tile the polycube.
+TEST(PillowedPolycube, ConcaveEdgesAndCornersKeepTheBlocksConvex)
+{
+  const std::vector<std::pair<const char*, PolycubeCells>> shapes = {
+    { "L", { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } } },
+    { "T", { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 1, 1, 0 } } },
+    { "U", { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 0, 1, 0 }, { 2, 1, 0 } } },
+    { "stair", { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 0, 1 }, { 2, 0, 1 } } },
+    { "cube less a corner", { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 0, 0, 1 }, { 1, 0, 1 }, { 0, 1, 1 } } },
+    { "arm on a box", { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 1, 1, 0 }, { 1, 1, 1 }, { 1, 1, 2 } } },
+  };
+  for (const auto& [name, cells] : shapes)
+  {
+    const PillowedPolycube p = pillowPolycube(cells);
+    const QualityReport q = assessQuality(layoutSolids(p.layout));
+    std::cout << name << ": " << p.layout.numBlocks() << " blocks, min SJ " << q.minScaledJacobian << "\n";
+    EXPECT_TRUE(q.certifiedPositive) << name;
+    EXPECT_NEAR(q.volume, static_cast<double>(cells.size()), 1e-12) << name;
+    EXPECT_GT(q.minScaledJacobian, 0.2) << name;
+  }
 }
 
 TEST(PillowedPolycube, RejectsWhatIsNotAManifoldPolycube)
