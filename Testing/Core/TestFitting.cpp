@@ -168,6 +168,27 @@ std::vector<BSplineSolid> exactSolids(const PillowFit& fit, const Map& place, co
   return exact;
 }
 
+/// The curves, faces and solids stages from `initial`, each checked to move only its own points
+/// (bit for bit).
+struct EntityStagesRun
+{
+  PillowFit curves, faces, solids;
+};
+
+EntityStagesRun runEntityStages(const PillowFit& initial, const PillowPartitionResult& p, const PillowFitOptions& o)
+{
+  EntityStagesRun r{ initial, {}, {} };
+  pillowFitCurves(r.curves, p, o);
+  EXPECT_EQ(strayRows(initial, r.curves, Where::Edges), 0);
+  r.faces = r.curves;
+  pillowFitSurfaces(r.faces, p, o);
+  EXPECT_EQ(strayRows(r.curves, r.faces, Where::Faces), 0);
+  r.solids = r.faces;
+  pillowFitSolids(r.solids, p, o);
+  EXPECT_EQ(strayRows(r.faces, r.solids, Where::Volume), 0);
+  return r;
+}
+
 double maxCoefDifference(const std::vector<BSplineSolid>& a, const std::vector<BSplineSolid>& b)
 {
   double d = 0;
@@ -225,15 +246,7 @@ TEST(Fitting, StagesReproduceAnAffineImageOfThePillowedCube)
   // The layouts' measure (block coordinates) is the pillow's (cube coordinates through the
   // block maps) where the partition is unfolded, as here.
   EXPECT_NEAR(layoutFittingError(fit.solids, p).rmsRel, e0.rmsRel, 1e-12 * e0.rmsRel + 1e-15);
-  PillowFit curves = fit;
-  pillowFitCurves(curves, p, o);
-  EXPECT_EQ(strayRows(fit, curves, Where::Edges), 0);
-  PillowFit faces = curves;
-  pillowFitSurfaces(faces, p, o);
-  EXPECT_EQ(strayRows(curves, faces, Where::Faces), 0);
-  PillowFit solids = faces;
-  pillowFitSolids(solids, p, o);
-  EXPECT_EQ(strayRows(faces, solids, Where::Volume), 0);
+  const auto [curves, faces, solids] = runEntityStages(fit, p, o);
   const FitError e = pillowFittingError(solids.solids, p);
   std::cout << "control points off the exact ones: initial " << start << ", solids "
             << maxCoefDifference(solids.solids, exact) << "; fitting error " << e0.rmsRel << " -> "
@@ -428,15 +441,7 @@ TEST(Fitting, StagesReproduceAnAffineImageOfAPillowedBox)
   EXPECT_NE(fit.log.find("initial solids valid"), std::string::npos) << fit.log;
   const std::vector<BSplineSolid> exact = exactSolids(fit, affine, box.layout);
   const double start = maxCoefDifference(fit.solids, exact);
-  PillowFit curves = fit;
-  pillowFitCurves(curves, p, o);
-  EXPECT_EQ(strayRows(fit, curves, Where::Edges), 0);
-  PillowFit faces = curves;
-  pillowFitSurfaces(faces, p, o);
-  EXPECT_EQ(strayRows(curves, faces, Where::Faces), 0);
-  PillowFit solids = faces;
-  pillowFitSolids(solids, p, o);
-  EXPECT_EQ(strayRows(faces, solids, Where::Volume), 0);
+  const auto [curves, faces, solids] = runEntityStages(fit, p, o);
   EXPECT_GT(start, 1e-4);
   EXPECT_LT(deviationFrom(curves.solids, affine, Where::Edges, box.layout), 1e-9);
   EXPECT_LT(deviationFrom(faces.solids, affine, Where::Faces, box.layout), 1e-9);
@@ -470,15 +475,7 @@ TEST(Fitting, ChainOnACurvedPillowedLShape)
   PillowFit fit = initialSolidsOn(t, p, o);
   ASSERT_EQ(fit.solids.size(), 17u);
   const double e0 = layoutFittingError(fit.solids, p).rmsRel;
-  PillowFit curves = fit;
-  pillowFitCurves(curves, p, o);
-  EXPECT_EQ(strayRows(fit, curves, Where::Edges), 0);
-  PillowFit faces = curves;
-  pillowFitSurfaces(faces, p, o);
-  EXPECT_EQ(strayRows(curves, faces, Where::Faces), 0);
-  PillowFit solids = faces;
-  pillowFitSolids(solids, p, o);
-  EXPECT_EQ(strayRows(faces, solids, Where::Volume), 0);
+  const auto [curves, faces, solids] = runEntityStages(fit, p, o);
   PillowFit smooth = solids;
   pillowSmoothFair(smooth, p, o);
   EXPECT_EQ(strayRows(solids, smooth, Where::Volume), 0);
@@ -487,7 +484,7 @@ TEST(Fitting, ChainOnACurvedPillowedLShape)
   std::cout << "fitting error " << e0 << " -> " << e << "; mean kink " << k0.meanDeg << " -> " << k.meanDeg << "°\n";
   EXPECT_LT(e, 0.5 * e0);
   EXPECT_LT(k.meanDeg, k0.meanDeg);
-  for (const PillowFit* f : { &fit, &curves, &faces, &solids, &smooth })
+  for (const PillowFit* f : std::initializer_list<const PillowFit*>{ &fit, &curves, &faces, &solids, &smooth })
     EXPECT_TRUE(assessQuality(f->solids).certifiedPositive);
   PillowFit raised = smooth;
   pillowRaiseJacobian(raised, o);

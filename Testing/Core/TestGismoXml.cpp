@@ -152,6 +152,20 @@ MultiPatch sampleSolids()
   return computeTopology(std::move(patches));
 }
 
+// The same interfaces (sides, direction maps, orientations) and boundary sides, in order.
+void expectSameTopology(const MultiPatch& back, const MultiPatch& mp)
+{
+  ASSERT_EQ(back.interfaces.size(), mp.interfaces.size());
+  for (size_t i = 0; i < mp.interfaces.size(); ++i)
+  {
+    EXPECT_EQ(back.interfaces[i].first, mp.interfaces[i].first);
+    EXPECT_EQ(back.interfaces[i].second, mp.interfaces[i].second);
+    EXPECT_EQ(back.interfaces[i].dirMap, mp.interfaces[i].dirMap);
+    EXPECT_EQ(back.interfaces[i].dirOrientation, mp.interfaces[i].dirOrientation);
+  }
+  EXPECT_EQ(back.boundaries, mp.boundaries);
+}
+
 // Compares a committed data file with what the code generates; on a mismatch writes the
 // generated text next to the test binary (NAME.new) for review and regeneration.
 void expectDataFileMatches(const std::string& relPath, const std::string& generated, bool exactText)
@@ -211,17 +225,7 @@ TEST(GismoXml, RoundTripIsBitExact)
   }
   EXPECT_EQ(compared, 7u * (7 + 6 + 8 + 4 * 3 * 4 * 3));
   EXPECT_TRUE(std::signbit(back.patches[0].coefs(0, 1)));
-  ASSERT_EQ(back.interfaces.size(), mp.interfaces.size());
-  for (size_t i = 0; i < mp.interfaces.size(); ++i)
-  {
-    EXPECT_EQ(back.interfaces[i].first, mp.interfaces[i].first);
-    EXPECT_EQ(back.interfaces[i].second, mp.interfaces[i].second);
-    EXPECT_EQ(back.interfaces[i].dirMap, mp.interfaces[i].dirMap);
-    EXPECT_EQ(back.interfaces[i].dirOrientation, mp.interfaces[i].dirOrientation);
-  }
-  ASSERT_EQ(back.boundaries.size(), mp.boundaries.size());
-  for (size_t i = 0; i < mp.boundaries.size(); ++i)
-    EXPECT_EQ(back.boundaries[i], mp.boundaries[i]);
+  expectSameTopology(back, mp);
   EXPECT_EQ(formatGismoXml(back), text);
 }
 
@@ -519,15 +523,7 @@ TEST(GismoXml, PillowedPolycubeTopology)
   ASSERT_EQ(mp.boundaries.size(), 14u);
   expectConsistent(mp);
   const MultiPatch back = parseGismoXml(formatGismoXml(mp));
-  EXPECT_EQ(back.boundaries, mp.boundaries);
-  ASSERT_EQ(back.interfaces.size(), mp.interfaces.size());
-  for (size_t i = 0; i < mp.interfaces.size(); ++i)
-  {
-    EXPECT_EQ(back.interfaces[i].first, mp.interfaces[i].first);
-    EXPECT_EQ(back.interfaces[i].second, mp.interfaces[i].second);
-    EXPECT_EQ(back.interfaces[i].dirMap, mp.interfaces[i].dirMap);
-    EXPECT_EQ(back.interfaces[i].dirOrientation, mp.interfaces[i].dirOrientation);
-  }
+  expectSameTopology(back, mp);
   EXPECT_NEAR(assessQuality(back.patches).volume, 3.0, 1e-12);
   expectDataFileMatches("Testing/Data/pillowed_lshape.xml", formatGismoXml(mp), true);
 }
