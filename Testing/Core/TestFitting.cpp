@@ -424,6 +424,24 @@ TEST(Fitting, SmoothFairStageKeepsValidityAndBoundariesAndLowersEq25)
   EXPECT_LT(error[1], 0.5 * error[0]);
 }
 
+// A curved image of the pillowed L-shape (17 blocks, 6 direction classes), the product's options
+// with 40 GFD iterations per problem.
+struct CurvedLShape
+{
+  PillowedPolycube polycube = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } });
+  PillowPartitionResult partition = test::syntheticPartition(polycube.layout, 8, [](const Eigen::Vector3d& c) {
+    return Eigen::Vector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
+      c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
+  });
+  PillowTopology topology = buildTopology(
+    polycube.layout, std::vector<KnotVector>(polycube.layout.numClasses, KnotVector::uniformClamped(3, 5)));
+  PillowFitOptions options = [] {
+    PillowFitOptions o;
+    o.maxIterations = 40;
+    return o;
+  }();
+};
+
 // The stages on a layout of more than seven blocks, the pillowed 2×1×1 box (2 cores, 10 frusta,
 // 5 direction classes), sampled from an affine image of it, E_fit alone: as on the pillowed
 // cube, each stage brings the points it moves onto the exact solids and leaves every other point
@@ -462,17 +480,10 @@ TEST(Fitting, StagesReproduceAnAffineImageOfAPillowedBox)
 // eq. 25 lowering the kinks, the quality pass keeping the boundary where the faces put it.
 TEST(Fitting, ChainOnACurvedPillowedLShape)
 {
-  const PillowedPolycube l = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } });
-  const Map bend = [](const Eigen::Vector3d& c) {
-    return Eigen::Vector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
-      c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
-  };
-  const PillowPartitionResult p = test::syntheticPartition(l.layout, 8, bend);
-  const PillowTopology t =
-    buildTopology(l.layout, std::vector<KnotVector>(l.layout.numClasses, KnotVector::uniformClamped(3, 5)));
-  PillowFitOptions o;
-  o.maxIterations = 40;
-  PillowFit fit = initialSolidsOn(t, p, o);
+  const CurvedLShape l;
+  const PillowPartitionResult& p = l.partition;
+  const PillowFitOptions& o = l.options;
+  PillowFit fit = initialSolidsOn(l.topology, p, o);
   ASSERT_EQ(fit.solids.size(), 17u);
   const double e0 = layoutFittingError(fit.solids, p).rmsRel;
   const auto [curves, faces, solids] = runEntityStages(fit, p, o);
@@ -495,6 +506,27 @@ TEST(Fitting, ChainOnACurvedPillowedLShape)
   const MultiPatch mp = computeTopology(raised.solids);
   EXPECT_EQ(mp.interfaces.size(), 44u);
   EXPECT_EQ(mp.boundaries.size(), 14u);
+}
+
+// Deterministic on any number of workers: the chain's solids on the L-shape with one and with two
+// are the same bit for bit.
+TEST(Fitting, ChainOnAPillowedLShapeDoesNotDependOnTheWorkers)
+{
+  const CurvedLShape l;
+  std::vector<std::vector<BSplineSolid>> results;
+  for (int threads : { 1, 2 })
+  {
+    PillowFitOptions o = l.options;
+    o.threads = threads;
+    PillowFit fit = initialSolidsOn(l.topology, l.partition, o);
+    pillowFitCurves(fit, l.partition, o);
+    pillowFitSurfaces(fit, l.partition, o);
+    pillowFitSolids(fit, l.partition, o);
+    pillowSmoothFair(fit, l.partition, o);
+    results.push_back(fit.solids);
+  }
+  for (size_t b = 0; b < results[0].size(); ++b)
+    EXPECT_EQ(results[0][b].coefs, results[1][b].coefs) << "block " << b;
 }
 
 TEST(Fitting, SingleMethodLeastSquaresReproducesCubicSolid)
