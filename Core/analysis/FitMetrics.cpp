@@ -26,6 +26,28 @@ FitError errorOver(const Eigen::MatrixX3d& vertices, Eval&& eval, Eigen::VectorX
   return relativeFitError(d, vertices);
 }
 
+// The rows of field(block) of every block of the partition, stacked in block order.
+template <typename Field>
+Eigen::MatrixX3d stacked(const PillowPartitionResult& partition, Field&& field)
+{
+  Eigen::Index n = 0;
+  for (const PillowSubVolume& b : partition.blocks)
+    n += field(b).rows();
+  Eigen::MatrixX3d out(n, 3);
+  n = 0;
+  for (const PillowSubVolume& b : partition.blocks)
+  {
+    out.middleRows(n, field(b).rows()) = field(b);
+    n += field(b).rows();
+  }
+  return out;
+}
+
+const Eigen::MatrixX3d& verticesOf(const PillowSubVolume& b)
+{
+  return b.mesh.vertices;
+}
+
 // Parameter of a patch at face coordinates (s, t) of side `side`.
 Eigen::Vector3d sideParameter(int side, double s, double t)
 {
@@ -69,23 +91,16 @@ FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
 FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
   const PillowPartitionResult& partition, std::vector<Eigen::VectorXd>* vertexError)
 {
-  Eigen::Index n = 0;
-  for (const auto& b : partition.blocks)
-    n += b.mesh.vertices.rows();
-  Eigen::MatrixX3d vertices(n, 3), cube(n, 3);
-  n = 0;
-  for (const auto& b : partition.blocks)
-  {
-    vertices.middleRows(n, b.mesh.vertices.rows()) = b.mesh.vertices;
-    cube.middleRows(n, b.cubeCoords.rows()) = b.cubeCoords;
-    n += b.mesh.vertices.rows();
-  }
+  const Eigen::MatrixX3d vertices = stacked(partition, verticesOf);
+  const Eigen::MatrixX3d cube = stacked(partition, [](const PillowSubVolume& b) -> const Eigen::MatrixX3d& {
+    return b.cubeCoords;
+  });
   Eigen::VectorXd all;
   const FitError e = pillowFittingError(solids, vertices, cube, vertexError ? &all : nullptr);
   if (vertexError)
   {
     vertexError->clear();
-    n = 0;
+    Eigen::Index n = 0;
     for (const auto& b : partition.blocks)
     {
       vertexError->push_back(all.segment(n, b.mesh.vertices.rows()));
@@ -97,20 +112,13 @@ FitError pillowFittingError(const std::vector<BSplineSolid>& solids,
 
 FitError layoutFittingError(const std::vector<BSplineSolid>& solids, const PillowPartitionResult& partition)
 {
-  Eigen::Index n = 0;
-  for (const auto& b : partition.blocks)
-    n += b.mesh.vertices.rows();
-  Eigen::MatrixX3d vertices(n, 3), local(n, 3);
-  std::vector<int> block(n);
-  n = 0;
+  const Eigen::MatrixX3d vertices = stacked(partition, verticesOf);
+  const Eigen::MatrixX3d local = stacked(partition, [](const PillowSubVolume& b) -> const Eigen::MatrixX3d& {
+    return b.blockCoords;
+  });
+  std::vector<int> block;
   for (size_t b = 0; b < partition.blocks.size(); ++b)
-  {
-    const PillowSubVolume& sub = partition.blocks[b];
-    vertices.middleRows(n, sub.mesh.vertices.rows()) = sub.mesh.vertices;
-    local.middleRows(n, sub.blockCoords.rows()) = sub.blockCoords;
-    std::fill(block.begin() + n, block.begin() + n + sub.mesh.vertices.rows(), static_cast<int>(b));
-    n += sub.mesh.vertices.rows();
-  }
+    block.insert(block.end(), partition.blocks[b].mesh.vertices.rows(), static_cast<int>(b));
   return errorOver(vertices, [&](Eigen::Index i) {
     return evaluateSolid(solids[block[i]], local.row(i).transpose().cwiseMax(0.0).cwiseMin(1.0), 0).x;
   });
