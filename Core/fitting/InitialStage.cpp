@@ -128,51 +128,6 @@ int smoothInvalidElements(PillowFit& fit, const PillowFitOptions& options,
 // validity condition. cubeCorners: the topology is the pillow's, whose 8 cube corners the
 // corner spreading knows (options.spreadCorners).
 void sampleValidInitialSolids(PillowFit& fit, const PillowPartitionResult& partition,
-  const PillowFitOptions& options, bool cubeCorners);
-
-} // namespace
-
-PillowFit initialSolidsOn(const PillowTopology& topology, const PillowPartitionResult& partition,
-  const PillowFitOptions& options)
-{
-  if (static_cast<int>(partition.blocks.size()) != topology.numBlocks())
-    throw std::invalid_argument("the partition has " + std::to_string(partition.blocks.size()) +
-      " blocks, the layout " + std::to_string(topology.numBlocks()));
-  PillowFit fit;
-  fit.topology = topology;
-  logLine(fit, "initial solids: " + std::to_string(topology.numBlocks()) + " blocks, " +
-    std::to_string(topology.faces.size()) + " faces, " + std::to_string(topology.curves.size()) +
-    " curves, degree " + std::to_string(topology.degree));
-  sampleValidInitialSolids(fit, partition, options, false);
-  return fit;
-}
-
-PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options)
-{
-  PillowFit fit;
-  std::array<int, 4> grid = options.grid;
-  if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
-    grid = defaultPillowGrid(partition, options.degree);
-  std::array<KnotVector, 4> knots = uniformPillowKnots(grid, options.degree);
-  if (options.knotUniformShare < 1)
-  {
-    const auto axes = densityAxisKnots(partition, grid, options.degree, options.knotUniformShare);
-    std::copy(axes.begin(), axes.end(), knots.begin());
-  }
-  fit.topology = buildPillowTopology(knots);
-  std::ostringstream s;
-  s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
-    << ", degree " << options.degree;
-  if (options.knotUniformShare < 1)
-    s << ", knots by the outer surface's area (uniform share " << options.knotUniformShare << ")";
-  logLine(fit, s.str());
-  sampleValidInitialSolids(fit, partition, options, true);
-  return fit;
-}
-
-namespace
-{
-void sampleValidInitialSolids(PillowFit& fit, const PillowPartitionResult& partition,
   const PillowFitOptions& options, bool cubeCorners)
 {
   fit.solids = initialSolids(fit.topology, partition);
@@ -297,6 +252,45 @@ void sampleValidInitialSolids(PillowFit& fit, const PillowPartitionResult& parti
       (options.validity == PillowValidity::Paper ? " or the certified validity)" : ")"));
   }
 }
+
 } // namespace
+
+PillowFit initialSolidsOn(const PillowTopology& topology, const PillowPartitionResult& partition,
+  const PillowFitOptions& options)
+{
+  if (static_cast<int>(partition.blocks.size()) != topology.numBlocks())
+    throw std::invalid_argument("the partition has " + std::to_string(partition.blocks.size()) +
+      " blocks, the layout " + std::to_string(topology.numBlocks()));
+  PillowFit fit;
+  fit.topology = topology;
+  logLine(fit, "initial solids: " + std::to_string(topology.numBlocks()) + " blocks, " +
+    std::to_string(topology.faces.size()) + " faces, " + std::to_string(topology.curves.size()) +
+    " curves, degree " + std::to_string(topology.degree));
+  sampleValidInitialSolids(fit, partition, options, false);
+  return fit;
+}
+
+PillowFit pillowInitialSolids(const PillowPartitionResult& partition, const PillowFitOptions& options)
+{
+  PillowFit fit;
+  std::array<int, 4> grid = options.grid;
+  if (std::all_of(grid.begin(), grid.end(), [](int g) { return g == 0; }))
+    grid = defaultPillowGrid(partition, options.degree);
+  std::array<KnotVector, 4> knots = uniformPillowKnots(grid, options.degree);
+  if (options.knotUniformShare < 1)
+  {
+    const auto axes = densityAxisKnots(partition, grid, options.degree, options.knotUniformShare);
+    std::copy(axes.begin(), axes.end(), knots.begin());
+  }
+  fit.topology = buildPillowTopology(knots);
+  std::ostringstream s;
+  s << "initial solids: grid " << grid[0] << "," << grid[1] << "," << grid[2] << "," << grid[3]
+    << ", degree " << options.degree;
+  if (options.knotUniformShare < 1)
+    s << ", knots by the outer surface's area (uniform share " << options.knotUniformShare << ")";
+  logLine(fit, s.str());
+  sampleValidInitialSolids(fit, partition, options, true);
+  return fit;
+}
 
 } // namespace pillow
