@@ -381,8 +381,8 @@ def _run_chain_into(opts, work):
         timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
         if patches:
             patches = pv.OutputPort(mesh, 1)
-    chain = [("curves", "CurveFit", ("lambda_c",)),
-             ("surfaces", "SurfaceFit", ("lambda_s", "mu_s")),
+    # The stages after PillowStart's curves.
+    chain = [("surfaces", "SurfaceFit", ("lambda_s", "mu_s")),
              ("solids", "TBSFit", ("lambda_h", "mu_h")),
              ("smooth", "SmoothFair", ("lambda_f",))]
 
@@ -454,7 +454,7 @@ def _run_chain_into(opts, work):
                                           **option_properties("SingleSolidFit", opts)), 0
         timed("single", lambda: _update(last, messages, "single-solid fit failed"))
     elif opts.until != "curves":
-        for stage, proxy_name, weights in chain[1:]:
+        for stage, proxy_name, weights in chain:
             last = run_stage(stage, stage_proxy(stage, proxy_name, weights, pv.OutputPort(last, port)))
             port = 0
             if stage == opts.until:
