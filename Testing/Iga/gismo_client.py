@@ -37,6 +37,8 @@ def volume(mp, points_per_direction=5):
     """Sum over patches of the integral of det J, Gauss quadrature on each knot span (5 points per
     direction: exact for det J of cubic solids, of degree 8 per direction)."""
     x, w = np.polynomial.legendre.leggauss(points_per_direction)
+    grid = np.array(np.meshgrid(x, x, x, indexing="ij")).reshape(3, -1)  # on [-1, 1]^3
+    weights = np.einsum("i,j,k->ijk", w, w, w).reshape(-1)
     total = 0.0
     for p in range(mp.nPatches()):
         patch = mp.patch(p)
@@ -51,8 +53,6 @@ def volume(mp, points_per_direction=5):
                     lo = np.array([su[0], sv[0], sw[0]])
                     hi = np.array([su[1], sv[1], sw[1]])
                     half = (hi - lo) / 2
-                    grid = np.array(np.meshgrid(x, x, x, indexing="ij")).reshape(3, -1)
-                    weights = np.einsum("i,j,k->ijk", w, w, w).reshape(-1)
                     u = lo[:, None] + half[:, None] * (grid + 1)
                     jac = np.array(patch.deriv(u))  # 9 rows per point: d x_i / d u_j
                     for q in range(u.shape[1]):
