@@ -424,15 +424,31 @@ TEST(Fitting, SmoothFairStageKeepsValidityAndBoundariesAndLowersEq25)
   EXPECT_LT(error[1], 0.5 * error[0]);
 }
 
-// A curved image of the pillowed L-shape (17 blocks, 6 direction classes), the product's options
-// with 40 GFD iterations per problem.
+namespace
+{
+// The polycube mesh bent smoothly.
+TetMesh bent(const TetMesh& m)
+{
+  TetMesh b = m;
+  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v)
+  {
+    const Eigen::Vector3d c = m.vertices.row(v).transpose();
+    b.vertices.row(v) = Eigen::RowVector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
+      c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
+  }
+  return b;
+}
+} // namespace
+
+// A curved solid on the L-shaped polycube (17 blocks, 6 direction classes): a tet mesh of the
+// polycube bent smoothly, its map the identity, partitioned as the product partitions a mapped
+// mesh; the product's options with 40 GFD iterations per problem.
 struct CurvedLShape
 {
-  PillowedPolycube polycube = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } });
-  PillowPartitionResult partition = test::syntheticPartition(polycube.layout, 8, [](const Eigen::Vector3d& c) {
-    return Eigen::Vector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
-      c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
-  });
+  PolycubeCells cells{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  PillowedPolycube polycube = pillowPolycube(cells);
+  TetMesh domainMesh = test::polycubeTetMesh(cells, 6);
+  PillowPartitionResult partition = partitionMappedMesh(bent(domainMesh), domainMesh.vertices, polycube.layout, 8);
   PillowTopology topology = buildTopology(
     polycube.layout, std::vector<KnotVector>(polycube.layout.numClasses, KnotVector::uniformClamped(3, 5)));
   PillowFitOptions options = [] {
@@ -442,15 +458,20 @@ struct CurvedLShape
   }();
 };
 
-// The stages on a layout of more than seven blocks, the pillowed 2×1×1 box (2 cores, 10 frusta,
-// 5 direction classes), sampled from an affine image of it, E_fit alone: as on the pillowed
-// cube, each stage brings the points it moves onto the exact solids and leaves every other point
-// bit for bit. The solids tile the image (volume 2 det A), certified, and meet on the layout's
-// 31 inner faces, its 10 outer squares the boundary.
+// The stages on a layout of more than seven blocks, the pillowed 2×1×1 box (2 cores, 10 frusta, 5
+// direction classes), partitioned from a tet mesh of an affine image of it, E_fit alone: as on the
+// pillowed cube, each stage brings the points it moves onto the exact solids and leaves every other
+// point bit for bit. The solids tile the image (volume 2 det A), certified, and meet on the
+// layout's 31 inner faces, its 10 outer squares the boundary.
 TEST(Fitting, StagesReproduceAnAffineImageOfAPillowedBox)
 {
-  const PillowedPolycube box = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 } });
-  const PillowPartitionResult p = test::syntheticPartition(box.layout, 8, affine);
+  const PolycubeCells cells{ { 0, 0, 0 }, { 1, 0, 0 } };
+  const PillowedPolycube box = pillowPolycube(cells);
+  const TetMesh domainMesh = test::polycubeTetMesh(cells, 3);
+  TetMesh solid = domainMesh;
+  for (Eigen::Index v = 0; v < solid.vertices.rows(); ++v)
+    solid.vertices.row(v) = affine(domainMesh.vertices.row(v).transpose()).transpose();
+  const PillowPartitionResult p = partitionMappedMesh(solid, domainMesh.vertices, box.layout, 8);
   const PillowTopology t =
     buildTopology(box.layout, std::vector<KnotVector>(box.layout.numClasses, KnotVector::uniformClamped(3, 5)));
   const PillowFitOptions o = pureFitOptions();

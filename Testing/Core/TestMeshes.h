@@ -5,11 +5,15 @@
 
 #include "layout/BlockLayout.h"
 #include "layout/PillowLayout.h"
+#include "mesh/CubeLattice.h"
 #include "mesh/TetMesh.h"
+#include "partition/LayoutSampling.h"
 #include "partition/PillowPartition.h"
 
 #include <array>
+#include <cmath>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <vector>
 
@@ -18,37 +22,40 @@ namespace pillow
 namespace test
 {
 
-inline TetMesh unitCubeTetMesh(int n)
+inline TetMesh unitCubeTetMesh(int n) { return cubeLatticeTetMesh(n); }
+
+/// A polycube's cells (i, j, k), each an n×n×n grid of cubes split as unitCubeTetMesh's (so the
+/// tets of neighbouring cells conform); vertices at their domain points.
+inline TetMesh polycubeTetMesh(const std::vector<std::array<int, 3>>& cells, int n)
 {
-  TetMesh m;
-  m.vertices.resize((n + 1) * (n + 1) * (n + 1), 3);
-  auto vid = [&](int i, int j, int k) { return i + (n + 1) * (j + (n + 1) * k); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        m.vertices.row(vid(i, j, k)) = Eigen::RowVector3d(i, j, k) / n;
+  std::map<std::array<int, 3>, int> id; // lattice point (in 1/n units) -> vertex
+  std::vector<Eigen::RowVector3d> points;
   std::vector<std::array<int, 4>> tets;
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i)
+  const TetMesh cube = unitCubeTetMesh(n);
+  for (const auto& c : cells)
+    for (Eigen::Index t = 0; t < cube.tets.rows(); ++t)
+    {
+      std::array<int, 4> tet;
+      for (int k = 0; k < 4; ++k)
       {
-        const int c[8] = { vid(i, j, k), vid(i + 1, j, k), vid(i, j + 1, k), vid(i + 1, j + 1, k),
-          vid(i, j, k + 1), vid(i + 1, j, k + 1), vid(i, j + 1, k + 1), vid(i + 1, j + 1, k + 1) };
-        // Monotone lattice paths from corner 0 to corner 7; orientation alternates with the
-        // parity of the axis permutation.
-        const int path[6][2] = { { 1, 3 }, { 2, 3 }, { 2, 6 }, { 4, 6 }, { 4, 5 }, { 1, 5 } };
-        for (int p = 0; p < 6; ++p)
-        {
-          std::array<int, 4> t{ c[0], c[path[p][0]], c[path[p][1]], c[7] };
-          if (p % 2 == 1)
-            std::swap(t[1], t[2]);
-          tets.push_back(t);
-        }
+        const Eigen::RowVector3d x = cube.vertices.row(cube.tets(t, k));
+        const std::array<int, 3> lattice{ static_cast<int>(std::lround(x[0] * n)) + n * c[0],
+          static_cast<int>(std::lround(x[1] * n)) + n * c[1], static_cast<int>(std::lround(x[2] * n)) + n * c[2] };
+        const auto it = id.emplace(lattice, static_cast<int>(points.size())).first;
+        if (it->second == static_cast<int>(points.size()))
+          points.push_back(Eigen::RowVector3d(lattice[0], lattice[1], lattice[2]) / n);
+        tet[k] = it->second;
       }
+      tets.push_back(tet);
+    }
+  TetMesh m;
+  m.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (size_t v = 0; v < points.size(); ++v)
+    m.vertices.row(static_cast<Eigen::Index>(v)) = points[v];
   m.tets.resize(static_cast<Eigen::Index>(tets.size()), 4);
   for (size_t t = 0; t < tets.size(); ++t)
-    for (int c = 0; c < 4; ++c)
-      m.tets(static_cast<Eigen::Index>(t), c) = tets[t][c];
+    for (int k = 0; k < 4; ++k)
+      m.tets(static_cast<Eigen::Index>(t), k) = tets[t][k];
   return m;
 }
 
@@ -67,28 +74,12 @@ inline double signedVolume(const Eigen::MatrixX3d& x, const TetMesh& m, int t)
   return (b - a).dot((c - a).cross(d - a)) / 6.0;
 }
 
-/// A synthetic partition of a layout's blocks: every block meshed as unitCubeTetMesh(n) in its
-/// own parameters, with domain coordinates from the exact block map and positions place(domain).
+/// A synthetic partition of a layout's blocks: every block sampled as an n-lattice of its own
+/// parameters (sampleLayoutBlocks), with positions place(domain).
 inline PillowPartitionResult syntheticPartition(const BlockLayout& layout, int n,
   const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place)
 {
-  PillowPartitionResult p;
-  p.blocks.resize(layout.numBlocks());
-  const TetMesh m = unitCubeTetMesh(n);
-  for (int b = 0; b < layout.numBlocks(); ++b)
-  {
-    p.blocks[b].blockCoords = m.vertices;
-    p.blocks[b].mesh.tets = m.tets;
-    p.blocks[b].cubeCoords.resize(m.vertices.rows(), 3);
-    p.blocks[b].mesh.vertices.resize(m.vertices.rows(), 3);
-    for (int v = 0; v < m.vertices.rows(); ++v)
-    {
-      const Eigen::Vector3d c = layout.toDomain(b, m.vertices.row(v).transpose());
-      p.blocks[b].cubeCoords.row(v) = c.transpose();
-      p.blocks[b].mesh.vertices.row(v) = place(c).transpose();
-    }
-  }
-  return p;
+  return sampleLayoutBlocks(layout, n, place);
 }
 
 /// The same for the pillow's 7 blocks, cube coordinates from blockToCube.
