@@ -33,8 +33,6 @@ int countInvertedTets(const Eigen::MatrixX3d& x, const Tets& tets)
 
 namespace
 {
-Eigen::RowVector3d cubeCorner(int c) { return Eigen::RowVector3d(c & 1, (c >> 1) & 1, (c >> 2) & 1); }
-
 int popcount(unsigned m) { return static_cast<int>(std::bitset<8>(m).count()); }
 
 // Local index of the vertex of boundary triangle f's tet that is not on f.
@@ -62,8 +60,9 @@ TetFaceLabels boundaryFaceLabels(const TetMesh& mesh, const TetBoundary& boundar
 
 // Splits, until there are none, the inner edges with both ends on the boundary (a tet spanned
 // by boundary vertices alone cannot adapt to the boundary map) and the boundary edges inside a
-// patch with both ends on one cube edge; mask[v] = set of patches at vertex v.
-int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask)
+// patch with both ends on one cube edge; mask[v] = set of labels at vertex v, label[s] that of
+// square s.
+int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask, const std::vector<int>& label)
 {
   std::vector<std::array<int, 2>> work;
   for (int t = 0; t < splitter.tetCount(); ++t)
@@ -91,7 +90,7 @@ int splitConstrainedEdges(TetEdgeSplitter& splitter, std::vector<unsigned>& mask
     if (!(inner && common) && !(insidePatch && popcount(common) >= 2))
       continue;
     const int m = splitter.split(a, b);
-    mask.push_back(inner ? 0u : 1u << faces[0]);
+    mask.push_back(inner ? 0u : 1u << label[faces[0]]);
     ++splits;
     for (int t : splitter.vertexTets(m))
       for (int v : splitter.tet(t))
@@ -188,37 +187,37 @@ int splitEdgesOfInvertedTets(TetEdgeSplitter& splitter, std::vector<unsigned>& m
   return splits;
 }
 
-// Corners, edge chains (chord length) and patches (mean-value map, stretch-minimized in
-// stretchRounds rounds) onto the cube's boundary. Returns the patches' mean L2 stretch
-// before and after the reweighting.
-std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels,
-  const std::array<int, 8>& corner, const std::array<std::vector<int>, 12>& chain,
-  const std::vector<unsigned>& mask, int stretchRounds, Eigen::MatrixX3d& u)
+// Corners, edge chains (chord length) and squares (mean-value map, stretch-minimized in
+// stretchRounds rounds) onto the domain's boundary; corner and chain: tet-mesh vertex ids.
+// Returns the squares' mean L2 stretch before and after the reweighting.
+std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labels, const DomainBoundary& domain,
+  const std::vector<int>& corner, const std::vector<std::vector<int>>& chain, const std::vector<unsigned>& mask,
+  int stretchRounds, Eigen::MatrixX3d& u)
 {
   const int nv = static_cast<int>(mesh.vertices.rows());
   std::vector<char> placed(nv, 0);
-  for (int c = 0; c < 8; ++c)
+  for (size_t c = 0; c < corner.size(); ++c)
   {
-    u.row(corner[c]) = cubeCorner(c);
+    u.row(corner[c]) = domain.cornerPoint[c].transpose();
     placed[corner[c]] = 1;
   }
-  const auto edges = cubeEdgeCorners();
-  for (int e = 0; e < 12; ++e)
+  for (size_t e = 0; e < chain.size(); ++e)
   {
     const auto& ch = chain[e];
-    if (ch.size() < 2 || ch.front() != corner[edges[e][0]] || ch.back() != corner[edges[e][1]])
+    const auto [from, to] = domain.chainCorners[e];
+    if (ch.size() < 2 || ch.front() != corner[from] || ch.back() != corner[to])
       throw std::runtime_error("volume parameterization: edge chain " + std::to_string(e) +
-        " does not join the corners of its cube edge");
+        " does not join the corners of its edge");
     std::vector<double> s(ch.size(), 0.0);
     for (size_t i = 1; i < ch.size(); ++i)
       s[i] = s[i - 1] + (mesh.vertices.row(ch[i]) - mesh.vertices.row(ch[i - 1])).norm();
-    const Eigen::RowVector3d a = cubeCorner(edges[e][0]);
-    const int axis = edges[e][0] ^ edges[e][1]; // 1, 2 or 4
-    const int d = axis == 1 ? 0 : (axis == 2 ? 1 : 2);
+    const Eigen::RowVector3d a = domain.cornerPoint[from].transpose(), b = domain.cornerPoint[to].transpose();
+    int d = 0;
+    (b - a).cwiseAbs().maxCoeff(&d);
     for (size_t i = 1; i + 1 < ch.size(); ++i)
     {
       u.row(ch[i]) = a;
-      u(ch[i], d) = s[i] / s.back(); // the other two coordinates stay exactly 0 or 1
+      u(ch[i], d) = a[d] + s[i] / s.back() * (b[d] - a[d]); // the other two coordinates stay exact
       placed[ch[i]] = 1;
     }
   }
@@ -229,7 +228,8 @@ std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labe
 
   std::vector<char> fixed(placed);
   std::array<double, 2> stretch = { 0, 0 };
-  for (int p = 0; p < 6; ++p)
+  const int squares = static_cast<int>(domain.squareLabel.size());
+  for (int p = 0; p < squares; ++p)
   {
     std::vector<std::array<int, 3>> tris;
     for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
@@ -237,12 +237,13 @@ std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labe
         if (labels(t, k) == p)
           tris.push_back({ mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
             mesh.tets(t, kTetFaces[k][2]) });
-    const StretchMinimizingReport r = stretchMinimizingMap(mesh.vertices, tris, fixed, p / 2, stretchRounds, u);
-    stretch[0] += r.stretchBefore / 6;
-    stretch[1] += r.stretchAfter / 6;
+    const int axis = domain.squareLabel[p] / 2;
+    const StretchMinimizingReport r = stretchMinimizingMap(mesh.vertices, tris, fixed, axis, stretchRounds, u);
+    stretch[0] += r.stretchBefore / squares;
+    stretch[1] += r.stretchAfter / squares;
     for (const auto& tri : tris)
       for (int v : tri)
-        u(v, p / 2) = p % 2; // exactly on the face
+        u(v, axis) = domain.squarePlane[p]; // exactly on the square's plane
   }
   return stretch;
 }
@@ -331,13 +332,13 @@ std::vector<char> untangleFreedom(const std::vector<unsigned>& mask, bool slide)
   return freedom;
 }
 
-// Per tet: its share of the physical volume (the cube's volume 1 spread like it) and its
+// Per tet: its share of the physical volume (the domain's volume spread like it) and its
 // parameter volume over that share.
 struct VolumeShares
 {
   Eigen::VectorXd share, ratio;
 };
-VolumeShares volumeShares(const TetMesh& mesh, const Eigen::MatrixX3d& u)
+VolumeShares volumeShares(const TetMesh& mesh, const Eigen::MatrixX3d& u, double domainVolume)
 {
   const Eigen::Index nt = mesh.tets.rows();
   VolumeShares v{ Eigen::VectorXd(nt), Eigen::VectorXd(nt) };
@@ -346,23 +347,23 @@ VolumeShares volumeShares(const TetMesh& mesh, const Eigen::MatrixX3d& u)
     total += v.share[t] = signedTetVolume(mesh.vertices, mesh.tets, t);
   for (Eigen::Index t = 0; t < nt; ++t)
   {
-    v.share[t] /= total;
+    v.share[t] = v.share[t] / total * domainVolume;
     v.ratio[t] = signedTetVolume(u, mesh.tets, t) / v.share[t];
   }
   return v;
 }
 
-// Min over the tets of the parameter volume over the tet's share of the cube's volume 1.
-double minVolumeRatio(const TetMesh& mesh, const Eigen::MatrixX3d& u)
+// Min over the tets of the parameter volume over the tet's share of the domain's volume.
+double minVolumeRatio(const TetMesh& mesh, const Eigen::MatrixX3d& u, double domainVolume)
 {
-  return volumeShares(mesh, u).ratio.minCoeff();
+  return volumeShares(mesh, u, domainVolume).ratio.minCoeff();
 }
 
 // Share of the physical volume in tets whose parameter volume is below `below` of their share
-// of the cube's volume 1 (inverted ones too).
-double shareBelow(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below)
+// of the domain's volume (inverted ones too).
+double shareBelow(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below, double domainVolume)
 {
-  const VolumeShares v = volumeShares(mesh, u);
+  const VolumeShares v = volumeShares(mesh, u, domainVolume);
   double crushed = 0;
   for (Eigen::Index t = 0; t < v.ratio.size(); ++t)
     if (v.ratio[t] < below)
@@ -370,15 +371,15 @@ double shareBelow(const TetMesh& mesh, const Eigen::MatrixX3d& u, double below)
   return crushed;
 }
 
-// The boundary triangles, each in the plane of its cube face.
-std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabels& labels)
+// The boundary triangles, each in the plane of its square (label[s]: that of square s).
+std::vector<GuardTriangle> guardTriangles(const TetMesh& mesh, const TetFaceLabels& labels, const std::vector<int>& label)
 {
   std::vector<GuardTriangle> guards;
   for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
     for (int k = 0; k < 4; ++k)
       if (labels(t, k) >= 0)
         guards.push_back({ { mesh.tets(t, kTetFaces[k][0]), mesh.tets(t, kTetFaces[k][1]),
-          mesh.tets(t, kTetFaces[k][2]) }, labels(t, k) / 2 });
+          mesh.tets(t, kTetFaces[k][2]) }, label[labels(t, k)] / 2 });
   return guards;
 }
 } // namespace
@@ -389,47 +390,54 @@ namespace
 // refinement goes on through a round that leaves a few more than the best one so far.
 // harmonicOnly: stop after the harmonic map, measured (crushedVolumeShare).
 VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& boundary,
-  const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options, bool persistent,
+  const DomainBoundary& domain, const VolumeParameterizationOptions& options, bool persistent,
   bool harmonicOnly = false)
 {
   const auto nf = boundary.surface.triangles.rows();
-  if (static_cast<Eigen::Index>(segmentation.patchOfTriangle.size()) != nf)
+  if (static_cast<Eigen::Index>(domain.squareOfTriangle.size()) != nf)
     throw std::runtime_error("volume parameterization: the segmentation has " +
-      std::to_string(segmentation.patchOfTriangle.size()) + " triangle labels for " +
+      std::to_string(domain.squareOfTriangle.size()) + " triangle labels for " +
       std::to_string(nf) + " boundary triangles");
-  for (int p : segmentation.patchOfTriangle)
-    if (p < 0 || p > 5)
-      throw std::runtime_error("volume parameterization: patch id " + std::to_string(p) + " outside 0..5");
+  const int squares = static_cast<int>(domain.squareLabel.size());
+  for (int p : domain.squareOfTriangle)
+    if (p < 0 || p >= squares)
+      throw std::runtime_error("volume parameterization: patch id " + std::to_string(p) + " outside 0.." +
+        std::to_string(squares - 1));
+  const std::vector<int>& label = domain.squareLabel;
+  const double volume = domain.volume;
 
   // Everything below works on tet-mesh vertex ids.
-  std::array<int, 8> corner;
-  for (int c = 0; c < 8; ++c)
-    corner[c] = boundary.tetVertex(segmentation.cornerVertex[c]);
-  std::array<std::vector<int>, 12> chain;
-  for (int e = 0; e < 12; ++e)
-    for (int v : segmentation.edgeChain[e])
+  std::vector<int> corner;
+  for (int v : domain.cornerVertex)
+    corner.push_back(boundary.tetVertex(v));
+  std::vector<std::vector<int>> chain(domain.chains.size());
+  for (size_t e = 0; e < domain.chains.size(); ++e)
+    for (int v : domain.chains[e])
       chain[e].push_back(boundary.tetVertex(v));
 
-  TetFaceLabels labels = boundaryFaceLabels(mesh, boundary, segmentation.patchOfTriangle);
+  // Face labels are squares; the masks hold the labels (directions) at each vertex, since what
+  // may move, and which edges cannot adapt, depends on the planes a vertex lies on.
+  TetFaceLabels labels = boundaryFaceLabels(mesh, boundary, domain.squareOfTriangle);
   std::vector<unsigned> mask(static_cast<size_t>(mesh.vertices.rows()), 0u);
   for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
     for (int k = 0; k < 4; ++k)
       if (labels(t, k) >= 0)
         for (int c = 0; c < 3; ++c)
-          mask[mesh.tets(t, kTetFaces[k][c])] |= 1u << labels(t, k);
+          mask[mesh.tets(t, kTetFaces[k][c])] |= 1u << label[labels(t, k)];
 
   VolumeParameterization out;
   TetEdgeSplitter splitter(mesh, labels);
   if (options.splitConstrainedEdges)
   {
-    out.splitEdges = splitConstrainedEdges(splitter, mask);
+    out.splitEdges = splitConstrainedEdges(splitter, mask, label);
     out.splitInnerFaces = splitConstrainedFaces(splitter, mask);
   }
   out.mesh = splitter.mesh();
   labels = splitter.faceLabels();
 
   out.cubeCoords = Eigen::MatrixX3d::Zero(out.mesh.vertices.rows(), 3);
-  const auto stretch = mapBoundary(out.mesh, labels, corner, chain, mask, options.stretchRounds, out.cubeCoords);
+  const auto stretch =
+    mapBoundary(out.mesh, labels, domain, corner, chain, mask, options.stretchRounds, out.cubeCoords);
   out.faceStretchMeanValue = stretch[0];
   out.faceStretch = stretch[1];
 
@@ -443,7 +451,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     onBoundary[v] = mask[v] != 0;
   harmonicInterior(out.mesh, onBoundary, out.cubeCoords);
   out.invertedHarmonic = countInvertedTets(out.cubeCoords, out.mesh.tets);
-  out.crushedShare = out.crushedShareKept = shareBelow(out.mesh, out.cubeCoords, options.crushedBelow);
+  out.crushedShare = out.crushedShareKept = shareBelow(out.mesh, out.cubeCoords, options.crushedBelow, volume);
   if (harmonicOnly)
     return out;
 
@@ -457,7 +465,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     labels = splitter.faceLabels();
     const std::vector<char> freedom = untangleFreedom(mask, options.slideBoundary);
     const std::vector<GuardTriangle> guards =
-      options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
+      options.slideBoundary ? guardTriangles(out.mesh, labels, label) : std::vector<GuardTriangle>{};
     UntangleReport r = untangleTets(out.mesh.tets, out.cubeCoords, freedom, untangle, guards);
     // A handful of inverted tets the refinement below removes more cheaply than a global run,
     // whose solves gain nothing on so few (MEASUREMENTS.md, GlobalUntangle); in the last round
@@ -497,7 +505,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     out.mesh = splitter.mesh();
   }
   labels = splitter.faceLabels();
-  out.minVolumeRatioBefore = out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords);
+  out.minVolumeRatioBefore = out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords, volume);
   if (options.distortionIterations > 0 && out.untangle.invertedAfter == 0 &&
       out.crushedShareKept >= options.distortionAbove)
   {
@@ -508,14 +516,14 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
     distortion.maxIterations = options.distortionIterations;
     distortion.patience = distortion.maxSolves;
     const std::vector<GuardTriangle> guards =
-      options.slideBoundary ? guardTriangles(out.mesh, labels) : std::vector<GuardTriangle>{};
+      options.slideBoundary ? guardTriangles(out.mesh, labels, label) : std::vector<GuardTriangle>{};
     Eigen::MatrixX3d lowered = out.cubeCoords;
     const FoldoverFreeReport d = foldoverFreeMap(out.mesh.tets, out.mesh.vertices, lowered,
       untangleFreedom(mask, options.slideBoundary), guards, distortion);
     if (d.invertedAfter == 0 && d.flippedGuards == 0 && d.minDet > 0)
     {
       out.cubeCoords.swap(lowered);
-      out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords);
+      out.minVolumeRatio = minVolumeRatio(out.mesh, out.cubeCoords, volume);
       out.distortionLowered = true;
     }
   }
@@ -529,6 +537,12 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
 
 VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
+{
+  return parameterizeDomain(mesh, boundary, cubeDomainBoundary(segmentation), options);
+}
+
+VolumeParameterization parameterizeDomain(const TetMesh& mesh, const TetBoundary& boundary,
+  const DomainBoundary& domain, const VolumeParameterizationOptions& options)
 {
   // The stretch-minimized boundary map asks more of the harmonic interior, and untangling can
   // fail where it succeeds with the mean-value map (ref. [20]); the persistent untangling
@@ -551,7 +565,7 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
   double firstCrushed = 0;
   for (size_t t = 0; t < tries.size(); ++t)
   {
-    VolumeParameterization p = parameterizeWith(mesh, boundary, segmentation, *tries[t].first, tries[t].second);
+    VolumeParameterization p = parameterizeWith(mesh, boundary, domain, *tries[t].first, tries[t].second);
     p.persistentRetry = tries[t].second;
     p.meanValueFallback = tries[t].first == &meanValue;
     if (t == 0)
@@ -568,7 +582,7 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
 double crushedVolumeShare(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options)
 {
-  return parameterizeWith(mesh, boundary, segmentation, options, false, true).crushedShare;
+  return parameterizeWith(mesh, boundary, cubeDomainBoundary(segmentation), options, false, true).crushedShare;
 }
 
 } // namespace pillow

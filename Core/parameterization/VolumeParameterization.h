@@ -3,7 +3,8 @@
 // p onto its cube face (axis p/2, side p%2) by the mean-value convex-combination map
 // (MeanValueMap.h), the interior by the discrete harmonic map (P1 finite-element Laplacian,
 // i.e. cotangent weights; linear precision), then untangling (Untangle.h) of the tets the
-// harmonic map inverts, globally (FoldoverFreeMap.h) where the local untangling stalls.
+// harmonic map inverts, globally (FoldoverFreeMap.h) where the local untangling stalls. The
+// same onto a polycube (parameterizeDomain): its boundary squares in place of the cube faces.
 //
 //   VolumeParameterization p = parameterizeVolume(mesh, boundaryOfTetMesh(mesh), segmentation);
 //   p.mesh, p.cubeCoords (one row per vertex of p.mesh), p.untangle.invertedAfter == 0 on success
@@ -14,6 +15,7 @@
 #include "parameterization/FoldoverFreeMap.h"
 #include "parameterization/Untangle.h"
 #include "segmentation/CubeSegmentation.h"
+#include "segmentation/DomainBoundary.h"
 
 #include <vector>
 
@@ -89,7 +91,8 @@ struct VolumeParameterization
                                     // of the split edges
   Eigen::MatrixX3d cubeCoords;      // per vertex of mesh: the point of [0,1]^3
   TetBoundary boundary;             // boundary of mesh (BoundarySurface.h)
-  std::vector<int> patchOfTriangle; // per triangle of boundary.surface: patch 0..5
+  std::vector<int> patchOfTriangle; // per triangle of boundary.surface: patch 0..5 (onto a
+                                    // polycube, parameterizeDomain: its square)
   int splitEdges = 0;               // edges split by splitConstrainedEdges
   int splitInnerFaces = 0;          // inner faces on one patch split by splitConstrainedEdges
   int splitFaces = 0;               // cap faces split by splitConstrainedEdges
@@ -121,6 +124,11 @@ struct VolumeParameterization
 /// the segmentation does not fit the mesh.
 VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary& boundary,
   const CubeSegmentation& segmentation, const VolumeParameterizationOptions& options = {});
+
+/// The same onto any domain bounded by axis-aligned squares (DomainBoundary.h: a polycube's),
+/// the options' volume shares taken of the domain's volume; patchOfTriangle then holds squares.
+VolumeParameterization parameterizeDomain(const TetMesh& mesh, const TetBoundary& boundary,
+  const DomainBoundary& domain, const VolumeParameterizationOptions& options = {});
 
 /// VolumeParameterization::crushedShare of parameterizeVolume's first try, without the
 /// untangling: what the harmonic map makes of a segmentation, for choosing among several.

@@ -427,16 +427,10 @@ TEST(Fitting, SmoothFairStageKeepsValidityAndBoundariesAndLowersEq25)
 namespace
 {
 // The polycube mesh bent smoothly.
-TetMesh bent(const TetMesh& m)
+Eigen::Vector3d bend(const Eigen::Vector3d& c)
 {
-  TetMesh b = m;
-  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v)
-  {
-    const Eigen::Vector3d c = m.vertices.row(v).transpose();
-    b.vertices.row(v) = Eigen::RowVector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
-      c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
-  }
-  return b;
+  return Eigen::Vector3d(c[0] + 0.06 * std::sin(M_PI * c[1]), c[1] + 0.05 * std::sin(M_PI * c[2]),
+    c[2] + 0.04 * std::sin(M_PI * c[0]) * c[1]);
 }
 } // namespace
 
@@ -448,7 +442,7 @@ struct CurvedLShape
   PolycubeCells cells{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
   PillowedPolycube polycube = pillowPolycube(cells);
   TetMesh domainMesh = test::polycubeTetMesh(cells, 6);
-  PillowPartitionResult partition = partitionMappedMesh(bent(domainMesh), domainMesh.vertices, polycube.layout, 8);
+  PillowPartitionResult partition = partitionMappedMesh(test::placedMesh(domainMesh, bend), domainMesh.vertices, polycube.layout, 8);
   PillowTopology topology = buildTopology(
     polycube.layout, std::vector<KnotVector>(polycube.layout.numClasses, KnotVector::uniformClamped(3, 5)));
   PillowFitOptions options = [] {
@@ -468,10 +462,8 @@ TEST(Fitting, StagesReproduceAnAffineImageOfAPillowedBox)
   const PolycubeCells cells{ { 0, 0, 0 }, { 1, 0, 0 } };
   const PillowedPolycube box = pillowPolycube(cells);
   const TetMesh domainMesh = test::polycubeTetMesh(cells, 3);
-  TetMesh solid = domainMesh;
-  for (Eigen::Index v = 0; v < solid.vertices.rows(); ++v)
-    solid.vertices.row(v) = affine(domainMesh.vertices.row(v).transpose()).transpose();
-  const PillowPartitionResult p = partitionMappedMesh(solid, domainMesh.vertices, box.layout, 8);
+  const PillowPartitionResult p =
+    partitionMappedMesh(test::placedMesh(domainMesh, affine), domainMesh.vertices, box.layout, 8);
   const PillowTopology t =
     buildTopology(box.layout, std::vector<KnotVector>(box.layout.numClasses, KnotVector::uniformClamped(3, 5)));
   const PillowFitOptions o = pureFitOptions();

@@ -23,22 +23,6 @@ const Eigen::Vector3d kT(0.4, -0.7, 2.0);
 
 Eigen::Vector3d affineImage(const Eigen::Vector3d& x) { return kA * x + kT; }
 
-TetMesh affineSolid(const TetMesh& domainMesh)
-{
-  TetMesh m = domainMesh;
-  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v)
-    m.vertices.row(v) = affineImage(domainMesh.vertices.row(v).transpose()).transpose();
-  return m;
-}
-
-double latticeVolume(const Eigen::MatrixX3d& x, const TetMesh& m)
-{
-  double v = 0;
-  for (Eigen::Index t = 0; t < m.tets.rows(); ++t)
-    v += test::signedVolume(x, m, static_cast<int>(t));
-  return v;
-}
-
 struct SampledPolycube
 {
   double maxPlacementError = 0; // of lattice vertices from the affine image of their domain point
@@ -52,7 +36,7 @@ SampledPolycube sample(const PolycubeCells& cells, int meshCells, int n, const s
 {
   const PillowedPolycube p = pillowPolycube(cells);
   const TetMesh domainMesh = test::polycubeTetMesh(cells, meshCells);
-  const PillowPartitionResult r = partitionMappedMesh(affineSolid(domainMesh), domainMesh.vertices, p.layout, n);
+  const PillowPartitionResult r = partitionMappedMesh(test::placedMesh(domainMesh, affineImage), domainMesh.vertices, p.layout, n);
   EXPECT_EQ(static_cast<int>(r.blocks.size()), p.layout.numBlocks());
   SampledPolycube s;
   const std::vector<BSplineSolid> exact = layoutSolids(p.layout);
@@ -68,7 +52,7 @@ SampledPolycube sample(const PolycubeCells& cells, int meshCells, int n, const s
       s.maxPlacementError = std::max(s.maxPlacementError, (sv.mesh.vertices.row(v).transpose() - affineImage(x)).norm());
       points.insert({ std::llround(x[0] * 1e9), std::llround(x[1] * 1e9), std::llround(x[2] * 1e9) });
     }
-    const double v = latticeVolume(sv.cubeCoords, sv.mesh);
+    const double v = test::tetMeshVolume(sv.cubeCoords, sv.mesh);
     s.domainVolume += v;
     if (planarBlocks.count(b))
       s.maxPlanarVolumeError = std::max(s.maxPlanarVolumeError, std::abs(v - assessQuality({ exact[b] }).volume));

@@ -74,6 +74,24 @@ inline double signedVolume(const Eigen::MatrixX3d& x, const TetMesh& m, int t)
   return (b - a).dot((c - a).cross(d - a)) / 6.0;
 }
 
+/// The mesh with every vertex moved to place(vertex).
+inline TetMesh placedMesh(const TetMesh& m, const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place)
+{
+  TetMesh out = m;
+  for (Eigen::Index v = 0; v < m.vertices.rows(); ++v)
+    out.vertices.row(v) = place(m.vertices.row(v).transpose()).transpose();
+  return out;
+}
+
+/// The volume of the mesh's tets with vertex positions x.
+inline double tetMeshVolume(const Eigen::MatrixX3d& x, const TetMesh& m)
+{
+  double v = 0;
+  for (Eigen::Index t = 0; t < m.tets.rows(); ++t)
+    v += signedVolume(x, m, static_cast<int>(t));
+  return v;
+}
+
 /// A synthetic partition of a layout's blocks: every block sampled as an n-lattice of its own
 /// parameters (sampleLayoutBlocks), with positions place(domain).
 inline PillowPartitionResult syntheticPartition(const BlockLayout& layout, int n,
