@@ -38,7 +38,7 @@ PillowPartitionResult sampleLayoutBlocks(const BlockLayout& layout, int n,
 int layoutSamplesPerEdge(const TetMesh& mesh, const BlockLayout& layout)
 {
   const double perBlock = static_cast<double>(mesh.vertices.rows()) / std::max(1, layout.numBlocks());
-  return std::clamp(static_cast<int>(std::lround(std::cbrt(perBlock))) - 1, 4, 32);
+  return std::clamp(static_cast<int>(std::lround(std::cbrt(perBlock))) - 1, 12, 32);
 }
 
 PillowPartitionResult partitionMappedMesh(const TetMesh& mesh, const Eigen::MatrixX3d& domain,

@@ -26,7 +26,8 @@ PillowPartitionResult sampleLayoutBlocks(const BlockLayout& layout, int n,
   const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& physicalAt);
 
 /// Lattice cubes per block edge so that the blocks' lattice vertices are about as many as the
-/// mesh's vertices, at least 4 and at most 32.
+/// mesh's vertices, at most 32 and at least 12: fewer data points along a block edge than its
+/// control points leave the fit to the fairness term (a coarse mesh on many blocks).
 int layoutSamplesPerEdge(const TetMesh& mesh, const BlockLayout& layout);
 
 /// mesh: positively oriented tets; domain: per vertex its domain point, a map without inverted

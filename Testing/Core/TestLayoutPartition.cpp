@@ -102,10 +102,10 @@ TEST(LayoutSampling, AffineImagesOfPolycubesWithConcaveEdges)
 TEST(LayoutSampling, SamplesFollowTheMeshDensity)
 {
   const PillowedPolycube p = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 } });
-  EXPECT_EQ(layoutSamplesPerEdge(test::polycubeTetMesh({ { 0, 0, 0 }, { 1, 0, 0 } }, 2), p.layout), 4);
+  EXPECT_EQ(layoutSamplesPerEdge(test::polycubeTetMesh({ { 0, 0, 0 }, { 1, 0, 0 } }, 2), p.layout), 12);
   TetMesh many;
-  many.vertices.resize(12 * 11 * 11 * 11, 3);
-  EXPECT_EQ(layoutSamplesPerEdge(many, p.layout), 10);
+  many.vertices.resize(12 * 21 * 21 * 21, 3);
+  EXPECT_EQ(layoutSamplesPerEdge(many, p.layout), 20);
   many.vertices.resize(12 * 100 * 100 * 100, 3);
   EXPECT_EQ(layoutSamplesPerEdge(many, p.layout), 32);
 }
