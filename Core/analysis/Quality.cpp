@@ -1,5 +1,6 @@
 #include "analysis/Quality.h"
 
+#include "analysis/CertifiedScaledJacobian.h"
 #include "base/GaussLegendre.h"
 #include "base/JsonText.h"
 #include "spline/Bernstein.h"
@@ -7,8 +8,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -35,7 +38,7 @@ namespace
 // any number of threads.
 struct ElementResult
 {
-  double minSJ = 0;
+  ElementScaledJacobian sj; // its least sampled SJ and its root bound, for the certified minimum
   double weightedDet = 0;   // Gauss: sum w |det J|
   double weightedSJ = 0;    // Gauss: sum w SJ |det J|
   double weightedLowSJ = 0; // Gauss: sum w |det J| over SJ in (0, 0.2]
@@ -105,6 +108,14 @@ std::array<Eigen::MatrixXd, 3> jacobianOnGrid(const std::array<ControlPoints, 3>
   return H;
 }
 
+// A number as a reader writes it (6 significant digits), for the sampling text.
+std::string shortNumber(double v)
+{
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
 Eigen::Matrix3d jacobianAt(const std::array<Eigen::MatrixXd, 3>& H, int q)
 {
   Eigen::Matrix3d J;
@@ -128,7 +139,15 @@ ElementResult assessElement(const PatchContext& pc, int flatElement, const Gauss
 
   const std::array<Eigen::MatrixXd, 3> Hg = jacobianOnGrid(D, e.degree, pc.gauss);
   const int n = static_cast<int>(gauss.nodes.size());
-  r.minSJ = std::numeric_limits<double>::infinity();
+  r.sj.element = idx;
+  r.sj.sampled = std::numeric_limits<double>::infinity();
+  auto sample = [&r](double sj, const Eigen::Vector3d& at) {
+    if (sj < r.sj.sampled)
+    {
+      r.sj.sampled = sj;
+      r.sj.sampledAt = at;
+    }
+  };
   for (int q2 = 0, q = 0; q2 < n; ++q2)
     for (int q1 = 0; q1 < n; ++q1)
       for (int q0 = 0; q0 < n; ++q0, ++q)
@@ -137,7 +156,7 @@ ElementResult assessElement(const PatchContext& pc, int flatElement, const Gauss
         const double sj = scaledJacobian(J);
         const double w = gauss.weights[q0] * gauss.weights[q1] * gauss.weights[q2] * box *
           std::abs(jacobianDeterminant(J));
-        r.minSJ = std::min(r.minSJ, sj);
+        sample(sj, Eigen::Vector3d(gauss.nodes[q0], gauss.nodes[q1], gauss.nodes[q2]));
         r.weightedDet += w;
         r.weightedSJ += w * sj;
         if (sj > 0 && sj <= 0.2)
@@ -145,7 +164,7 @@ ElementResult assessElement(const PatchContext& pc, int flatElement, const Gauss
       }
   const std::array<Eigen::MatrixXd, 3> Hn = jacobianOnGrid(D, e.degree, pc.nodes);
   for (int q = 0; q < 27; ++q)
-    r.minSJ = std::min(r.minSJ, scaledJacobian(jacobianAt(Hn, q)));
+    sample(scaledJacobian(jacobianAt(Hn, q)), 0.5 * Eigen::Vector3d(q % 3, q / 3 % 3, q / 9));
   if (r.cert.sign == JacobianSign::NonPositive)
   {
     // The certificate's witness point joins the samples, so min SJ <= 0 whenever a negative
@@ -157,8 +176,9 @@ ElementResult assessElement(const PatchContext& pc, int flatElement, const Gauss
       --deg[d];
       J.col(d) = evaluateBernstein3(D[d], deg, r.cert.minPoint).transpose();
     }
-    r.minSJ = std::min(r.minSJ, scaledJacobian(J));
+    sample(scaledJacobian(J), r.cert.minPoint);
   }
+  r.sj.lowerBound = scaledJacobianLowerBound(det.coefs, D);
   // Integral of a Bernstein polynomial over [0,1]^3: the mean of its coefficients.
   r.volume = r.cert.sign == JacobianSign::Positive ? det.coefs.mean() * box : r.weightedDet;
   return r;
@@ -172,6 +192,10 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
     throw std::invalid_argument("assessQuality: no patches");
   if (options.gaussPoints < 1 || options.maxSubdivision < 0)
     throw std::invalid_argument("assessQuality: gaussPoints must be >= 1 and maxSubdivision >= 0");
+  if (!(options.scaledJacobianGap >= 0) || options.scaledJacobianMaxDepth < 0 ||
+    options.scaledJacobianMaxBoxes < 1)
+    throw std::invalid_argument("assessQuality: scaledJacobianGap and scaledJacobianMaxDepth must be "
+      ">= 0 and scaledJacobianMaxBoxes >= 1");
   for (size_t i = 0; i < patches.size(); ++i)
     if (!patches[i].isConsistent())
       throw std::invalid_argument("assessQuality: patch " + std::to_string(i) +
@@ -201,6 +225,7 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
         const int patch = static_cast<int>(
           std::upper_bound(firstElement.begin(), firstElement.end(), g) - firstElement.begin()) - 1;
         results[g] = assessElement(ctx[patch], g - firstElement[patch], gauss, options.maxSubdivision);
+        results[g].sj.patch = patch;
       }
   };
   int nThreads = options.threads > 0 ? options.threads
@@ -215,12 +240,15 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
 
   QualityReport q;
   q.elements = total;
-  q.minScaledJacobian = std::numeric_limits<double>::infinity();
+  q.sampledMinScaledJacobian = std::numeric_limits<double>::infinity();
   q.jacobianLowerBound = std::numeric_limits<double>::infinity();
   double weightedDet = 0, weightedSJ = 0, weightedLow = 0;
+  std::vector<ElementScaledJacobian> elements;
+  elements.reserve(results.size());
   for (const ElementResult& r : results)
   {
-    q.minScaledJacobian = std::min(q.minScaledJacobian, r.minSJ);
+    q.sampledMinScaledJacobian = std::min(q.sampledMinScaledJacobian, r.sj.sampled);
+    elements.push_back(r.sj);
     q.jacobianLowerBound = std::min(q.jacobianLowerBound, r.cert.lowerBound);
     q.maxCertificateDepth = std::max(q.maxCertificateDepth, r.cert.depth);
     weightedDet += r.weightedDet;
@@ -237,15 +265,40 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
   q.avgScaledJacobian = weightedDet > 0 ? weightedSJ / weightedDet : 0.0;
   q.lowSJVolumeRatio = weightedDet > 0 ? weightedLow / weightedDet : 0.0;
   q.certifiedPositive = q.uncertifiedElements == 0;
-  q.sampling = "per Bezier element the grid {0, 1/2, 1}^3 (corners, edge midpoints, face "
-    "centres, centre), the " + std::to_string(options.gaussPoints) + "^3 Gauss-Legendre points, "
-    "and each point where the certificate found det J <= 0";
+
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<SolidExtraction> ops(patches.size());
+  for (size_t i = 0; i < patches.size(); ++i)
+    ops[i] = ctx[i].ops;
+  const ScaledJacobianMinimum m = certifyMinimumScaledJacobian(patches, ops, elements, options);
+  q.scaledJacobianSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  q.minScaledJacobian = m.best;
+  q.minScaledJacobianLower = m.lower;
+  q.minScaledJacobianPatch = m.patch;
+  q.minScaledJacobianElement = m.element;
+  q.minScaledJacobianAt = m.at;
+  q.scaledJacobianRefinedElements = m.refinedElements;
+  q.scaledJacobianBoxes = m.boxes;
+  q.sampling = "min_scaled_jacobian: the least value found and min_scaled_jacobian_lower a "
+    "certified bound below it (Bernstein coefficients of det J over bounds of |H_u||H_v||H_w| on "
+    "de Casteljau sub-boxes, refined until the two are within " + shortNumber(options.scaledJacobianGap) +
+    "); the values at the sub-boxes' corners and centres and per Bezier element at the grid "
+    "{0, 1/2, 1}^3, the " + std::to_string(options.gaussPoints) + "^3 Gauss-Legendre points and "
+    "each point where the certificate found det J <= 0 (min_scaled_jacobian_sampled: these "
+    "samples alone); avg_scaled_jacobian and low_sj_volume_ratio: the Gauss-Legendre quadrature";
   return q;
 }
 
 std::string qualityJson(const QualityReport& q)
 {
+  const std::array<int, 3>& el = q.minScaledJacobianElement;
   return std::string("{") + "\"min_scaled_jacobian\":" + jsonNumber(q.minScaledJacobian) +
+    ",\"min_scaled_jacobian_lower\":" + jsonNumber(q.minScaledJacobianLower) +
+    ",\"min_scaled_jacobian_at\":{\"patch\":" + std::to_string(q.minScaledJacobianPatch) +
+    ",\"element\":[" + std::to_string(el[0]) + "," + std::to_string(el[1]) + "," + std::to_string(el[2]) +
+    "],\"uvw\":[" + jsonNumber(q.minScaledJacobianAt[0]) + "," + jsonNumber(q.minScaledJacobianAt[1]) +
+    "," + jsonNumber(q.minScaledJacobianAt[2]) + "]}" +
+    ",\"min_scaled_jacobian_sampled\":" + jsonNumber(q.sampledMinScaledJacobian) +
     ",\"avg_scaled_jacobian\":" + jsonNumber(q.avgScaledJacobian) +
     ",\"low_sj_volume_ratio\":" + jsonNumber(q.lowSJVolumeRatio) +
     ",\"certified_positive\":" + (q.certifiedPositive ? "true" : "false") +

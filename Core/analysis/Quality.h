@@ -1,5 +1,6 @@
 // Quality of B-spline solids: det J and scaled Jacobian, the certified sign of det J on every
-// Bézier element, and the statistics of the contract's `quality` object.
+// Bézier element, the certified minimum scaled Jacobian (analysis/CertifiedScaledJacobian) and
+// the statistics of the contract's `quality` object.
 #pragma once
 
 #include "spline/BSpline.h"
@@ -21,19 +22,30 @@ struct QualityOptions
   int maxSubdivision = 6;  // de Casteljau subdivision depth per element for the certificate
   int gaussPoints = 4;     // Gauss–Legendre points per direction per element
   int threads = 0;         // worker threads over elements; 0: std::thread::hardware_concurrency()
+  double scaledJacobianGap = 0.005; // the certified min SJ: best - lower <= this
+  int scaledJacobianMaxDepth = 30;  // binary splits of an element's boxes in that search
+  int scaledJacobianMaxBoxes = 20000; // boxes per element in that search (then the gap may stay wider)
 };
 
 struct QualityReport
 {
-  double minScaledJacobian = 0;  // sampled per element: {0,1/2,1}^3 and the Gauss points
+  double minScaledJacobian = 0;  // the least SJ found (attained at minScaledJacobianAt)
+  double minScaledJacobianLower = 0; // certified: SJ >= this everywhere, within the gap of the min
+  int minScaledJacobianPatch = 0;
+  std::array<int, 3> minScaledJacobianElement{}; // element index per direction in that patch
+  Eigen::Vector3d minScaledJacobianAt = Eigen::Vector3d::Zero(); // the patch's parameters
+  double sampledMinScaledJacobian = 0; // the least SJ at the samples alone (as reported before)
+  int scaledJacobianRefinedElements = 0; // elements whose boxes the certified search subdivided
+  long long scaledJacobianBoxes = 0;     // sub-boxes it examined
+  double scaledJacobianSeconds = 0;    // time of the certified search (not in qualityJson)
   double avgScaledJacobian = 0;  // volume-weighted (Gauss quadrature of SJ·|det J|)
-  double lowSJVolumeRatio = 0;   // share of volume with SJ in (0, 0.2]
+  double lowSJVolumeRatio = 0;   // share of volume with SJ in (0, 0.2] (Gauss quadrature)
   double volume = 0;             // ∫|det J|: exact on certified elements, else Gauss
   bool certifiedPositive = false; // det J > 0 proven on every Bézier element
   int elements = 0;
   int uncertifiedElements = 0;   // elements where positivity could not be proven
   int negativeElements = 0;      // elements with a point where det J <= 0 was found
-  std::string sampling;          // how minScaledJacobian was sampled
+  std::string sampling;          // how the minimum and the statistics were found
   double jacobianLowerBound = 0; // certified: det J >= this everywhere (min over all elements)
   int maxCertificateDepth = 0;   // deepest subdivision the certificate needed
 };

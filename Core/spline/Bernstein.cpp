@@ -101,6 +101,32 @@ void subdivideBernstein3(const double* coefs, const std::array<int, 3>& p, int d
   }
 }
 
+std::array<double, 3> largestBernsteinDifferences(const double* x, const std::array<int, 3>& N, int order)
+{
+  // Along d the differences of one slab (fixed later indices) start at contiguous indices, all
+  // but the last `order` layers of the slab, so each slab is one vectorized pass: this runs for
+  // every piece of every certificate, in the validity checks' inner loops, where a scalar loop
+  // would weigh on the whole solids stage.
+  using Segment = Eigen::Map<const Eigen::ArrayXd>;
+  std::array<double, 3> dmax{ 0, 0, 0 };
+  const int total = (N[0] + 1) * (N[1] + 1) * (N[2] + 1);
+  for (int d = 0; d < 3; ++d)
+  {
+    const int lower = d == 0 ? 1 : (d == 1 ? N[0] + 1 : (N[0] + 1) * (N[1] + 1));
+    const int block = lower * (N[d] + 1), length = lower * (N[d] + 1 - order);
+    if (length <= 0)
+      continue;
+    for (int base = 0; base < total; base += block)
+    {
+      const Segment x0(x + base, length), x1(x + base + lower, length);
+      const double m = order == 2 ? (Segment(x + base + 2 * lower, length) - 2 * x1 + x0).abs().maxCoeff()
+                                  : (x1 - x0).abs().maxCoeff();
+      dmax[d] = std::max(dmax[d], m);
+    }
+  }
+  return dmax;
+}
+
 std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::MatrixXd& coefs,
   const std::array<int, 3>& p, int dir, double t)
 {

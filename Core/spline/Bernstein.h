@@ -24,4 +24,10 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::Mat
 void subdivideBernstein3(const double* coefs, const std::array<int, 3>& degree, int dir, double t,
   double* left, double* right, std::vector<double>& scratch);
 
+/// The largest |difference| of the given order (1 or 2) of one component's coefficients along
+/// each direction: how far the polynomial is from constant (order 1) or from linear (order 2)
+/// there, to choose where to subdivide.
+std::array<double, 3> largestBernsteinDifferences(const double* coefs, const std::array<int, 3>& degree,
+  int order);
+
 } // namespace pillow

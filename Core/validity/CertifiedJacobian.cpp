@@ -57,40 +57,13 @@ int flat(const std::array<int, 3>& N, int a, int b, int c)
   return a + (N[0] + 1) * (b + (N[1] + 1) * c);
 }
 
-// The largest |difference| of the given order (1 or 2) along each direction. Along d the
-// differences of one slab (fixed later indices) start at contiguous indices, all but the last
-// `order` layers of the slab, so each slab is one vectorized pass: this runs for every piece
-// of every certificate, in the validity checks' inner loops, where a scalar loop would weigh
-// on the whole solids stage.
-std::array<double, 3> largestDifferences(const double* x, const std::array<int, 3>& N, int order)
-{
-  using Segment = Eigen::Map<const Eigen::ArrayXd>;
-  std::array<double, 3> dmax{ 0, 0, 0 };
-  const int total = count(N);
-  for (int d = 0; d < 3; ++d)
-  {
-    const int lower = d == 0 ? 1 : (d == 1 ? N[0] + 1 : (N[0] + 1) * (N[1] + 1));
-    const int block = lower * (N[d] + 1), length = lower * (N[d] + 1 - order);
-    if (length <= 0)
-      continue;
-    for (int base = 0; base < total; base += block)
-    {
-      const Segment x0(x + base, length), x1(x + base + lower, length);
-      const double m = order == 2 ? (Segment(x + base + 2 * lower, length) - 2 * x1 + x0).abs().maxCoeff()
-                                  : (x1 - x0).abs().maxCoeff();
-      dmax[d] = std::max(dmax[d], m);
-    }
-  }
-  return dmax;
-}
-
 // Split direction of a piece: the largest second difference of the coefficients (the
 // coefficient-to-value gap shrinks fastest there), else the largest first difference.
 int splitDirection(const double* x, const std::array<int, 3>& N)
 {
-  std::array<double, 3> score = largestDifferences(x, N, 2);
+  std::array<double, 3> score = largestBernsteinDifferences(x, N, 2);
   if (!(*std::max_element(score.begin(), score.end()) > 0))
-    score = largestDifferences(x, N, 1);
+    score = largestBernsteinDifferences(x, N, 1);
   return static_cast<int>(std::max_element(score.begin(), score.end()) - score.begin());
 }
 

@@ -201,7 +201,11 @@ TEST(Quality, JsonCarriesTheContractFields)
   EXPECT_EQ(jsonField(json, "elements"), 7.0);
   EXPECT_EQ(jsonField(json, "negative_elements"), 0.0);
   EXPECT_NE(json.find("\"certified_positive\":true"), std::string::npos);
-  EXPECT_NE(json.find("\"sampling\":\"per Bezier element"), std::string::npos);
+  EXPECT_EQ(jsonField(json, "min_scaled_jacobian_lower"), q.minScaledJacobianLower);
+  EXPECT_EQ(jsonField(json, "min_scaled_jacobian_sampled"), q.sampledMinScaledJacobian);
+  EXPECT_EQ(jsonField(json, "patch"), q.minScaledJacobianPatch);
+  EXPECT_NE(json.find("\"min_scaled_jacobian_at\":{\"patch\":"), std::string::npos);
+  EXPECT_NE(json.find("\"sampling\":\"min_scaled_jacobian: the least value found"), std::string::npos);
 }
 
 TEST(Quality, InconsistentPatchIsRejected)
