@@ -37,10 +37,28 @@ void addColumn(vtkTable* table, const char* name, T value)
   table->AddColumn(a);
 }
 
-// The contract's quality object (report.json `quality`) plus volume and element counts.
+template <typename ArrayT, typename T>
+void addTupleColumn(vtkTable* table, const char* name, const T (&value)[3])
+{
+  vtkNew<ArrayT> a;
+  a->SetName(name);
+  a->SetNumberOfComponents(3);
+  a->InsertNextTypedTuple(value);
+  table->AddColumn(a);
+}
+
+// The contract's quality object (report.json `quality`) plus volume and element counts, and
+// where the minimum is: its patch, element (index per direction) and parameters.
 void fillStatistics(vtkTable* table, const pillow::QualityReport& q)
 {
   addColumn<vtkDoubleArray>(table, "MinScaledJacobian", q.minScaledJacobian);
+  addColumn<vtkDoubleArray>(table, "MinScaledJacobianLower", q.minScaledJacobianLower);
+  addColumn<vtkIntArray>(table, "MinScaledJacobianPatch", q.minScaledJacobianPatch);
+  const int element[3] = { q.minScaledJacobianElement[0], q.minScaledJacobianElement[1],
+    q.minScaledJacobianElement[2] };
+  addTupleColumn<vtkIntArray>(table, "MinScaledJacobianElement", element);
+  const double at[3] = { q.minScaledJacobianAt[0], q.minScaledJacobianAt[1], q.minScaledJacobianAt[2] };
+  addTupleColumn<vtkDoubleArray>(table, "MinScaledJacobianAt", at);
   addColumn<vtkDoubleArray>(table, "AvgScaledJacobian", q.avgScaledJacobian);
   addColumn<vtkDoubleArray>(table, "LowSJVolumeRatio", q.lowSJVolumeRatio);
   addColumn<vtkDoubleArray>(table, "Volume", q.volume);

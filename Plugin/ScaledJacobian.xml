@@ -8,8 +8,12 @@
         arrays Degrees, KnotsU/V/W, PatchId). Output 0: the solids as exact Bézier hexahedra
         (VTK_BEZIER_HEXAHEDRON) with point data ScaledJacobian (det J / (|H_u| |H_v| |H_w|) at
         every Bézier node), cell data PatchId and the statistics as field data. Output 1: a
-        one-row table of MinScaledJacobian, AvgScaledJacobian (volume-weighted),
-        LowSJVolumeRatio (share of volume with scaled Jacobian in (0, 0.2]), Volume,
+        one-row table of MinScaledJacobian (the least value found, attained),
+        MinScaledJacobianLower (a certified bound, at most QualityOptions::scaledJacobianGap
+        below it), where it is
+        (MinScaledJacobianPatch, MinScaledJacobianElement: element index per direction,
+        MinScaledJacobianAt: the patch's parameters), AvgScaledJacobian (volume-weighted),
+        LowSJVolumeRatio (share of volume with scaled Jacobian in (0, 0.2], by quadrature), Volume,
         CertifiedPositive (det J &gt; 0 proven on every Bézier element), Elements,
         UncertifiedElements and NegativeElements. Output 2: the knot lines of the solids (the
         edges of their Bézier elements, each once per solid) as polylines evaluated exactly at

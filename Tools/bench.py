@@ -67,12 +67,14 @@ def table_md(rows):
         "Bnd dist = two-sided distance of the solids' outer boundary and the input's boundary "
         "(max of both sides) / bbox diagonal. "
         "Low SJ = share of volume with scaled Jacobian "
-        "in (0, 0.2]. Certified = det J > 0 proven on every Bézier element.",
+        "in (0, 0.2] (quadrature). Min SJ = the least scaled Jacobian found (attained); "
+        "min SJ lower = its certified lower bound. Certified = det J > 0 proven on every Bézier "
+        "element.",
         "",
-        "| model | method | vertices | grid | fit err | vol err | bnd dist | low SJ | min SJ | mean SJ | certified "
-        "| G1 kink mean/max (°) | kink mean after solids → smooth (°) | seconds (stages) | total s "
-        "| peak MB |",
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+        "| model | method | vertices | grid | fit err | vol err | bnd dist | low SJ | min SJ | min SJ lower "
+        "| mean SJ | certified | G1 kink mean/max (°) | kink mean after solids → smooth (°) "
+        "| seconds (stages) | total s | peak MB |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in rows:
         q = r.get("quality") or {}
@@ -82,13 +84,14 @@ def table_md(rows):
         kinks = r.get("g1_kink_by_stage") or {}
         smoothing = "%s → %s" % (fmt((kinks.get("solids") or [None])[0], ".2f"),
                                  fmt((kinks.get("smooth") or [None])[0], ".2f")) if kinks else "—"
-        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |" % (
+        lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s | %s / %s | %s | %s | %s | %s |" % (
             r.get("model"), r.get("method"), r.get("input_vertices", "—"),
             "×".join(map(str, grid)) if grid else "—",
             fmt(r.get("fitting_error_rms_rel"), ".2e"), fmt(r.get("volume_rel_error"), ".2%"),
             fmt((r.get("boundary_distance_rel") or {}).get("max"), ".2%"),
             fmt(q.get("low_sj_volume_ratio"), ".2%"),
-            fmt(q.get("min_scaled_jacobian"), ".4f"), fmt(q.get("avg_scaled_jacobian"), ".4f"),
+            fmt(q.get("min_scaled_jacobian"), ".4f"), fmt(q.get("min_scaled_jacobian_lower"), ".4f"),
+            fmt(q.get("avg_scaled_jacobian"), ".4f"),
             "yes" if q.get("certified_positive") else ("no" if q else r.get("error", "failed")),
             fmt(r.get("g1_kink_mean_deg"), ".2f"), fmt(r.get("g1_kink_max_deg"), ".2f"), smoothing,
             stage_text or "—", fmt(r.get("total_seconds"), ".1f"), fmt(r.get("peak_rss_mb"), ".0f")))
@@ -156,8 +159,9 @@ def main(argv):
             row = run_one(model, method, out_dir)
             rows.append(row)
             q = row.get("quality") or {}
-            print("%-10s %-6s min SJ %s certified %s  %ss" % (
+            print("%-10s %-6s min SJ %s (lower %s) certified %s  %ss" % (
                 row.get("model"), method, fmt(q.get("min_scaled_jacobian"), ".4f"),
+                fmt(q.get("min_scaled_jacobian_lower"), ".4f"),
                 q.get("certified_positive"), fmt(row.get("total_seconds"), ".1f")), flush=True)
     with open(os.path.join(out_dir, "table.json"), "w", encoding="utf-8") as f:
         json.dump(rows, f, indent=2)

@@ -24,8 +24,11 @@ const char* const kUsage = "usage: pillow check SOLIDS.xml [--mesh MESH]";
 // vertices lie inside the solids, at distance 0).
 const char* const kHelp =
   "usage: pillow check SOLIDS.xml [--mesh MESH]\n"
-  "  Prints one JSON object: the quality of the G+Smo solids (min/avg scaled Jacobian,\n"
-  "  low_sj_volume_ratio, certified_positive, uncertified_elements, volume, ...).\n"
+  "  Prints one JSON object: the quality of the G+Smo solids (min_scaled_jacobian: the least\n"
+  "  value found, min_scaled_jacobian_lower: a certified bound below it, min_scaled_jacobian_at:\n"
+  "  where (patch, element, uvw), min_scaled_jacobian_seconds: the time of that search;\n"
+  "  avg_scaled_jacobian, low_sj_volume_ratio, certified_positive, uncertified_elements,\n"
+  "  volume, ...).\n"
   "  --mesh MESH (.vtu .vtp .vtk .stl .ply .obj; a tet mesh or a closed surface) adds\n"
   "  fitting_error_rms_rel and fitting_error_max_rel: the RMS and max distance of the\n"
   "  mesh's boundary vertices to the closest point of the solids' outer boundary faces,\n"
@@ -110,7 +113,9 @@ int check(int argc, char** argv)
   try
   {
     const pillow::MultiPatch mp = pillow::readGismoXml(path);
-    std::string json = pillow::qualityJson(pillow::assessQuality(mp.patches));
+    const pillow::QualityReport quality = pillow::assessQuality(mp.patches);
+    std::string json = withFields(pillow::qualityJson(quality),
+      "\"min_scaled_jacobian_seconds\":" + pillow::jsonNumber(quality.scaledJacobianSeconds));
     if (!mesh.empty())
       json = withFields(json, meshDistanceFields(mp, boundary));
     std::cout << json << "\n";

@@ -481,6 +481,8 @@ def _run_chain_into(opts, work):
         "fitting_error_max_rel": _field(solids_block, "FittingErrorMax"),
         "quality": {
             "min_scaled_jacobian": quality.get("MinScaledJacobian"),
+            "min_scaled_jacobian_lower": quality.get("MinScaledJacobianLower"),
+            "min_scaled_jacobian_at": _minimum_at(quality),
             "avg_scaled_jacobian": quality.get("AvgScaledJacobian"),
             "low_sj_volume_ratio": quality.get("LowSJVolumeRatio"),
             "certified_positive": bool(quality.get("CertifiedPositive")),
@@ -549,11 +551,27 @@ def remove_results(out, keep=()):
 
 
 def _table_row(table):
+    """The first row of a table by column name: a number, or a list for a column of tuples."""
     row = {}
     for c in range(table.GetNumberOfColumns()):
         col = table.GetColumn(c)
-        row[col.GetName()] = col.GetVariantValue(0).ToDouble() if col.GetNumberOfTuples() else None
+        if not col.GetNumberOfTuples():
+            row[col.GetName()] = None
+        elif col.GetNumberOfComponents() > 1:
+            row[col.GetName()] = [col.GetComponent(0, k) for k in range(col.GetNumberOfComponents())]
+        else:
+            row[col.GetName()] = col.GetVariantValue(0).ToDouble()
     return row
+
+
+def _minimum_at(quality):
+    """Where the least scaled Jacobian is (the ScaledJacobian filter's table): patch, element
+    (index per direction) and the patch's parameters uvw."""
+    if quality.get("MinScaledJacobianPatch") is None:
+        return None
+    return {"patch": int(quality["MinScaledJacobianPatch"]),
+            "element": [int(e) for e in quality["MinScaledJacobianElement"]],
+            "uvw": quality["MinScaledJacobianAt"]}
 
 
 def _boundary_distance(solids):

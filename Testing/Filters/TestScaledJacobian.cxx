@@ -101,6 +101,18 @@ TEST(ScaledJacobian, PillowedUnitCube)
   ASSERT_NE(run.table, nullptr);
   ASSERT_EQ(run.table->GetNumberOfRows(), 1);
   EXPECT_NEAR(stat(run.table, "MinScaledJacobian"), 1 / std::sqrt(3.0), 1e-9);
+  // The certified bound below it, and where it is: a frustum (patches 1..6), element (0, 0, 0).
+  EXPECT_LE(stat(run.table, "MinScaledJacobianLower"), 1 / std::sqrt(3.0) + 1e-12);
+  EXPECT_GE(stat(run.table, "MinScaledJacobianLower"), 1 / std::sqrt(3.0) - 0.005);
+  EXPECT_GE(stat(run.table, "MinScaledJacobianPatch"), 1);
+  vtkDataArray* element = vtkDataArray::SafeDownCast(run.table->GetColumnByName("MinScaledJacobianElement"));
+  ASSERT_NE(element, nullptr);
+  ASSERT_EQ(element->GetNumberOfComponents(), 3);
+  for (int d = 0; d < 3; ++d)
+    EXPECT_EQ(element->GetComponent(0, d), 0.0);
+  vtkDataArray* at = vtkDataArray::SafeDownCast(run.table->GetColumnByName("MinScaledJacobianAt"));
+  ASSERT_NE(at, nullptr);
+  EXPECT_EQ(at->GetNumberOfComponents(), 3);
   // The frustum integrand is not polynomial: 10-point Gauss leaves ~4e-9.
   EXPECT_NEAR(stat(run.table, "AvgScaledJacobian"), avg, 1e-8);
   EXPECT_EQ(stat(run.table, "LowSJVolumeRatio"), 0.0);
@@ -113,6 +125,7 @@ TEST(ScaledJacobian, PillowedUnitCube)
   // Output 0: the same statistics as field data, 7 Bézier cells, SJ at the 56 nodes.
   EXPECT_EQ(run.grid->GetNumberOfCells(), 7);
   EXPECT_NEAR(fieldStat(run.grid, "MinScaledJacobian"), 1 / std::sqrt(3.0), 1e-9);
+  EXPECT_LE(fieldStat(run.grid, "MinScaledJacobianLower"), 1 / std::sqrt(3.0) + 1e-12);
   EXPECT_EQ(fieldStat(run.grid, "CertifiedPositive"), 1);
   EXPECT_NE(run.grid->GetCellData()->GetArray("PatchId"), nullptr);
   EXPECT_NE(run.grid->GetCellData()->GetHigherOrderDegrees(), nullptr);

@@ -32,6 +32,9 @@ r = run("a")
 q = r["quality"]
 check(r["status"] == "ok" and q["certified_positive"] and q["uncertified_elements"] == 0, "certified: %s" % q)
 check(q["min_scaled_jacobian"] > 0, "min SJ > 0")
+at = q["min_scaled_jacobian_at"]  # the certified interval of the minimum, and where it is
+check(0 < q["min_scaled_jacobian_lower"] <= q["min_scaled_jacobian"] <= q["min_scaled_jacobian_lower"] + 0.005
+      and 0 <= at["patch"] < 7 and len(at["element"]) == 3 and len(at["uvw"]) == 3, "min SJ interval %s" % q)
 check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 # The tetrahedralized surface encloses less than the smooth ellipsoid (4/3 π 1.5·1·0.8).

@@ -142,6 +142,12 @@ def test_cli_check_prints_the_quality_of_the_pillowed_cube():
     assert q["certified_positive"] is True
     assert q["uncertified_elements"] == 0
     assert q["min_scaled_jacobian"] == pytest.approx(1 / math.sqrt(3), abs=1e-12)
+    # The certified interval of the minimum and where it is: a frustum's outer corner region.
+    assert 1 / math.sqrt(3) - 0.005 <= q["min_scaled_jacobian_lower"] <= q["min_scaled_jacobian"]
+    assert q["min_scaled_jacobian_sampled"] >= q["min_scaled_jacobian"]
+    at = q["min_scaled_jacobian_at"]
+    assert 1 <= at["patch"] <= 6 and at["element"] == [0, 0, 0] and len(at["uvw"]) == 3
+    assert q["min_scaled_jacobian_seconds"] >= 0
     assert q["low_sj_volume_ratio"] == 0
 
 

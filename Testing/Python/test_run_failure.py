@@ -220,6 +220,18 @@ def test_bench_never_reports_the_last_runs_results_as_this_ones(monkeypatch):
     assert not os.path.exists(os.path.join(out, "report.json"))
 
 
+def test_bench_table_shows_the_certified_minimum():
+    row = {"model": "spot", "method": "pillow", "quality": {
+        "min_scaled_jacobian": 0.2351, "min_scaled_jacobian_lower": 0.2304, "avg_scaled_jacobian": 0.7}}
+    lines = bench_tool.table_md([row]).splitlines()
+    header = next(line for line in lines if line.startswith("| model | method |"))
+    cells = next(line for line in lines if line.startswith("| spot |")).split(" | ")
+    columns = header.split(" | ")
+    assert len(cells) == len(columns)
+    assert cells[columns.index("min SJ")] == "0.2351"
+    assert cells[columns.index("min SJ lower")] == "0.2304"
+
+
 def test_bench_refuses_what_is_not_a_model_before_running_anything():
     table = os.path.join(SRC, "out", "bench", "table.md")
     before = os.stat(table).st_mtime_ns if os.path.exists(table) else None
