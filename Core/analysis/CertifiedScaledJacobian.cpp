@@ -47,16 +47,50 @@ std::array<int, 3> derivativeDegree(const std::array<int, 3>& p, int d)
   return q;
 }
 
+std::array<int, 3> twice(const std::array<int, 3>& N) { return { 2 * N[0], 2 * N[1], 2 * N[2] }; }
+
 // A sub-box [lo, lo + size] of an element's local [0,1]^3 with det J and H_u, H_v, H_w in
-// Bernstein form over it.
+// Bernstein form over it, and det J^2 and |H_u|^2 |H_v|^2 |H_w|^2 (both of degree 2N, twice
+// det J's).
 struct Box
 {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero(), size = Eigen::Vector3d::Ones();
   int depth = 0;
   double bound = -1;
-  Eigen::VectorXd det;
+  Eigen::VectorXd det, det2, norms2;
   std::array<ControlPoints, 3> D;
 };
+
+// |H_u|^2 |H_v|^2 |H_w|^2 in Bernstein form from the nets D of an element of degree p.
+Eigen::VectorXd squaredNormProduct(const std::array<ControlPoints, 3>& D, const std::array<int, 3>& p)
+{
+  Eigen::VectorXd product = Eigen::VectorXd::Ones(1);
+  std::array<int, 3> degree{ 0, 0, 0 };
+  for (int d = 0; d < 3; ++d)
+  {
+    const std::array<int, 3> q = derivativeDegree(p, d);
+    Eigen::VectorXd square = Eigen::VectorXd::Zero((2 * q[0] + 1) * (2 * q[1] + 1) * (2 * q[2] + 1));
+    for (int c = 0; c < 3; ++c)
+      square += multiplyBernstein3(D[d].col(c), q, D[d].col(c), q);
+    product = multiplyBernstein3(product, degree, square, twice(q));
+    for (int k = 0; k < 3; ++k)
+      degree[k] += 2 * q[k];
+  }
+  return product;
+}
+
+// The box's bound: scaledJacobianLowerBound, or where det J > 0 and the norms' product has
+// positive coefficients the tighter SJ^2 = det J^2 / (|H_u|^2 |H_v|^2 |H_w|^2) >= the least
+// ratio of their coefficients (a weighted mean of those ratios; as the box shrinks this bound
+// approaches the minimum quadratically, the other only linearly).
+double boxBound(const Box& box)
+{
+  const double simple = scaledJacobianLowerBound(box.det, box.D);
+  if (!(box.det.minCoeff() > 0) || !(box.norms2.minCoeff() > 0))
+    return simple;
+  const double ratio = box.det2.cwiseQuotient(box.norms2).minCoeff();
+  return std::max(simple, std::min(1.0, std::sqrt(std::max(0.0, ratio))));
+}
 
 // SJ of the nets D (element degree p) at local coordinates s of their box.
 double scaledJacobianAt(const std::array<ControlPoints, 3>& D, const std::array<int, 3>& p,
@@ -143,7 +177,9 @@ ElementSearch searchElement(const BezierElement& e, const ElementScaledJacobian&
   const JacobianPolynomial det = jacobianDeterminantBernstein(root.D, p);
   const std::array<int, 3> N = det.degree;
   root.det = det.coefs;
-  root.bound = scaledJacobianLowerBound(det.coefs, root.D);
+  root.det2 = multiplyBernstein3(det.coefs, N, det.coefs, N);
+  root.norms2 = squaredNormProduct(root.D, p);
+  root.bound = boxBound(root);
   std::vector<Box> stack;
   stack.push_back(std::move(root));
   while (!stack.empty())
@@ -164,16 +200,21 @@ ElementSearch searchElement(const BezierElement& e, const ElementScaledJacobian&
     }
     const Eigen::Vector3d centre = Eigen::Vector3d::Constant(0.5);
     consider(scaledJacobianAt(box.D, p, centre), box, centre);
-    if (box.bound >= std::min(threshold, r.best) - options.scaledJacobianGap || box.depth >= options.scaledJacobianMaxDepth)
+    if (box.bound >= std::min(threshold, r.best) - options.scaledJacobianGap ||
+      box.depth >= options.scaledJacobianMaxDepth)
     {
       r.lower = std::min(r.lower, box.bound);
       continue;
     }
     const int dir = splitDirection(box, p, N);
     std::array<Box, 2> half;
-    const auto detHalves = subdivideBernstein3(box.det, N, dir);
-    half[0].det = detHalves.first;
-    half[1].det = detHalves.second;
+    for (auto [part, degree] : { std::pair(&Box::det, N), std::pair(&Box::det2, twice(N)),
+           std::pair(&Box::norms2, twice(N)) })
+    {
+      auto h = subdivideBernstein3(box.*part, degree, dir);
+      half[0].*part = std::move(h.first);
+      half[1].*part = std::move(h.second);
+    }
     for (int d = 0; d < 3; ++d)
     {
       auto h = subdivideBernstein3(box.D[d], derivativeDegree(p, d), dir);
@@ -187,7 +228,7 @@ ElementSearch searchElement(const BezierElement& e, const ElementScaledJacobian&
       half[k].lo = box.lo;
       half[k].lo[dir] += k * half[k].size[dir];
       half[k].depth = box.depth + 1;
-      half[k].bound = scaledJacobianLowerBound(half[k].det, half[k].D);
+      half[k].bound = boxBound(half[k]);
     }
     // The half with the lower bound is examined first: it more likely holds the minimum.
     const int first = half[1].bound < half[0].bound ? 1 : 0;

@@ -1,10 +1,12 @@
 // The minimum scaled Jacobian SJ = det J / (|H_u| |H_v| |H_w|) of B-spline solids as a certified
 // interval [lower, best]: best is a value SJ takes (at a point it names), lower a bound of SJ
-// everywhere. Samples alone can miss a minimum inside an element; here each Bézier element's
-// box bounds SJ from below by the Bernstein coefficients of det J (their minimum bounds det J,
-// convex hull property) over the largest norms of the coefficients of H_u, H_v, H_w (which bound
-// the norms), and branch and bound subdivides (de Casteljau) only the boxes whose bound is more
-// than the gap below the best value found, until best - lower <= gap.
+// everywhere. Samples alone can miss a minimum inside an element; here each sub-box of a Bézier
+// element bounds SJ from below by the Bernstein coefficients of det J (their minimum bounds
+// det J, convex hull property) over the largest norms of the coefficients of H_u, H_v, H_w
+// (which bound the norms), or tighter, where det J > 0, by the least ratio of the coefficients
+// of det J^2 and |H_u|^2 |H_v|^2 |H_w|^2 (as in Johnen, Remacle, Geuzaine 2013), and branch and
+// bound subdivides (de Casteljau) only the boxes whose bound is more than the gap below the
+// best value found, until best - lower <= gap.
 #pragma once
 
 #include "analysis/Quality.h"
@@ -17,9 +19,9 @@ namespace pillow
 {
 
 /// A lower bound of SJ on the box where det J has the Bernstein coefficients `det` and
-/// H_u, H_v, H_w the nets D (derivativeBernstein). Where det J may be <= 0, the bound divides
-/// by lower bounds of the norms (the coefficients projected on their mean direction), or is -1
-/// (Hadamard) where those vanish.
+/// H_u, H_v, H_w the nets D (derivativeBernstein): the cheap first one, for every element.
+/// Where det J may be <= 0, it divides by lower bounds of the norms (the coefficients projected
+/// on their mean direction), or is -1 (Hadamard) where those vanish.
 double scaledJacobianLowerBound(const Eigen::VectorXd& det, const std::array<ControlPoints, 3>& D);
 
 /// What the quality pass knows of one element before the search: its root bound and its least

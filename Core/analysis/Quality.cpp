@@ -280,8 +280,9 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
   q.scaledJacobianRefinedElements = m.refinedElements;
   q.scaledJacobianBoxes = m.boxes;
   q.sampling = "min_scaled_jacobian: the least value found and min_scaled_jacobian_lower a "
-    "certified bound below it (Bernstein coefficients of det J over bounds of |H_u||H_v||H_w| on "
-    "de Casteljau sub-boxes, refined until the two are within " + shortNumber(options.scaledJacobianGap) +
+    "certified bound below it (Bernstein coefficients of det J over bounds of |H_u||H_v||H_w|, "
+    "and of det J^2 over |H_u|^2|H_v|^2|H_w|^2, on de Casteljau sub-boxes, refined until the "
+    "two are within " + shortNumber(options.scaledJacobianGap) +
     "); the values at the sub-boxes' corners and centres and per Bezier element at the grid "
     "{0, 1/2, 1}^3, the " + std::to_string(options.gaussPoints) + "^3 Gauss-Legendre points and "
     "each point where the certificate found det J <= 0 (min_scaled_jacobian_sampled: these "

@@ -101,6 +101,45 @@ void subdivideBernstein3(const double* coefs, const std::array<int, 3>& p, int d
   }
 }
 
+Eigen::VectorXd multiplyBernstein3(const Eigen::VectorXd& a, const std::array<int, 3>& p,
+  const Eigen::VectorXd& b, const std::array<int, 3>& q)
+{
+  // In the scaled basis C(n,i) t^i (1-t)^(n-i) a product is the plain convolution.
+  auto binomials = [](const std::array<int, 3>& n) {
+    std::array<std::vector<double>, 3> rows;
+    for (int d = 0; d < 3; ++d)
+    {
+      rows[d].assign(n[d] + 1, 1.0);
+      for (int k = 1; k <= n[d]; ++k)
+        rows[d][k] = rows[d][k - 1] * (n[d] - k + 1) / k;
+    }
+    return rows;
+  };
+  const std::array<int, 3> n = { p[0] + q[0], p[1] + q[1], p[2] + q[2] };
+  const auto bp = binomials(p), bq = binomials(q), bn = binomials(n);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero((n[0] + 1) * (n[1] + 1) * (n[2] + 1));
+  for (int i2 = 0; i2 <= p[2]; ++i2)
+    for (int i1 = 0; i1 <= p[1]; ++i1)
+      for (int i0 = 0; i0 <= p[0]; ++i0)
+      {
+        const double ai = a[flat(p, i0, i1, i2)] * bp[0][i0] * bp[1][i1] * bp[2][i2];
+        for (int j2 = 0; j2 <= q[2]; ++j2)
+          for (int j1 = 0; j1 <= q[1]; ++j1)
+          {
+            double* row = c.data() + flat(n, i0, i1 + j1, i2 + j2);
+            const double* bj = b.data() + flat(q, 0, j1, j2);
+            const double w = ai * bq[1][j1] * bq[2][j2];
+            for (int j0 = 0; j0 <= q[0]; ++j0)
+              row[j0] += w * bq[0][j0] * bj[j0];
+          }
+      }
+  for (int k2 = 0, k = 0; k2 <= n[2]; ++k2)
+    for (int k1 = 0; k1 <= n[1]; ++k1)
+      for (int k0 = 0; k0 <= n[0]; ++k0, ++k)
+        c[k] /= bn[0][k0] * bn[1][k1] * bn[2][k2];
+  return c;
+}
+
 std::array<double, 3> largestBernsteinDifferences(const double* x, const std::array<int, 3>& N, int order)
 {
   // Along d the differences of one slab (fixed later indices) start at contiguous indices, all

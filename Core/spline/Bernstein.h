@@ -24,6 +24,11 @@ std::pair<Eigen::MatrixXd, Eigen::MatrixXd> subdivideBernstein3(const Eigen::Mat
 void subdivideBernstein3(const double* coefs, const std::array<int, 3>& degree, int dir, double t,
   double* left, double* right, std::vector<double>& scratch);
 
+/// The product of two scalar tensor Bernstein polynomials (one column each) of degrees p and q,
+/// exactly, as one of degree p + q.
+Eigen::VectorXd multiplyBernstein3(const Eigen::VectorXd& a, const std::array<int, 3>& p,
+  const Eigen::VectorXd& b, const std::array<int, 3>& q);
+
 /// The largest |difference| of the given order (1 or 2) of one component's coefficients along
 /// each direction: how far the polynomial is from constant (order 1) or from linear (order 2)
 /// there, to choose where to subdivide.

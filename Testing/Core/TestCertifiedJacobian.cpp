@@ -83,6 +83,26 @@ TEST(CertifiedJacobian, SubdivisionHalvesAreThePolynomialOnEachSide)
   }
 }
 
+TEST(CertifiedJacobian, ProductOfBernsteinPolynomialsIsExact)
+{
+  // The product's value is the product of the factors' values, and the differences of a
+  // polynomial constant along a direction vanish there.
+  srand(4);
+  const std::array<int, 3> p{ 3, 1, 2 }, q{ 2, 4, 0 };
+  const Eigen::VectorXd a = Eigen::VectorXd::Random(4 * 2 * 3), b = Eigen::VectorXd::Random(3 * 5 * 1);
+  const std::array<int, 3> n{ 5, 5, 2 };
+  const Eigen::VectorXd c = multiplyBernstein3(a, p, b, q);
+  ASSERT_EQ(c.size(), 6 * 6 * 3);
+  for (int k = 0; k < 20; ++k)
+  {
+    const Eigen::Vector3d s = 0.5 * (Eigen::Vector3d::Random() + Eigen::Vector3d::Ones());
+    EXPECT_NEAR(evaluateBernstein3(c, n, s)(0), evaluateBernstein3(a, p, s)(0) * evaluateBernstein3(b, q, s)(0), 1e-13);
+  }
+  const std::array<double, 3> change = largestBernsteinDifferences(b.data(), q, 1);
+  EXPECT_GT(change[0], 0.0);
+  EXPECT_EQ(change[2], 0.0);
+}
+
 TEST(CertifiedJacobian, SubdivisionProvesPositivity)
 {
   const double eps = 0.01;
