@@ -1,9 +1,10 @@
-// The map of a tet mesh onto a polycube from a labelling of its boundary with the polycube's
-// squares (segmentation/PolycubeSegmentation.h, parameterizeDomain), and the whole chain on it:
-// solids of shapes whose polycube is known, a curved L-shape and a ball with a long finger, their
-// labels read off a bent tet mesh of the polycube (the square each triangle came from). The map
-// is fold-free with every boundary vertex on its square's plane, so the mapped mesh fills the
-// polycube; the blocks sampled through it fit to certified solids close to the mesh.
+// The polycube of a labelling of the boundary with the six directions (PolycubeFromLabels.h),
+// the map onto it (parameterizeDomain) and the whole chain on it, on shapes whose labelling is
+// known: a curved L-shape, a ball with a long finger, a palm with a finger, each a tet mesh of a
+// polycube bent into the shape, its labels the directions of the polycube's faces. The polycube
+// found has the shape's proportions; the map is fold-free with every boundary vertex on its
+// chart's plane, so the mapped mesh fills the polycube; the blocks sampled through it fit to
+// certified solids close to the mesh.
 #include "analysis/FitMetrics.h"
 #include "analysis/Quality.h"
 #include "fitting/PillowFitting.h"
@@ -12,7 +13,7 @@
 #include "mesh/BoundarySurface.h"
 #include "parameterization/VolumeParameterization.h"
 #include "partition/LayoutSampling.h"
-#include "segmentation/PolycubeSegmentation.h"
+#include "segmentation/PolycubeFromLabels.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <functional>
 #include <iostream>
+#include <set>
 
 using namespace pillow;
 
@@ -27,31 +29,22 @@ namespace
 {
 using Map = std::function<Eigen::Vector3d(const Eigen::Vector3d&)>;
 
-// Per boundary triangle of a tet mesh of the polycube itself (vertices at their domain points),
-// the boundary square it lies in.
-std::vector<int> squaresOfTriangles(const TetBoundary& b, const PillowedPolycube& p)
+// Per boundary triangle of a tet mesh of the polycube itself, the direction its outward normal
+// points to: the polycube labelling the shape placed from it keeps.
+std::vector<int> directionLabels(const TetBoundary& b)
 {
-  std::vector<int> square;
+  std::vector<int> label;
   for (Eigen::Index t = 0; t < b.surface.triangles.rows(); ++t)
   {
-    Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k)
-      c += b.surface.vertices.row(b.surface.triangles(t, k)).transpose() / 3.0;
-    int found = -1;
-    for (int s = 0; s < static_cast<int>(p.frustumOf.size()) && found < 0; ++s)
-    {
-      const auto q = squareCorners(p, s);
-      const int d = p.frustumOf[s][1] / 2;
-      bool in = std::abs(c[d] - q[0][d]) < 1e-12;
-      for (int e = 0; e < 3; ++e)
-        if (e != d)
-          in = in && c[e] > std::min(q[0][e], q[2][e]) && c[e] < std::max(q[0][e], q[2][e]);
-      if (in)
-        found = s;
-    }
-    square.push_back(found);
+    const Eigen::Vector3d a = b.surface.vertices.row(b.surface.triangles(t, 0)),
+                          e1 = b.surface.vertices.row(b.surface.triangles(t, 1)).transpose() - a,
+                          e2 = b.surface.vertices.row(b.surface.triangles(t, 2)).transpose() - a;
+    const Eigen::Vector3d n = e1.cross(e2);
+    int d = 0;
+    n.cwiseAbs().maxCoeff(&d);
+    label.push_back(2 * d + (n[d] > 0));
   }
-  return square;
+  return label;
 }
 
 struct PolycubeChain
@@ -65,24 +58,28 @@ struct PolycubeChain
   int blocks = 0;
 };
 
-// The shape: the polycube's tet mesh (n cells per unit) placed by `place`; its labels the squares.
-PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place)
+// The shape: the polycube's tet mesh (n cells per unit) placed by `place`; its labels the
+// directions of the polycube's faces, from which a polycube is found: `found`, its cells in the
+// proportions of the placed shape.
+PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place, const PolycubeCells& expected)
 {
-  const PillowedPolycube p = pillowPolycube(cells);
   const TetMesh reference = test::polycubeTetMesh(cells, n);
-  const std::vector<int> squares = squaresOfTriangles(boundaryOfTetMesh(reference), p);
+  const std::vector<int> labels = directionLabels(boundaryOfTetMesh(reference));
   const TetMesh solid = test::placedMesh(reference, place);
   const TetBoundary boundary = boundaryOfTetMesh(solid);
+  const LabelledPolycube found = polycubeFromLabels(boundary.surface, labels);
+  using CellSet = std::set<std::array<int, 3>>;
+  EXPECT_EQ(CellSet(found.cells.begin(), found.cells.end()), CellSet(expected.begin(), expected.end()));
+  const PillowedPolycube p = pillowPolycube(found.cells);
   PolycubeChain c;
-  c.map = parameterizeDomain(solid, boundary, polycubeDomainBoundary(boundary.surface, squares, p));
+  c.map = parameterizeDomain(solid, boundary, found.boundary);
   c.mappedVolume = test::tetMeshVolume(c.map.cubeCoords, c.map.mesh);
   for (Eigen::Index f = 0; f < c.map.boundary.surface.triangles.rows(); ++f)
   {
-    const int s = c.map.patchOfTriangle[f], d = p.frustumOf[s][1] / 2;
-    const double plane = squareCorners(p, s)[0][d];
+    const int chart = c.map.patchOfTriangle[f], d = found.boundary.squareLabel[chart] / 2;
     for (int k = 0; k < 3; ++k)
-      c.offPlane = std::max(c.offPlane,
-        std::abs(c.map.cubeCoords(c.map.boundary.tetVertex(c.map.boundary.surface.triangles(f, k)), d) - plane));
+      c.offPlane = std::max(c.offPlane, std::abs(c.map.cubeCoords(c.map.boundary.tetVertex(
+        c.map.boundary.surface.triangles(f, k)), d) - found.boundary.squarePlane[chart]));
   }
   const PillowPartitionResult partition = partitionMappedMesh(c.map.mesh, c.map.cubeCoords, p.layout);
   c.blocks = static_cast<int>(partition.blocks.size());
@@ -102,7 +99,7 @@ PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place)
   c.fitMax = e.maxRel;
   c.solidVolume = c.quality.volume;
   c.meshVolume = test::tetMeshVolume(solid.vertices, solid);
-  std::cout << cells.size() << " cells, " << c.blocks << " blocks: inverted " << c.map.untangle.invertedAfter
+  std::cout << found.cells.size() << " cells, " << c.blocks << " blocks: inverted " << c.map.untangle.invertedAfter
             << ", mapped volume " << c.mappedVolume << ", off plane " << c.offPlane << "; fit rms " << c.fitRms
             << " max " << c.fitMax << ", volume " << c.solidVolume << " / " << c.meshVolume << ", min SJ "
             << c.quality.minScaledJacobian << ", certified " << c.quality.certifiedPositive << "\n";
@@ -128,15 +125,17 @@ void expectGoodChain(const PolycubeChain& c, double cells, int blocks, double vo
 // The L-shape (17 blocks) bent smoothly.
 TEST(PolycubeMap, CurvedLShapeFromItsLabels)
 {
-  const PolycubeChain c = runChain({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, 5, [](const Eigen::Vector3d& x) {
+  const PolycubeCells l{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  const PolycubeChain c = runChain(l, 5, [](const Eigen::Vector3d& x) {
     return Eigen::Vector3d(x[0] + 0.06 * std::sin(M_PI * x[1]), x[1] + 0.05 * std::sin(M_PI * x[2]),
       x[2] + 0.04 * std::sin(M_PI * x[0]) * x[1]);
-  });
+  }, l);
   expectGoodChain(c, 3, 17, 1e-4);
 }
 
-// A ball with a long finger: a rounded cell and a chain of two cells narrowing to a finger of a
-// third of its width (3 cores, 14 frusta), the protrusion the seven-block pillow crushes.
+// A ball with a long finger: a rounded cell and a chain of two narrowing to a finger of a third
+// of its width and 2.4 times its length; its polycube, in the shape's proportions, 4 cells long
+// (4 cores, 18 frusta).
 TEST(PolycubeMap, BallWithAFingerFromItsLabels)
 {
   const PolycubeChain c = runChain({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } }, 5, [](const Eigen::Vector3d& x) {
@@ -145,28 +144,52 @@ TEST(PolycubeMap, BallWithAFingerFromItsLabels)
     const Eigen::Vector2d q(x[1] - 0.5, x[2] - 0.5);
     const double round = 1.0 - 0.35 * (1 - s) * q.squaredNorm(); // the ball's edges rounded off
     return Eigen::Vector3d(x[0] < 1 ? x[0] : 1 + 1.2 * (x[0] - 1), 0.5 + r * round * q[0], 0.5 + r * round * q[1]);
-  });
-  expectGoodChain(c, 3, 17, 0.02);
+  }, { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } });
+  expectGoodChain(c, 4, 22, 0.02);
 }
 
-// Labels that do not meet like the polycube's squares are refused with one line.
-TEST(PolycubeMap, RefusesLabelsThatAreNotThePolycubes)
+// A palm with a finger: 9 cells and a chain of two on the middle one, the palm's top chart a
+// ring around the finger's root; placed 1.5 times longer, the finger gets 3 cells (12 cores,
+// 42 frusta).
+TEST(PolycubeMap, PalmWithAFingerFromItsLabels)
 {
-  const PolycubeCells cells{ { 0, 0, 0 }, { 1, 0, 0 } };
-  const PillowedPolycube p = pillowPolycube(cells);
-  const TetBoundary b = boundaryOfTetMesh(test::polycubeTetMesh(cells, 3));
-  std::vector<int> squares = squaresOfTriangles(b, p);
-  ASSERT_EQ(std::count(squares.begin(), squares.end(), -1), 0);
-  EXPECT_NO_THROW(polycubeDomainBoundary(b.surface, squares, p));
-  std::vector<int> short_(squares.begin(), squares.end() - 1);
-  EXPECT_THROW(polycubeDomainBoundary(b.surface, short_, p), std::runtime_error);
-  std::vector<int> outOfRange = squares;
-  outOfRange[0] = 10;
-  EXPECT_THROW(polycubeDomainBoundary(b.surface, outOfRange, p), std::runtime_error);
-  // The -X square of cell 0 labelled as the +X square of cell 1: they share no edge.
-  std::vector<int> swapped = squares;
-  for (int& s : swapped)
-    if (s == 0)
-      s = 5;
-  EXPECT_THROW(polycubeDomainBoundary(b.surface, swapped, p), std::runtime_error);
+  PolycubeCells cells;
+  for (int j = 0; j < 3; ++j)
+    for (int i = 0; i < 3; ++i)
+      cells.push_back({ i, j, 0 });
+  cells.push_back({ 1, 1, 1 });
+  cells.push_back({ 1, 1, 2 });
+  const PolycubeChain c = runChain(cells, 3, [](const Eigen::Vector3d& x) {
+    const double t = std::clamp((x[2] - 1.0) / 0.5, 0.0, 1.0), s = t * t * (3 - 2 * t); // palm -> finger
+    const Eigen::Vector2d q(x[0] - 1.5, x[1] - 1.5);
+    const double r = 1.0 - 0.3 * s;
+    return Eigen::Vector3d(1.5 + r * q[0], 1.5 + r * q[1], x[2] < 1 ? x[2] : 1 + 1.5 * (x[2] - 1));
+  }, [&] {
+    PolycubeCells found = cells;
+    found.push_back({ 1, 1, 3 });
+    return found;
+  }());
+  expectGoodChain(c, 12, 54, 0.02);
+}
+
+// Labellings that give no polycube are refused with one line: opposite directions side by side,
+// labels missing or out of range.
+TEST(PolycubeMap, RefusesLabellingsThatGiveNoPolycube)
+{
+  const TetBoundary b = boundaryOfTetMesh(test::polycubeTetMesh({ { 0, 0, 0 }, { 1, 0, 0 } }, 3));
+  const std::vector<int> labels = directionLabels(b);
+  EXPECT_EQ(polycubeFromLabels(b.surface, labels).cells.size(), 2u);
+  EXPECT_THROW(polycubeFromLabels(b.surface, std::vector<int>(labels.begin(), labels.end() - 1)), std::runtime_error);
+  std::vector<int> outOfRange = labels;
+  outOfRange[0] = 6;
+  EXPECT_THROW(polycubeFromLabels(b.surface, outOfRange), std::runtime_error);
+  std::vector<int> opposite = labels; // the -Y side labelled +Y: it meets -Z and +Z charts... and
+  for (int& l : opposite)             // the +Y chart's opposite, across the box
+    if (l == 2)
+      l = 3;
+  EXPECT_THROW(polycubeFromLabels(b.surface, opposite), std::runtime_error);
+  std::vector<int> flipped = labels; // +Z and -Z swapped: the charts bound no cells
+  for (int& l : flipped)
+    l = l == 4 ? 5 : (l == 5 ? 4 : l);
+  EXPECT_THROW(polycubeFromLabels(b.surface, flipped), std::runtime_error);
 }
