@@ -7,13 +7,11 @@
 // certified solids close to the mesh.
 #include "analysis/FitMetrics.h"
 #include "analysis/Quality.h"
-#include "fitting/PillowFitting.h"
-#include "layout/PillowTopology.h"
+#include "fitting/PillowGrid.h"
+#include "fitting/PolycubeChain.h"
 #include "layout/PillowedPolycube.h"
 #include "mesh/BoundarySurface.h"
 #include "parameterization/VolumeParameterization.h"
-#include "partition/LayoutSampling.h"
-#include "segmentation/PolycubeFromLabels.h"
 #include "TestMeshes.h"
 
 #include <gtest/gtest.h>
@@ -66,40 +64,30 @@ PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place, cons
   const TetMesh reference = test::polycubeTetMesh(cells, n);
   const std::vector<int> labels = directionLabels(boundaryOfTetMesh(reference));
   const TetMesh solid = test::placedMesh(reference, place);
-  const TetBoundary boundary = boundaryOfTetMesh(solid);
-  const LabelledPolycube found = polycubeFromLabels(boundary.surface, labels);
+  PolycubeChainOptions o;
+  o.fit.maxIterations = 40;
+  o.fit.grid = { 6, 0, 0, 6 };
+  const PolycubeChainRun run = runPolycubeChain(solid, labels, o);
   using CellSet = std::set<std::array<int, 3>>;
-  EXPECT_EQ(CellSet(found.cells.begin(), found.cells.end()), CellSet(expected.begin(), expected.end()));
-  const PillowedPolycube p = pillowPolycube(found.cells);
+  EXPECT_EQ(CellSet(run.polycube.cells.begin(), run.polycube.cells.end()), CellSet(expected.begin(), expected.end()));
   PolycubeChain c;
-  c.map = parameterizeDomain(solid, boundary, found.boundary);
+  c.map = run.map;
   c.mappedVolume = test::tetMeshVolume(c.map.cubeCoords, c.map.mesh);
   for (Eigen::Index f = 0; f < c.map.boundary.surface.triangles.rows(); ++f)
   {
-    const int chart = c.map.patchOfTriangle[f], d = found.boundary.squareLabel[chart] / 2;
+    const int chart = c.map.patchOfTriangle[f], d = run.polycube.boundary.squareLabel[chart] / 2;
     for (int k = 0; k < 3; ++k)
       c.offPlane = std::max(c.offPlane, std::abs(c.map.cubeCoords(c.map.boundary.tetVertex(
-        c.map.boundary.surface.triangles(f, k)), d) - found.boundary.squarePlane[chart]));
+        c.map.boundary.surface.triangles(f, k)), d) - run.polycube.boundary.squarePlane[chart]));
   }
-  const PillowPartitionResult partition = partitionMappedMesh(c.map.mesh, c.map.cubeCoords, p.layout);
-  c.blocks = static_cast<int>(partition.blocks.size());
-  const PillowTopology topology =
-    buildTopology(p.layout, std::vector<KnotVector>(p.layout.numClasses, KnotVector::uniformClamped(3, 6)));
-  PillowFitOptions o;
-  o.maxIterations = 40;
-  PillowFit fit = initialSolidsOn(topology, partition, o);
-  pillowFitCurves(fit, partition, o);
-  pillowFitSurfaces(fit, partition, o);
-  pillowFitSolids(fit, partition, o);
-  pillowSmoothFair(fit, partition, o);
-  pillowRaiseJacobian(fit, o);
-  c.quality = assessQuality(fit.solids);
-  const FitError e = layoutFittingError(fit.solids, partition);
+  c.blocks = static_cast<int>(run.partition.blocks.size());
+  c.quality = assessQuality(run.fit.solids);
+  const FitError e = layoutFittingError(run.fit.solids, run.partition);
   c.fitRms = e.rmsRel;
   c.fitMax = e.maxRel;
   c.solidVolume = c.quality.volume;
   c.meshVolume = test::tetMeshVolume(solid.vertices, solid);
-  std::cout << found.cells.size() << " cells, " << c.blocks << " blocks: inverted " << c.map.untangle.invertedAfter
+  std::cout << run.polycube.cells.size() << " cells, " << c.blocks << " blocks: inverted " << c.map.untangle.invertedAfter
             << ", mapped volume " << c.mappedVolume << ", off plane " << c.offPlane << "; fit rms " << c.fitRms
             << " max " << c.fitMax << ", volume " << c.solidVolume << " / " << c.meshVolume << ", min SJ "
             << c.quality.minScaledJacobian << ", certified " << c.quality.certifiedPositive << "\n";
@@ -123,7 +111,7 @@ void expectGoodChain(const PolycubeChain& c, double cells, int blocks, double vo
 } // namespace
 
 // The L-shape (17 blocks) bent smoothly.
-TEST(PolycubeMap, CurvedLShapeFromItsLabels)
+TEST(PolycubeChain, CurvedLShapeFromItsLabels)
 {
   const PolycubeCells l{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
   const PolycubeChain c = runChain(l, 5, [](const Eigen::Vector3d& x) {
@@ -136,7 +124,7 @@ TEST(PolycubeMap, CurvedLShapeFromItsLabels)
 // A ball with a long finger: a rounded cell and a chain of two narrowing to a finger of a third
 // of its width and 2.4 times its length; its polycube, in the shape's proportions, 4 cells long
 // (4 cores, 18 frusta).
-TEST(PolycubeMap, BallWithAFingerFromItsLabels)
+TEST(PolycubeChain, BallWithAFingerFromItsLabels)
 {
   const PolycubeChain c = runChain({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } }, 5, [](const Eigen::Vector3d& x) {
     const double t = std::clamp((x[0] - 0.8) / 0.6, 0.0, 1.0), s = t * t * (3 - 2 * t); // ball -> finger
@@ -151,7 +139,7 @@ TEST(PolycubeMap, BallWithAFingerFromItsLabels)
 // A palm with a finger: 9 cells and a chain of two on the middle one, the palm's top chart a
 // ring around the finger's root; placed 1.5 times longer, the finger gets 3 cells (12 cores,
 // 42 frusta).
-TEST(PolycubeMap, PalmWithAFingerFromItsLabels)
+TEST(PolycubeChain, PalmWithAFingerFromItsLabels)
 {
   PolycubeCells cells;
   for (int j = 0; j < 3; ++j)
@@ -172,9 +160,28 @@ TEST(PolycubeMap, PalmWithAFingerFromItsLabels)
   expectGoodChain(c, 12, 54, 0.02);
 }
 
+// The grid per direction class: the layer's class as the pillow grid's L, the others its M; from
+// the mesh's density where not given.
+TEST(PolycubeChain, ClassGridFollowsTheLayer)
+{
+  const PillowedPolycube box = pillowPolycube({ { 0, 0, 0 }, { 1, 0, 0 } });
+  PillowFitOptions o;
+  o.grid = { 7, 0, 0, 4 };
+  const std::vector<int> grid = polycubeClassGrid(box, 1000, o);
+  ASSERT_EQ(grid.size(), 5u);
+  EXPECT_EQ(std::count(grid.begin(), grid.end(), 4), 1);
+  EXPECT_EQ(std::count(grid.begin(), grid.end(), 7), 4);
+  for (int b = box.cores; b < box.layout.numBlocks(); ++b)
+    EXPECT_EQ(grid[box.layout.axisClass[b][2]], 4);
+  const std::array<int, 4> density = defaultPillowGrid(100000 * 7 / 12, 3);
+  const std::vector<int> fromMesh = polycubeClassGrid(box, 100000, PillowFitOptions{});
+  EXPECT_EQ(std::count(fromMesh.begin(), fromMesh.end(), density[0]), 4);
+  EXPECT_EQ(std::count(fromMesh.begin(), fromMesh.end(), density[3]), 1);
+}
+
 // Labellings that give no polycube are refused with one line: opposite directions side by side,
 // labels missing or out of range.
-TEST(PolycubeMap, RefusesLabellingsThatGiveNoPolycube)
+TEST(PolycubeChain, RefusesLabellingsThatGiveNoPolycube)
 {
   const TetBoundary b = boundaryOfTetMesh(test::polycubeTetMesh({ { 0, 0, 0 }, { 1, 0, 0 } }, 3));
   const std::vector<int> labels = directionLabels(b);

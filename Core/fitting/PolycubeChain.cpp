@@ -1,0 +1,69 @@
+#include "fitting/PolycubeChain.h"
+
+#include "fitting/PillowFitting.h"
+#include "mesh/BoundarySurface.h"
+#include "partition/LayoutSampling.h"
+
+#include <chrono>
+#include <set>
+#include <stdexcept>
+
+namespace pillow
+{
+
+std::vector<int> polycubeClassGrid(const PillowedPolycube& polycube, Eigen::Index meshVertices,
+  const PillowFitOptions& options)
+{
+  const int blocks = polycube.layout.numBlocks();
+  const std::array<int, 4> density = defaultPillowGrid(meshVertices * kPillowBlocks / blocks, options.degree);
+  const int core = options.grid[0] > 0 ? options.grid[0] : density[0];
+  const int layer = options.grid[3] > 0 ? options.grid[3] : density[3];
+  std::set<int> layerClasses;
+  for (int b = polycube.cores; b < blocks; ++b)
+    layerClasses.insert(polycube.layout.axisClass[b][2]);
+  std::vector<int> grid(polycube.layout.numClasses, core);
+  for (int c : layerClasses)
+    grid[c] = layer;
+  return grid;
+}
+
+PolycubeChainRun runPolycubeChain(const TetMesh& mesh, const std::vector<int>& labels,
+  const PolycubeChainOptions& options)
+{
+  PolycubeChainRun run;
+  auto clock = std::chrono::steady_clock::now();
+  const auto lap = [&](const char* stage) {
+    const auto now = std::chrono::steady_clock::now();
+    run.stageSeconds.emplace_back(stage, std::chrono::duration<double>(now - clock).count());
+    clock = now;
+  };
+  const TetBoundary boundary = boundaryOfTetMesh(mesh);
+  run.polycube = polycubeFromLabels(boundary.surface, labels);
+  run.layout = pillowPolycube(run.polycube.cells);
+  lap("polycube");
+  run.map = parameterizeDomain(mesh, boundary, run.polycube.boundary, options.map);
+  if (run.map.untangle.invertedAfter > 0)
+    throw std::runtime_error("polycube map: " + std::to_string(run.map.untangle.invertedAfter) +
+      " tets stay inverted in the map onto the polycube");
+  lap("map");
+  run.partition = partitionMappedMesh(run.map.mesh, run.map.cubeCoords, run.layout.layout);
+  lap("partition");
+  std::vector<KnotVector> knots;
+  for (int n : polycubeClassGrid(run.layout, mesh.vertices.rows(), options.fit))
+    knots.push_back(KnotVector::uniformClamped(options.fit.degree, n));
+  run.topology = buildTopology(run.layout.layout, knots);
+  run.fit = initialSolidsOn(run.topology, run.partition, options.fit);
+  lap("initial");
+  pillowFitCurves(run.fit, run.partition, options.fit);
+  lap("curves");
+  pillowFitSurfaces(run.fit, run.partition, options.fit);
+  lap("surfaces");
+  pillowFitSolids(run.fit, run.partition, options.fit);
+  lap("solids");
+  pillowSmoothFair(run.fit, run.partition, options.fit);
+  pillowRaiseJacobian(run.fit, options.fit);
+  lap("smooth");
+  return run;
+}
+
+} // namespace pillow
