@@ -357,5 +357,22 @@ void addBoundaryDistance(vtkDataObject* d, const TwoSidedDistance& distance, dou
   add("BoundaryDistanceSeconds", &seconds, 1);
 }
 
+void addFitMeasures(vtkDataObject* d, int degree, const FitError& fit, const KinkStats& kinks,
+  const TwoSidedDistance& distance, double distanceSeconds)
+{
+  const auto add = [d](const char* name, double value) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->InsertNextValue(value);
+    d->GetFieldData()->AddArray(a);
+  };
+  add("Degree", degree);
+  add("FittingErrorRMS", fit.rmsRel);
+  add("FittingErrorMax", fit.maxRel);
+  add("G1KinkMean", kinks.meanDeg);
+  add("G1KinkMax", kinks.maxDeg);
+  addBoundaryDistance(d, distance, distanceSeconds);
+}
+
 } // namespace vtk
 } // namespace pillow

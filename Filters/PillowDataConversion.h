@@ -8,6 +8,7 @@
 #pragma once
 
 #include "analysis/BoundaryDistance.h"
+#include "analysis/FitMetrics.h"
 #include "spline/MultiPatch.h"
 
 #include <vtkSmartPointer.h>
@@ -60,6 +61,11 @@ void addScaledJacobian(vtkUnstructuredGrid* bezierHexahedra);
 /// BoundaryDistanceMeshToSolidAt and BoundaryDistanceSolidToMeshAt (3 components: where each
 /// side's max is reached) and BoundaryDistanceSeconds.
 void addBoundaryDistance(vtkDataObject* d, const TwoSidedDistance& distance, double seconds);
+
+/// The fit filters' measures of their solids on d: Degree, FittingErrorRMS, FittingErrorMax,
+/// G1KinkMean, G1KinkMax and the boundary distance (addBoundaryDistance).
+void addFitMeasures(vtkDataObject* d, int degree, const FitError& fit, const KinkStats& kinks,
+  const TwoSidedDistance& distance, double distanceSeconds);
 
 } // namespace vtk
 } // namespace pillow

@@ -1,5 +1,7 @@
 #include "PillowMeshConversion.h"
 
+#include "mesh/TriangleLabels.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -15,6 +17,8 @@
 
 #include <array>
 #include <cctype>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace pillow
@@ -173,6 +177,21 @@ vtkSmartPointer<vtkPolyData> toPolyData(const TriMesh& mesh)
   poly->SetPoints(toPoints(mesh.vertices));
   poly->SetPolys(toCells(mesh.triangles));
   return poly;
+}
+
+std::vector<int> boundaryLabelsFromSurface(vtkPolyData* poly, const TetBoundary& boundary)
+{
+  TriMesh surface;
+  std::vector<int> ids;
+  std::string error;
+  if (!patchIdsFromPolyData(poly, surface, ids, error))
+    throw std::runtime_error(error);
+  CarriedLabels carried = labelsByVertexPositions(surface, ids, boundary.surface);
+  if (!carried.oneToOne)
+    throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(carried.matched) +
+      " of " + std::to_string(carried.labels.size()) + " boundary triangles found; TetGenMesh's repairs and relaxation move "
+      "vertices: give it the patch surface too and take its Boundary output, as run --patches does)");
+  return std::move(carried.labels);
 }
 
 } // namespace vtk

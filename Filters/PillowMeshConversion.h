@@ -4,6 +4,7 @@
 // Point data is not converted; vertex i of the core mesh is point i of the VTK data set.
 #pragma once
 
+#include "mesh/BoundarySurface.h"
 #include "mesh/TetMesh.h"
 
 #include <vtkSmartPointer.h>
@@ -31,6 +32,11 @@ bool fromDataSet(vtkDataSet* data, TetMesh& mesh, std::string& error);
 /// The triangles of a patch surface and their cell array PatchId (one component, one value
 /// per cell, so every cell must be a triangle); false and a reason prefixed "patch surface: ".
 bool patchIdsFromPolyData(vtkPolyData* poly, TriMesh& mesh, std::vector<int>& patchIds, std::string& error);
+
+/// PatchId of the boundary triangles of `boundary` from a labelled surface whose points are the
+/// boundary's points (matched by exact coordinates, as a surface written by PillowPartition's
+/// output 2 is). Throws std::runtime_error with a one-line reason where they do not match.
+std::vector<int> boundaryLabelsFromSurface(vtkPolyData* poly, const TetBoundary& boundary);
 
 vtkSmartPointer<vtkUnstructuredGrid> toUnstructuredGrid(const TetMesh& mesh);
 

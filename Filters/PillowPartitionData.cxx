@@ -11,6 +11,8 @@
 #include <vtkPoints.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <string>
+
 namespace pillow
 {
 namespace vtk
@@ -51,8 +53,9 @@ const char* pillowBlockName(int block)
 vtkSmartPointer<vtkMultiBlockDataSet> partitionToVTK(const PillowPartitionResult& partition)
 {
   auto mb = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  mb->SetNumberOfBlocks(kPillowBlocks);
-  for (int b = 0; b < kPillowBlocks; ++b)
+  const int blocks = static_cast<int>(partition.blocks.size());
+  mb->SetNumberOfBlocks(static_cast<unsigned>(blocks));
+  for (int b = 0; b < blocks; ++b)
   {
     const PillowSubVolume& sub = partition.blocks[b];
     vtkNew<vtkUnstructuredGrid> g;
@@ -73,7 +76,8 @@ vtkSmartPointer<vtkMultiBlockDataSet> partitionToVTK(const PillowPartitionResult
     g->GetPointData()->AddArray(toArray(sub.blockCoords, "BlockCoords"));
     g->GetPointData()->AddArray(toArray(sub.cubeCoords, "CubeCoords"));
     mb->SetBlock(b, g);
-    mb->GetMetaData(static_cast<unsigned>(b))->Set(vtkCompositeDataSet::NAME(), pillowBlockName(b));
+    const std::string name = blocks == kPillowBlocks ? pillowBlockName(b) : "Block " + std::to_string(b);
+    mb->GetMetaData(static_cast<unsigned>(b))->Set(vtkCompositeDataSet::NAME(), name.c_str());
   }
   return mb;
 }

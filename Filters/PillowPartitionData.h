@@ -19,6 +19,8 @@ namespace vtk
 /// Block names in block order (PillowLayout.h).
 const char* pillowBlockName(int block);
 
+/// One block per sub-volume, named as the pillow's for 7 (pillowBlockName), "Block <b>" for the
+/// blocks of a larger layout.
 vtkSmartPointer<vtkMultiBlockDataSet> partitionToVTK(const PillowPartitionResult& partition);
 
 /// Reads the 7 blocks back (tets only); false with a reason when the data is not a partition.

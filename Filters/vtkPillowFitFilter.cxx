@@ -48,14 +48,6 @@ void setString(vtkDataObject* d, const char* name, const std::string& value)
   d->GetFieldData()->AddArray(a);
 }
 
-void setDouble(vtkDataObject* d, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  d->GetFieldData()->AddArray(a);
-}
-
 // The partition handed on (ShallowCopy copies every block down to its array pointers, so the
 // input's stays as it was) with per-block point data, in input units: BoundaryDistance, per
 // vertex of an outer block face its distance to the solids' outer boundary (BoundaryDistance.h),
@@ -254,12 +246,7 @@ int vtkPillowFitFilter::RequestData(
     grid->SetNumberOfComponents(4);
     grid->InsertNextTypedTuple(fit.topology.grid.data());
     solids->GetFieldData()->AddArray(grid);
-    setDouble(solids, "Degree", fit.topology.degree);
-    setDouble(solids, "FittingErrorRMS", fe.rmsRel);
-    setDouble(solids, "FittingErrorMax", fe.maxRel);
-    setDouble(solids, "G1KinkMean", kinks.meanDeg);
-    setDouble(solids, "G1KinkMax", kinks.maxDeg);
-    pillow::vtk::addBoundaryDistance(solids, boundary, distanceSeconds);
+    pillow::vtk::addFitMeasures(solids, fit.topology.degree, fe, kinks, boundary, distanceSeconds);
 
     output->SetNumberOfBlocks(2);
     output->SetBlock(0, solids);

@@ -3,7 +3,6 @@
 #include "mesh/BoundarySurface.h"
 #include "mesh/MeshValidation.h"
 #include "mesh/SurfaceTopology.h"
-#include "mesh/TriangleLabels.h"
 #include "partition/PartitionRecipe.h"
 #include "PillowMeshConversion.h"
 #include "PillowPartitionData.h"
@@ -58,22 +57,6 @@ void addField(vtkDataObject* data, const char* name, T value)
   data->GetFieldData()->AddArray(a);
 }
 
-// PatchId of the boundary triangles of `boundary` from a labelled surface whose points are the
-// boundary's points (matched by exact coordinates, as a surface written by output 2 is).
-std::vector<int> labelsFromSurface(vtkPolyData* poly, const pillow::TetBoundary& boundary)
-{
-  pillow::TriMesh surface;
-  std::vector<int> ids;
-  std::string error;
-  if (!pillow::vtk::patchIdsFromPolyData(poly, surface, ids, error))
-    throw std::runtime_error(error);
-  pillow::CarriedLabels carried = pillow::labelsByVertexPositions(surface, ids, boundary.surface);
-  if (!carried.oneToOne)
-    throw std::runtime_error("patch surface does not match the mesh boundary (" + std::to_string(carried.matched) +
-      " of " + std::to_string(carried.labels.size()) + " boundary triangles found; TetGenMesh's repairs and relaxation move "
-      "vertices: give it the patch surface too and take its Boundary output, as run --patches does)");
-  return std::move(carried.labels);
-}
 } // namespace
 
 vtkPillowPartition::vtkPillowPartition()
@@ -240,7 +223,7 @@ int vtkPillowPartition::RequestData(
     const pillow::TetBoundary boundary = pillow::boundaryOfTetMesh(mesh);
     std::vector<int> labels;
     if (patches)
-      labels = labelsFromSurface(patches, boundary);
+      labels = pillow::vtk::boundaryLabelsFromSurface(patches, boundary);
     lap("validation", 0.05);
 
     pillow::PartitionEvents events;

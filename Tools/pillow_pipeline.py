@@ -63,8 +63,8 @@ FIT_STAGES = ("PillowStart", "SurfaceFit", "TBSFit", "SmoothFair")  # their comm
 # property, and the property's value for the option's. run builds its filters from this table,
 # and Testing/Python/test_defaults.py checks run's defaults against the filters' by it.
 OPTION_PROPERTIES = [
-    ("grid", ("PillowStart", "SingleSolidFit"), "Grid", lambda g: list(g) if g else [0, 0, 0, 0]),
-    ("degree", ("PillowStart", "SingleSolidFit"), "Degree", int),
+    ("grid", ("PillowStart", "SingleSolidFit", "PolycubeFit"), "Grid", lambda g: list(g) if g else [0, 0, 0, 0]),
+    ("degree", ("PillowStart", "SingleSolidFit", "PolycubeFit"), "Degree", int),
     ("validity", FIT_STAGES, "Validity", {"paper": 0, "certified": 1}.get),
     ("weight_search", FIT_STAGES, "WeightSearch", {"paper": 0, "violations": 1}.get),
     ("knot_uniform_share", ("PillowStart",), "KnotUniformShare", float),
@@ -149,7 +149,11 @@ def run_parser():
                    help="refit the faces SurfaceFit's validity held, after the solids")
     s = p.add_argument_group("segmentation and cube map")
     s.add_argument("--patches", default=None, metavar="FILE",
-                   help="surface with cell array PatchId 0..5 (the six patches); default: automatic")
+                   help="surface with cell array PatchId 0..5 (the six patches; with --layout polycube, each "
+                        "triangle's direction -X +X -Y +Y -Z +Z); default: automatic")
+    s.add_argument("--layout", choices=["pillow", "polycube"], default="pillow",
+                   help="polycube: the pillowed polycube of the polycube labelling --patches gives, a block per "
+                        "cell and per boundary square")
     s.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto",
                    help="slide patch corners to an even layout (auto: without where it fails)")
     s.add_argument("--segmentation-choice", choices=["least-crushed", "first"], default="least-crushed",
@@ -210,6 +214,12 @@ def parse_run_args(argv):
         raise PillowError("cannot read '%s': no such file" % opts.mesh)
     if opts.patches and not os.path.isfile(opts.patches):
         raise PillowError("cannot read patches '%s': no such file" % opts.patches)
+    if opts.layout == "polycube":
+        if not opts.patches:
+            raise PillowError("--layout polycube needs the polycube labelling: --patches FILE, a surface with cell "
+                              "array PatchId giving each triangle's direction (the automatic polycube is not built yet)")
+        if opts.method != "pillow" or opts.until != "smooth":
+            raise PillowError("--layout polycube runs the whole chain: it takes neither --method single nor --until")
     return opts
 
 
@@ -403,26 +413,6 @@ def _run_chain_into(opts, work):
         record_stage(stage, proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0))
         return proxy
 
-    # The partition and the curves stage in one filter: its recipe (Core's runPartition) tries
-    # the corners relocated first, then as labelled, and a segmentation chosen by its harmonic map
-    # before the first one, where the partition or the curves stage (its initial solids) fails.
-    fits_pillow = opts.method != "single" and opts.until != "partition"
-    partition = ns["PillowStart"](Input=mesh, FitCurves=int(fits_pillow), **({"Patches": patches} if patches else {}),
-                                  **option_properties("PillowStart", opts), **weight_properties(("lambda_c",), opts))
-    wall = time.time()
-    try:
-        _update(partition, messages, None)
-    finally:
-        for note in messages.take_warnings("vtkPillowStart"):  # a chosen segmentation that failed
-            print("pillow: " + note, file=sys.stderr)
-    # The partition's stages (summed over its attempts) and the rest, the curves stage's.
-    blocks = partition.GetClientSideObject().GetOutputDataObject(0)
-    stage_seconds["partition"] = round(sum(_field(blocks, "Seconds_" + s, 0) for s in PARTITION_STAGES), 3)
-    if fits_pillow:
-        stage_seconds["curves"] = round(time.time() - wall - stage_seconds["partition"], 3)
-        record_stage("curves", partition.GetClientSideObject().GetOutputDataObject(3).GetBlock(0))
-    pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
-
     report = {
         "model": model,
         "method": opts.method,
@@ -435,30 +425,63 @@ def _run_chain_into(opts, work):
         "surface_hold": opts.surface_hold,
         "correction_reach": opts.correction_reach,
         "knot_uniform_share": opts.knot_uniform_share,
-        "corners_relocated": bool(_field(blocks, "CornersRelocated", 0)),
-        "stretch_rounds": opts.stretch_rounds,
-        "boundary_map": _boundary_map(partition, opts.stretch_rounds),
-        "distortion": _distortion(partition, opts),
-        "segmentation": _segmentation(partition, "given" if patches else
-                                      ("least-crushed" if _field(blocks, "SegmentationChosen", 0) else "first")),
     }
-    if opts.until == "partition":
-        report.update(status="ok", stage_seconds=stage_seconds,
-                      total_seconds=round(time.time() - t0, 3), peak_rss_mb=round(peak_rss_mb(), 1))
-        _write_json(os.path.join(work, "report.json"), report)
-        return report
+    if opts.layout == "polycube":
+        # The whole chain on the polycube of the given labelling, one filter (Core's recipe).
+        last, port = ns["PolycubeFit"](Input=mesh, Labels=patches, **option_properties("PolycubeFit", opts)), 0
+        timed("polycube", lambda: _update(last, messages, "polycube fit failed"))
+        solids = last.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
+        report["layout"] = _field_json(solids, "Layout", None)
+        record_stage("smooth", solids)
+    else:
+        # The partition and the curves stage in one filter: its recipe (Core's runPartition) tries
+        # the corners relocated first, then as labelled, and a segmentation chosen by its harmonic map
+        # before the first one, where the partition or the curves stage (its initial solids) fails.
+        fits_pillow = opts.method != "single" and opts.until != "partition"
+        partition = ns["PillowStart"](Input=mesh, FitCurves=int(fits_pillow), **({"Patches": patches} if patches else {}),
+                                      **option_properties("PillowStart", opts), **weight_properties(("lambda_c",), opts))
+        wall = time.time()
+        try:
+            _update(partition, messages, None)
+        finally:
+            for note in messages.take_warnings("vtkPillowStart"):  # a chosen segmentation that failed
+                print("pillow: " + note, file=sys.stderr)
+        # The partition's stages (summed over its attempts) and the rest, the curves stage's.
+        blocks = partition.GetClientSideObject().GetOutputDataObject(0)
+        stage_seconds["partition"] = round(sum(_field(blocks, "Seconds_" + s, 0) for s in PARTITION_STAGES), 3)
+        if fits_pillow:
+            stage_seconds["curves"] = round(time.time() - wall - stage_seconds["partition"], 3)
+            record_stage("curves", partition.GetClientSideObject().GetOutputDataObject(3).GetBlock(0))
+        pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
 
-    last, port = partition, 3  # the solids: PillowStart's curves, or the last stage's
-    if opts.method == "single":
-        last, port = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1),
-                                          **option_properties("SingleSolidFit", opts)), 0
-        timed("single", lambda: _update(last, messages, "single-solid fit failed"))
-    elif opts.until != "curves":
-        for stage, proxy_name, weights in chain:
-            last = run_stage(stage, stage_proxy(stage, proxy_name, weights, pv.OutputPort(last, port)))
-            port = 0
-            if stage == opts.until:
-                break
+        report.update({
+            "corners_relocated": bool(_field(blocks, "CornersRelocated", 0)),
+            "stretch_rounds": opts.stretch_rounds,
+            "boundary_map": _boundary_map(partition, opts.stretch_rounds),
+            "distortion": _distortion(partition, opts),
+            "segmentation": _segmentation(partition, "given" if patches else
+                                          ("least-crushed" if _field(blocks, "SegmentationChosen", 0) else "first")),
+        })
+        if opts.method == "pillow":
+            report["layout"] = {"kind": "pillow", "blocks": 7, "interfaces": 18, "cells": [[0, 0, 0]],
+                                "why": "--layout pillow: the seven-block pillowed cube"}
+        if opts.until == "partition":
+            report.update(status="ok", stage_seconds=stage_seconds,
+                          total_seconds=round(time.time() - t0, 3), peak_rss_mb=round(peak_rss_mb(), 1))
+            _write_json(os.path.join(work, "report.json"), report)
+            return report
+
+        last, port = partition, 3  # the solids: PillowStart's curves, or the last stage's
+        if opts.method == "single":
+            last, port = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1),
+                                              **option_properties("SingleSolidFit", opts)), 0
+            timed("single", lambda: _update(last, messages, "single-solid fit failed"))
+        elif opts.until != "curves":
+            for stage, proxy_name, weights in chain:
+                last = run_stage(stage, stage_proxy(stage, proxy_name, weights, pv.OutputPort(last, port)))
+                port = 0
+                if stage == opts.until:
+                    break
     sj = ns["ScaledJacobian"](Input=pv.OutputPort(last, port))
     timed("quality", lambda: _update(sj, messages, "quality analysis failed"))
 

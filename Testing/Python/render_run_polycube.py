@@ -1,0 +1,53 @@
+"""`pillow run --layout polycube` end to end (pvbatch under Xvfb, since run renders
+jacobian.png): a ball with a long finger (pillow_test_meshes.ball_with_finger_inputs) and its
+polycube labelling through TetGenMesh's pass-through of a tet mesh, PolycubeFit, ScaledJacobian
+and the writer. The polycube found has the shape's proportions (4 cells: 4 cores, 18 frusta);
+the solids are certified and meet the targets; solids.xml and partition.vtm hold every block;
+a second run writes the same solids.xml byte for byte."""
+import json
+import os
+import sys
+import xml.etree.ElementTree as ET
+
+sys.path.insert(0, os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Tools"))
+import pillow_pipeline as pp  # noqa: E402
+from pillow_test_meshes import ball_with_finger_inputs  # noqa: E402
+from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader  # noqa: E402
+
+out = os.path.join(os.environ["PILLOW_TEST_OUT"], "run_polycube")
+os.makedirs(out, exist_ok=True)
+mesh, labels = ball_with_finger_inputs(out)
+
+
+def run(name):
+    return pp.run_chain(pp.parse_run_args([mesh, "-o", os.path.join(out, name), "--layout", "polycube",
+                                           "--patches", labels]))
+
+
+def check(cond, what):
+    if not cond:
+        print("FAILED:", what)
+        sys.exit(1)
+
+
+r = run("a")
+layout = r["layout"]
+check(layout["kind"] == "polycube" and layout["blocks"] == 22 and layout["charts"] == 6, "layout %s" % layout)
+check(sorted(map(tuple, layout["cells"])) == [(0, 0, 0), (1, 0, 0), (2, 0, 0), (3, 0, 0)], "cells %s" % layout)
+q = r["quality"]
+check(r["status"] == "ok" and q["certified_positive"] and q["min_scaled_jacobian"] >= 0.1, "quality %s" % q)
+check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
+check(r["volume_rel_error"] < 0.01, "volume error %s" % r["volume_rel_error"])
+check(r["boundary_distance_rel"]["max"] < 0.02, "boundary distance %s" % r["boundary_distance_rel"])
+root = ET.parse(os.path.join(out, "a", "solids.xml")).getroot()
+check(len(root.findall("Geometry")) == 22, "%d patches in solids.xml" % len(root.findall("Geometry")))
+reader = vtkXMLMultiBlockDataReader()
+reader.SetFileName(os.path.join(out, "a", "partition.vtm"))
+reader.Update()
+check(reader.GetOutput().GetNumberOfBlocks() == 22, "%d partition pieces" % reader.GetOutput().GetNumberOfBlocks())
+run("b")
+same = open(os.path.join(out, "a", "solids.xml"), "rb").read() == open(os.path.join(out, "b", "solids.xml"), "rb").read()
+check(same, "a second run writes another solids.xml")
+print("polycube run: %d blocks, fit %.4f %%, vol %.4f %%, bnd %.4f %%, min SJ %.3f, %s s" % (
+    layout["blocks"], 100 * r["fitting_error_rms_rel"], 100 * r["volume_rel_error"],
+    100 * r["boundary_distance_rel"]["max"], q["min_scaled_jacobian"], r["total_seconds"]))
