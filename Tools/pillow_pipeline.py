@@ -184,6 +184,7 @@ def parse_run_args(argv):
         opts = p.parse_args(argv)
     except SystemExit:
         raise PillowError("bad arguments: " + " ".join(argv))
+    opts.argv = ["run"] + list(argv)
     if not 0 <= opts.stretch_rounds <= 100:
         raise PillowError("--stretch-rounds must be in 0..100, got %d" % opts.stretch_rounds)
     if not 0 <= opts.distortion_iterations <= 100000:
@@ -541,6 +542,8 @@ def _run_chain_into(opts, work):
     report["stage_seconds"] = stage_seconds
     report["total_seconds"] = round(time.time() - t0, 3)
     report["peak_rss_mb"] = round(peak_rss_mb(), 1)
+    report["targets"] = targets_met(report)
+    report["provenance"] = provenance(opts)
     if certified:
         writer = ns["GismoWriter"](Input=pv.OutputPort(last, port), FileName=os.path.join(work, "solids.xml"))
         writer.UpdatePipeline()
@@ -554,6 +557,58 @@ def _run_chain_into(opts, work):
              "min scaled Jacobian %.4g; no solids written (see report.json)"
              % (report["quality"]["uncertified_elements"], report["quality"]["min_scaled_jacobian"] or 0))
     return report
+
+
+# The targets every report is held to, the same for every model: fit, volume error and two-sided
+# boundary distance as shares of the bounding-box diagonal (the volume of the input's), the
+# least scaled Jacobian, and the certificate.
+TARGETS = (("fit", "fitting_error_rms_rel", "<=", 0.01), ("volume", "volume_rel_error", "<=", 0.01),
+           ("boundary", ("boundary_distance_rel", "max"), "<=", 0.02),
+           ("min_scaled_jacobian", ("quality", "min_scaled_jacobian"), ">=", 0.1))
+
+
+def targets_met(report):
+    """Per target its value, bound and whether it is met; `certified`, and `all` of them."""
+    out = {}
+    for name, key, sense, bound in TARGETS:
+        value = report
+        for k in (key if isinstance(key, tuple) else (key,)):
+            value = value.get(k) if isinstance(value, dict) else None
+        met = value is not None and (value <= bound if sense == "<=" else value >= bound)
+        out[name] = {"value": value, "target": "%s %g" % (sense, bound), "met": met}
+    out["certified"] = bool(report.get("quality", {}).get("certified_positive"))
+    out["all"] = all(t["met"] for t in out.values() if isinstance(t, dict)) and out["certified"]
+    return out
+
+
+def missed_targets(targets):
+    """The one warning line of a report that misses targets, or None."""
+    missed = ["%s %.4g (target %s)" % (name, t["value"] if t["value"] is not None else float("nan"), t["target"])
+              for name, t in targets.items() if isinstance(t, dict) and not t["met"]]
+    if not targets.get("certified"):
+        missed.append("not certified")
+    return "misses the targets: " + ", ".join(missed) if missed else None
+
+
+def provenance(opts):
+    """Where the result came from: the source's commit, the input file and its SHA-256, the
+    command line, the time (UTC)."""
+    import datetime
+    import hashlib
+    import subprocess
+    src = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    try:
+        commit = subprocess.run(["git", "-C", src, "rev-parse", "HEAD"], capture_output=True, text=True,
+                                timeout=10).stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        commit = None
+    digest = hashlib.sha256()
+    with open(opts.mesh, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            digest.update(chunk)
+    return {"commit": commit, "input": os.path.abspath(opts.mesh), "input_sha256": digest.hexdigest(),
+            "command_line": " ".join(getattr(opts, "argv", [])),
+            "time": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
 
 
 RESULT_FILES = ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png")

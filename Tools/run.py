@@ -26,6 +26,9 @@ def main(argv):
         report = pp.run_chain(opts)
     except Exception as e:  # noqa: BLE001 (one line, not a traceback, whatever went wrong)
         return pp.fail(str(e) if isinstance(e, pp.PillowError) else "internal error: %r" % e)
+    missed = pp.missed_targets(report.get("targets", {}))
+    if report.get("status") == "ok" and missed:
+        print("pillow: warning: " + missed, file=sys.stderr)
     return 0 if report.get("status") == "ok" else 1
 
 

@@ -39,6 +39,10 @@ check(r["status"] == "ok" and q["certified_positive"] and q["min_scaled_jacobian
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 check(r["volume_rel_error"] < 0.01, "volume error %s" % r["volume_rel_error"])
 check(r["boundary_distance_rel"]["max"] < 0.02, "boundary distance %s" % r["boundary_distance_rel"])
+check(r["targets"]["all"], "targets %s" % r["targets"])
+prov = r["provenance"]
+check(prov["input"] == os.path.abspath(mesh) and len(prov["input_sha256"]) == 64
+      and prov["command_line"].startswith("run ") and "--layout polycube" in prov["command_line"], "provenance %s" % prov)
 root = ET.parse(os.path.join(out, "a", "solids.xml")).getroot()
 check(len(root.findall("Geometry")) == 22, "%d patches in solids.xml" % len(root.findall("Geometry")))
 reader = vtkXMLMultiBlockDataReader()

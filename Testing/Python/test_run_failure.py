@@ -334,3 +334,20 @@ def test_a_chosen_segmentation_that_fails_is_followed_by_the_first():
     assert lines[-1].startswith("pillow: curves stage failed: curves stage: no valid initial solids: ")
     assert " sub-grids fail Proposition 3" in lines[-1] and "as labelled (with relocated corners: " in lines[-1]
     assert results_in(out) == []
+
+
+def test_report_targets_are_the_same_for_every_model():
+    """`targets` in report.json: each target's value, bound and verdict, the one warning line run
+    prints on a miss, and none where every target is met."""
+    report = {"fitting_error_rms_rel": 0.004, "volume_rel_error": 0.012,
+              "boundary_distance_rel": {"max": 0.019}, "quality": {"min_scaled_jacobian": 0.1, "certified_positive": True}}
+    t = pillow_pipeline.targets_met(report)
+    assert [t[k]["met"] for k in ("fit", "volume", "boundary", "min_scaled_jacobian")] == [True, False, True, True]
+    assert t["volume"] == {"value": 0.012, "target": "<= 0.01", "met": False}
+    assert t["certified"] and not t["all"]
+    assert pillow_pipeline.missed_targets(t) == "misses the targets: volume 0.012 (target <= 0.01)"
+    report["volume_rel_error"] = 0.01
+    assert pillow_pipeline.targets_met(report)["all"]
+    assert pillow_pipeline.missed_targets(pillow_pipeline.targets_met(report)) is None
+    report["quality"]["certified_positive"] = False
+    assert pillow_pipeline.missed_targets(pillow_pipeline.targets_met(report)) == "misses the targets: not certified"
