@@ -24,6 +24,11 @@ set_tests_properties(core.layering PROPERTIES LABELS core)
 add_test(NAME iga.gismo_client COMMAND "${CMAKE_BINARY_DIR}/venv/bin/python"
   "${CMAKE_CURRENT_SOURCE_DIR}/Iga/gismo_client.py" "${CMAKE_SOURCE_DIR}" $<TARGET_FILE:pillow-cli>)
 set_tests_properties(iga.gismo_client PROPERTIES LABELS iga TIMEOUT 300)
+# An analysis runs on them (Iga/poisson_convergence.py): a Poisson solve with pygismo converges
+# at the optimal rate; the solver is Tools/pillow_poisson.py, that of `pillow check --analysis`.
+add_test(NAME iga.poisson_convergence COMMAND "${CMAKE_BINARY_DIR}/venv/bin/python"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Iga/poisson_convergence.py" "${CMAKE_SOURCE_DIR}")
+set_tests_properties(iga.poisson_convergence PROPERTIES LABELS iga TIMEOUT 300)
 
 if(PILLOW_WITH_PARAVIEW)
   add_subdirectory(Filters)

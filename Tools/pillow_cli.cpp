@@ -17,13 +17,13 @@
 namespace
 {
 
-const char* const kUsage = "usage: pillow check SOLIDS.xml [--mesh MESH]";
+const char* const kUsage = "usage: pillow check SOLIDS.xml [--mesh MESH | --analysis [--refinements N]]";
 
 // The contract's fitting error ‖H(u_i) − V_i‖ needs every vertex's parameters u_i, which only
 // `pillow run` knows; from a bare mesh, the boundary is what can be compared (interior
 // vertices lie inside the solids, at distance 0).
 const char* const kHelp =
-  "usage: pillow check SOLIDS.xml [--mesh MESH]\n"
+  "usage: pillow check SOLIDS.xml [--mesh MESH | --analysis [--refinements N]]\n"
   "  Prints one JSON object: the quality of the G+Smo solids (min_scaled_jacobian: the least\n"
   "  value found, min_scaled_jacobian_lower: a certified bound below it, min_scaled_jacobian_at:\n"
   "  where (patch, element, uvw), min_scaled_jacobian_seconds: the time of that search;\n"
@@ -37,7 +37,10 @@ const char* const kHelp =
   "  solid_to_mesh_rms (samples of the solids' outer boundary to the mesh's boundary\n"
   "  triangles), max (the two-sided estimate)}, over the same diagonal; and\n"
   "  boundary_distance_at {mesh_to_solid, solid_to_mesh}: where each side's max is\n"
-  "  reached (the mesh vertex, the sample of the solids' boundary; mesh coordinates).\n";
+  "  reached (the mesh vertex, the sample of the solids' boundary; mesh coordinates).\n"
+  "  --analysis instead solves a Poisson problem with a manufactured solution on the solids\n"
+  "  with G+Smo's Python bindings (Tools/pillow_poisson.py) and prints per uniform refinement\n"
+  "  (0..N, default 2) the DOFs, the relative L2 error and its convergence rate.\n";
 
 int usage(const std::string& problem)
 {
