@@ -24,6 +24,40 @@ vtkGismoReader::~vtkGismoReader()
   this->SetFileName(nullptr);
 }
 
+namespace
+{
+// The first element's tag in `head`, past the XML declaration, comments, a doctype and
+// processing instructions ("" if there is none).
+std::string rootTag(const std::string& head)
+{
+  size_t at = 0;
+  while ((at = head.find('<', at)) != std::string::npos && at + 1 < head.size())
+  {
+    const char next = head[at + 1];
+    if (next != '?' && next != '!')
+      return head.substr(at, head.find_first_of(" \t\r\n/>", at + 1) - at);
+    const size_t end = head.compare(at, 4, "<!--") == 0 ? head.find("-->", at) : head.find('>', at);
+    if (end == std::string::npos)
+      return "";
+    at = end + 1;
+  }
+  return "";
+}
+
+// Whether some <Geometry ...> tag in `head` has type="TensorBSpline3" (either quote).
+bool hasTensorBSpline3(const std::string& head)
+{
+  for (size_t at = head.find("<Geometry"); at != std::string::npos; at = head.find("<Geometry", at + 1))
+  {
+    const std::string tag = head.substr(at, head.find('>', at) - at);
+    if (tag.find("type=\"TensorBSpline3\"") != std::string::npos ||
+      tag.find("type='TensorBSpline3'") != std::string::npos)
+      return true;
+  }
+  return false;
+}
+}
+
 int vtkGismoReader::CanReadFile(const char* fileName)
 {
   if (!fileName)
@@ -32,10 +66,7 @@ int vtkGismoReader::CanReadFile(const char* fileName)
   std::string head(65536, '\0');
   in.read(&head[0], static_cast<std::streamsize>(head.size()));
   head.resize(static_cast<size_t>(in.gcount()));
-  return head.find("<xml") != std::string::npos &&
-      head.find("TensorBSpline3") != std::string::npos
-    ? 1
-    : 0;
+  return rootTag(head) == "<xml" && hasTensorBSpline3(head) ? 1 : 0;
 }
 
 int vtkGismoReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)

@@ -24,8 +24,9 @@ public:
   vtkSetStringMacro(FileName);
   vtkGetStringMacro(FileName);
 
-  /// 1 when the file starts like G+Smo XML holding a TensorBSpline3 (a cheap test on the
-  /// first 64 kB, for choosing among readers of ".xml"); the full check happens on reading.
+  /// 1 when the file starts like G+Smo XML holding a TensorBSpline3: its root element is
+  /// <xml> and a <Geometry type="TensorBSpline3"> is in its first 64 kB (a cheap test for
+  /// ParaView's choice among the readers of ".xml"); the full check happens on reading.
   static int CanReadFile(const char* fileName);
 
 protected:

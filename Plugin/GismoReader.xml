@@ -1,6 +1,10 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="sources">
-    <SourceProxy name="GismoReader" class="vtkGismoReader" label="G+Smo XML Reader">
+    <!-- ParaView 5.11's reader factory offers a file to its readers in the order of their
+         names (OpenDataFile takes the first that claims it, the GUI preselects it), it has no
+         priority between readers, and its CityGML reader claims every .xml (no CanReadFile):
+         this name comes before "CityGML Reader", and CanReadFile claims G+Smo solids only. -->
+    <SourceProxy name="BSplineSolidsReader" class="vtkGismoReader" label="G+Smo XML Reader">
       <Documentation
         short_help="Reads multi-patch B-spline solids from G+Smo XML."
         long_help="Reads the TensorBSpline3 geometries of a G+Smo XML file as control nets.">

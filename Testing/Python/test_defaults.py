@@ -91,7 +91,7 @@ def test_xml_defaults_are_the_filters(group, name):
         assert numbers(values[field]) == pytest.approx(xml_default(prop), rel=1e-12), \
             "%s.%s: XML default %s, the filter's %s" % (name, key, xml_default(prop), values[field])
         checked += 1
-    assert checked > 0 or name == "GismoReader"
+    assert checked > 0 or name == "BSplineSolidsReader"
 
 
 def run_defaults():

@@ -82,11 +82,11 @@ def possible_readers(path):
 
 
 def test_reader_factory_offers_the_reader_for_gismo_files_only():
-    assert "GismoReader" in possible_readers(CUBE)
+    assert "BSplineSolidsReader" in possible_readers(CUBE)
     other = os.path.join(OUT, "not_gismo.xml")
     with open(other, "w") as f:
         f.write("<xml><Geometry type=\"TensorBSpline2\"/></xml>\n")
-    assert "GismoReader" not in possible_readers(other)
+    assert "BSplineSolidsReader" not in possible_readers(other)
 
 
 @pytest.mark.parametrize("source", [CUBE, SAMPLE])

@@ -86,7 +86,7 @@ def pillowed_cube(origin):
     """The pillowed unit cube from a ProgrammableSource, or read from G+Smo XML."""
     if origin == "python":
         return sample("cube")
-    reader = sm.ProxyManager().GetPrototypeProxy("sources", "GismoReader")
+    reader = sm.ProxyManager().GetPrototypeProxy("sources", "BSplineSolidsReader")
     assert reader is not None, "the plugin has no G+Smo reader"
     path = os.path.join(os.environ["PILLOW_SOURCE_DIR"], "Testing", "Data", "pillowed_cube.xml")
     return globals()[paraview.make_name_valid(reader.GetXMLLabel())](FileName=path)
