@@ -133,12 +133,14 @@ def element_slabs(patch, points, side=None):
         weights = (w0[:, None, :, None, None] * w1[None, :, None, :, None] * w2).reshape(E, -1)
         shape = (E, weights.shape[1], local.shape[1])
         values = tensor_product(n0, n1, n2).reshape(shape)
-        gradients = np.empty(shape + (3,))
-        for d, factors in enumerate([(d0, n1, n2), (n0, d1, n2), (n0, n1, d2)]):
-            gradients[..., d] = tensor_product(*factors).reshape(shape)
         net = coefs[local]  # (E, F, 3)
         x = values @ net
-        jacobians = np.einsum("eqfj,efi->eqij", gradients, net, optimize=True)
+        gradients = np.empty(shape + (3,))
+        jacobians = np.empty(x.shape + (3,))
+        for d, factors in enumerate([(d0, n1, n2), (n0, d1, n2), (n0, n1, d2)]):
+            along = tensor_product(*factors).reshape(shape)
+            gradients[..., d] = along
+            jacobians[..., d] = along @ net
         yield local, weights, values, gradients, x, jacobians
 
 
