@@ -1,5 +1,6 @@
 """G+Smo itself (pygismo) reads the multipatch files PillowSplines writes: the pillowed cube's 7
-solids, the bundled sample solids and the pillowed L-shaped polycube's 17 blocks. For each, the
+solids, the bundled sample solids, the pillowed L-shaped polycube's 17 blocks and the 22 solids
+`run --layout polycube` fits to a ball with a finger. For each, the
 patches, interfaces and boundary sides G+Smo reads from the file are those it finds itself from
 the patches' geometry (gsMultiPatch::computeTopology), with the counts the layout predicts, and
 the solids' volume by G+Smo's own evaluation (Gauss quadrature of det J) is the one `pillow check`
@@ -21,6 +22,8 @@ CASES = [
     ("Testing/Data/pillowed_cube.xml", 7, 18, 6, 1.0),
     ("Testing/Data/pillowed_lshape.xml", 17, 44, 14, 3.0),
     ("Data/sample_solids.xml", 7, 18, 6, None),
+    # run --layout polycube on a ball with a finger (render_run_polycube.py): 4 cells, 22 blocks
+    ("Testing/Data/polycube_ball_finger.xml", 22, 57, 18, None),
 ]
 
 
