@@ -40,13 +40,6 @@ namespace
 // order of updates (and the result) does not depend on the thread count.
 constexpr int kBatch = 32;
 
-std::array<int, 3> derivativeDegree(const std::array<int, 3>& p, int d)
-{
-  std::array<int, 3> q = p;
-  --q[d];
-  return q;
-}
-
 std::array<int, 3> twice(const std::array<int, 3>& N) { return { 2 * N[0], 2 * N[1], 2 * N[2] }; }
 
 // A sub-box [lo, lo + size] of an element's local [0,1]^3 with det J and H_u, H_v, H_w in

@@ -45,13 +45,6 @@ std::array<int, 3> sum(const std::array<int, 3>& a, const std::array<int, 3>& b)
   return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
 }
 
-std::array<int, 3> derivativeDegree(const std::array<int, 3>& p, int d)
-{
-  std::array<int, 3> q = p;
-  --q[d];
-  return q;
-}
-
 int flat(const std::array<int, 3>& N, int a, int b, int c)
 {
   return a + (N[0] + 1) * (b + (N[1] + 1) * c);
@@ -447,6 +440,13 @@ std::vector<ElementCertificate> certifySolid(const BSplineSolid& h, int maxDepth
       for (int a = 0; a < ops[0].numElements(); ++a)
         out.push_back(certifyElement(extractElement(h, ops, { a, b, c }), maxDepth));
   return out;
+}
+
+std::array<int, 3> derivativeDegree(const std::array<int, 3>& p, int d)
+{
+  std::array<int, 3> q = p;
+  --q[d];
+  return q;
 }
 
 } // namespace pillow

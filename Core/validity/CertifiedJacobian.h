@@ -17,6 +17,9 @@ namespace pillow
 /// solid's parameters, not the local [0,1] ones); D[d] has degree p - e_d, same row index.
 std::array<ControlPoints, 3> derivativeBernstein(const BezierElement& e);
 
+/// The degrees of the derivative along local direction d of a polynomial of degrees p.
+std::array<int, 3> derivativeDegree(const std::array<int, 3>& p, int d);
+
 /// Largest norms of the Bernstein coefficients of H_u, H_v, H_w on the element. A Bernstein
 /// coefficient of a product is a convex combination of products of the factors' coefficients,
 /// so products of these bound the coefficients of det J and of its changes.
