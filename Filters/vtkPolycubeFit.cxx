@@ -63,6 +63,7 @@ vtkPolycubeFit::vtkPolycubeFit()
     this->Grid[d] = o.grid[d];
   this->Degree = o.degree;
   this->MaxIterations = o.maxIterations;
+  this->Until = static_cast<int>(pillow::PolycubeChainOptions{}.until);
 }
 
 int vtkPolycubeFit::FillInputPortInformation(int port, vtkInformation* info)
@@ -95,6 +96,7 @@ int vtkPolycubeFit::RequestData(
     pillow::PolycubeChainOptions options;
     options.fit.degree = this->Degree;
     options.fit.maxIterations = this->MaxIterations;
+    options.until = static_cast<pillow::PolycubeStage>(this->Until);
     for (int d = 0; d < 4; ++d)
       options.fit.grid[d] = this->Grid[d];
     this->UpdateProgress(0.05);
@@ -116,7 +118,8 @@ int vtkPolycubeFit::RequestData(
     for (size_t i = 0; i < run.stageSeconds.size(); ++i)
       seconds << (i ? ", " : "") << "\"" << run.stageSeconds[i].first << "\": " << run.stageSeconds[i].second;
     seconds << "}";
-    addString(solids, "Stage", "polycube");
+    static const char* const stages[] = { "curves", "surfaces", "solids", "smooth" };
+    addString(solids, "Stage", stages[this->Until]);
     addString(solids, "StageSeconds", seconds.str());
     addString(solids, "Log", run.fit.log);
     addString(solids, "Layout", layoutJson(run, static_cast<int>(topology.interfaces.size())));
@@ -152,4 +155,5 @@ void vtkPolycubeFit::PrintSelf(ostream& os, vtkIndent indent)
      << this->Grid[3] << "\n";
   os << indent << "Degree: " << this->Degree << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
+  os << indent << "Until: " << this->Until << "\n";
 }

@@ -38,6 +38,11 @@ public:
   vtkSetClampMacro(MaxIterations, int, 1, 10000);
   vtkGetMacro(MaxIterations, int);
 
+  /// The last stage run (pillow::PolycubeStage): 0 curves, 1 surfaces, 2 solids, 3 smoothing and
+  /// the quality pass; one filter per stage shows the chain stage by stage.
+  vtkSetClampMacro(Until, int, 0, 3);
+  vtkGetMacro(Until, int);
+
 protected:
   vtkPolycubeFit(); // defaults: pillow::PillowFitOptions{}
   ~vtkPolycubeFit() override = default;
@@ -48,6 +53,7 @@ protected:
   int Grid[4];
   int Degree;
   int MaxIterations;
+  int Until;
 
 private:
   vtkPolycubeFit(const vtkPolycubeFit&) = delete;

@@ -36,6 +36,15 @@
         <IntRangeDomain name="range" min="1" max="10000"/>
         <Documentation>GFD iterations per problem (Algorithm 1).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Until" command="SetUntil" number_of_elements="1" default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="curves (eq. 16)"/>
+          <Entry value="1" text="surfaces (eq. 20)"/>
+          <Entry value="2" text="solids (eq. 24)"/>
+          <Entry value="3" text="smoothing (eq. 25) and quality pass"/>
+        </EnumerationDomain>
+        <Documentation>The last stage run: one PolycubeFit per stage shows the chain stage by stage.</Documentation>
+      </IntVectorProperty>
       <Hints>
         <ShowInMenu category="Trivariate Splines"/>
       </Hints>

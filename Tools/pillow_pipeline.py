@@ -219,8 +219,9 @@ def parse_run_args(argv):
         if not opts.patches:
             raise PillowError("--layout polycube needs the polycube labelling: --patches FILE, a surface with cell "
                               "array PatchId giving each triangle's direction (the automatic polycube is not built yet)")
-        if opts.method != "pillow" or opts.until != "smooth":
-            raise PillowError("--layout polycube runs the whole chain: it takes neither --method single nor --until")
+        if opts.method != "pillow" or opts.until == "partition":
+            raise PillowError("--layout polycube fits in one filter: it takes neither --method single nor "
+                              "--until partition")
     return opts
 
 
@@ -429,11 +430,12 @@ def _run_chain_into(opts, work):
     }
     if opts.layout == "polycube":
         # The whole chain on the polycube of the given labelling, one filter (Core's recipe).
-        last, port = ns["PolycubeFit"](Input=mesh, Labels=patches, **option_properties("PolycubeFit", opts)), 0
+        last, port = ns["PolycubeFit"](Input=mesh, Labels=patches, Until=STAGES.index(opts.until) - 1,
+                                       **option_properties("PolycubeFit", opts)), 0
         timed("polycube", lambda: _update(last, messages, "polycube fit failed"))
         solids = last.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
         report["layout"] = _field_json(solids, "Layout", None)
-        record_stage("smooth", solids)
+        record_stage(opts.until, solids)
     else:
         # The partition and the curves stage in one filter: its recipe (Core's runPartition) tries
         # the corners relocated first, then as labelled, and a segmentation chosen by its harmonic map

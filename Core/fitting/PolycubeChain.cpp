@@ -56,10 +56,16 @@ PolycubeChainRun runPolycubeChain(const TetMesh& mesh, const std::vector<int>& l
   lap("initial");
   pillowFitCurves(run.fit, run.partition, options.fit);
   lap("curves");
+  if (options.until == PolycubeStage::Curves)
+    return run;
   pillowFitSurfaces(run.fit, run.partition, options.fit);
   lap("surfaces");
+  if (options.until == PolycubeStage::Surfaces)
+    return run;
   pillowFitSolids(run.fit, run.partition, options.fit);
   lap("solids");
+  if (options.until == PolycubeStage::Solids)
+    return run;
   pillowSmoothFair(run.fit, run.partition, options.fit);
   pillowRaiseJacobian(run.fit, options.fit);
   lap("smooth");

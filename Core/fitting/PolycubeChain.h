@@ -23,11 +23,21 @@
 namespace pillow
 {
 
+/// The chain's fitting stages, in order; the chain stops after `until`.
+enum class PolycubeStage
+{
+  Curves,   // eq. 16 on every block edge
+  Surfaces, // eq. 20 on every block face
+  Solids,   // eq. 24 on every block
+  Smooth    // eq. 25 and the quality pass
+};
+
 struct PolycubeChainOptions
 {
   PillowFitOptions fit;                    // grid[0] and grid[3], where set, the core and layer
                                            // classes' control points; else from the mesh
   VolumeParameterizationOptions map;
+  PolycubeStage until = PolycubeStage::Smooth;
 };
 
 struct PolycubeChainRun
@@ -37,7 +47,7 @@ struct PolycubeChainRun
   VolumeParameterization map;
   PillowPartitionResult partition;
   PillowTopology topology;
-  PillowFit fit;                           // after the last stage
+  PillowFit fit;                           // after the last stage run (options.until)
   std::vector<std::pair<std::string, double>> stageSeconds; // polycube, map, partition, initial,
                                                             // curves, surfaces, solids, smooth
 };

@@ -179,6 +179,24 @@ TEST(PolycubeChain, ClassGridFollowsTheLayer)
   EXPECT_EQ(std::count(fromMesh.begin(), fromMesh.end(), density[3]), 1);
 }
 
+// The chain stops after the stage asked for, its solids certified there.
+TEST(PolycubeChain, StopsAfterTheStageAskedFor)
+{
+  const PolycubeCells l{ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  const TetMesh mesh = test::polycubeTetMesh(l, 3);
+  const std::vector<int> labels = directionLabels(boundaryOfTetMesh(mesh));
+  PolycubeChainOptions o;
+  o.fit.maxIterations = 20;
+  o.fit.grid = { 5, 0, 0, 4 };
+  o.until = PolycubeStage::Curves;
+  const PolycubeChainRun curves = runPolycubeChain(mesh, labels, o);
+  ASSERT_FALSE(curves.stageSeconds.empty());
+  EXPECT_EQ(curves.stageSeconds.back().first, "curves");
+  EXPECT_TRUE(assessQuality(curves.fit.solids).certifiedPositive);
+  o.until = PolycubeStage::Solids;
+  EXPECT_EQ(runPolycubeChain(mesh, labels, o).stageSeconds.back().first, "solids");
+}
+
 // Labellings that give no polycube are refused with one line: opposite directions side by side,
 // labels missing or out of range.
 TEST(PolycubeChain, RefusesLabellingsThatGiveNoPolycube)

@@ -49,6 +49,11 @@ reader = vtkXMLMultiBlockDataReader()
 reader.SetFileName(os.path.join(out, "a", "partition.vtm"))
 reader.Update()
 check(reader.GetOutput().GetNumberOfBlocks() == 22, "%d partition pieces" % reader.GetOutput().GetNumberOfBlocks())
+# Stage by stage: the curves stage alone gives certified solids further from the mesh.
+curves = pp.run_chain(pp.parse_run_args([mesh, "-o", os.path.join(out, "curves"), "--layout", "polycube",
+                                         "--patches", labels, "--until", "curves"]))
+check(curves["quality"]["certified_positive"] and curves["g1_kink_by_stage"].keys() == {"curves"}
+      and curves["fitting_error_rms_rel"] > r["fitting_error_rms_rel"], "curves stage %s" % curves["quality"])
 run("b")
 same = open(os.path.join(out, "a", "solids.xml"), "rb").read() == open(os.path.join(out, "b", "solids.xml"), "rb").read()
 check(same, "a second run writes another solids.xml")

@@ -1,5 +1,6 @@
 """`pillow run --layout polycube` refuses to start without the polycube labelling it is built
-from: one line, non-zero exit (the run itself: render_run_polycube.py, under Xvfb)."""
+from, or to stop where its one filter cannot: one line, non-zero exit (the run itself:
+render_run_polycube.py, under Xvfb)."""
 import os
 import subprocess
 
@@ -19,3 +20,11 @@ def test_polycube_layout_needs_its_labelling():
     lines = [line for line in r.stderr.splitlines() if line.strip()]
     assert len(lines) == 1 and "--layout polycube needs the polycube labelling" in lines[0], r.stderr
     assert not os.path.exists(os.path.join(OUT, "unlabelled", "solids.xml"))
+
+
+def test_polycube_layout_refuses_what_it_cannot_stop_at():
+    mesh, labels = ball_with_finger_inputs(OUT)
+    cmd = ["pvbatch", os.path.join(SRC, "Tools", "run.py"), mesh, "--layout", "polycube", "--patches", labels,
+           "--until", "partition", "-o", os.path.join(OUT, "partition_only")]
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    assert r.returncode != 0 and "--until partition" in r.stderr, r.stderr
