@@ -97,6 +97,7 @@ int vtkPolycubeFit::RequestData(
     options.fit.degree = this->Degree;
     options.fit.maxIterations = this->MaxIterations;
     options.until = static_cast<pillow::PolycubeStage>(this->Until);
+    options.fit.progress = [this](double f) { this->UpdateProgress(0.1 + 0.85 * f); }; // after the map
     for (int d = 0; d < 4; ++d)
       options.fit.grid[d] = this->Grid[d];
     this->UpdateProgress(0.05);

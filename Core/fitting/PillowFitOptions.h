@@ -83,4 +83,8 @@ struct PillowFitOptions
   std::function<void(double)> progress;    // fraction of the stage done
 };
 
+/// The options with progress reported as the part [from, to] of the caller's (a stage of a
+/// stage, or a stage of a chain).
+PillowFitOptions progressPart(const PillowFitOptions& options, double from, double to);
+
 } // namespace pillow

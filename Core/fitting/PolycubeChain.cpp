@@ -54,20 +54,27 @@ PolycubeChainRun runPolycubeChain(const TetMesh& mesh, const std::vector<int>& l
   run.topology = buildTopology(run.layout.layout, knots);
   run.fit = initialSolidsOn(run.topology, run.partition, options.fit);
   lap("initial");
-  pillowFitCurves(run.fit, run.partition, options.fit);
+  // options.fit.progress: of the whole chain, each fitting stage a part as long as the stages run.
+  const double stages = 1.0 + static_cast<int>(options.until);
+  const auto part = [&](PolycubeStage s) {
+    const int k = static_cast<int>(s);
+    return progressPart(options.fit, k / stages, (k + 1) / stages);
+  };
+  pillowFitCurves(run.fit, run.partition, part(PolycubeStage::Curves));
   lap("curves");
   if (options.until == PolycubeStage::Curves)
     return run;
-  pillowFitSurfaces(run.fit, run.partition, options.fit);
+  pillowFitSurfaces(run.fit, run.partition, part(PolycubeStage::Surfaces));
   lap("surfaces");
   if (options.until == PolycubeStage::Surfaces)
     return run;
-  pillowFitSolids(run.fit, run.partition, options.fit);
+  pillowFitSolids(run.fit, run.partition, part(PolycubeStage::Solids));
   lap("solids");
   if (options.until == PolycubeStage::Solids)
     return run;
-  pillowSmoothFair(run.fit, run.partition, options.fit);
-  pillowRaiseJacobian(run.fit, options.fit);
+  const PillowFitOptions smooth = part(PolycubeStage::Smooth);
+  pillowSmoothFair(run.fit, run.partition, progressPart(smooth, 0, 0.8));
+  pillowRaiseJacobian(run.fit, progressPart(smooth, 0.8, 1));
   lap("smooth");
   return run;
 }

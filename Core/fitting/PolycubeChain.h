@@ -35,7 +35,8 @@ enum class PolycubeStage
 struct PolycubeChainOptions
 {
   PillowFitOptions fit;                    // grid[0] and grid[3], where set, the core and layer
-                                           // classes' control points; else from the mesh
+                                           // classes' control points; else from the mesh;
+                                           // progress: of the fitting stages together
   VolumeParameterizationOptions map;
   PolycubeStage until = PolycubeStage::Smooth;
 };

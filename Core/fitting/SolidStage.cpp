@@ -98,15 +98,6 @@ std::vector<int> blocksOfFaces(const PillowTopology& topology, const std::vector
       blocks.push_back(b);
   return blocks;
 }
-
-/// Options scaled to report the progress of [from, to] of the stage.
-PillowFitOptions progressPart(const PillowFitOptions& options, double from, double to)
-{
-  PillowFitOptions o = options;
-  if (options.progress)
-    o.progress = [p = options.progress, from, to](double f) { p(from + (to - from) * f); };
-  return o;
-}
 } // namespace
 
 void pillowFitSolids(PillowFit& fit, const PillowPartitionResult& partition, const PillowFitOptions& options)
