@@ -28,6 +28,8 @@ def main(argv):
           % (report["model"], q["elements"], report["fitting_error_rms_rel"], q["min_scaled_jacobian"],
              q["avg_scaled_jacobian"], "certified det J > 0" if q["certified_positive"] else "NOT certified",
              report["total_seconds"], opts.out))
+    missed = pp.missed_targets(report["targets"])
+    print("pillow demo: " + (missed or "meets every target (fit, volume, boundary distance, min SJ, certified)"))
     return 0 if q["certified_positive"] else 1
 
 
