@@ -348,6 +348,7 @@ def run_chain(opts):
     """Runs the chain, writes the contract files into opts.out, returns the report dict.
     The files are written into a hidden folder of opts.out first and moved in when the run
     ends, so that a run that fails or crashes half-way leaves nothing that looks like a result."""
+    created = not os.path.isdir(opts.out)
     os.makedirs(opts.out, exist_ok=True)
     remove_results(opts.out)
     work = tempfile.mkdtemp(prefix=".pillow-run-", dir=opts.out)
@@ -356,6 +357,11 @@ def run_chain(opts):
         for name in sorted(os.listdir(work)):
             os.replace(os.path.join(work, name), os.path.join(opts.out, name))
         return report
+    except BaseException:
+        shutil.rmtree(work, ignore_errors=True)
+        if created and not os.listdir(opts.out):  # a failed run leaves no folder it made
+            os.rmdir(opts.out)
+        raise
     finally:
         shutil.rmtree(work, ignore_errors=True)
 

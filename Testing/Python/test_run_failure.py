@@ -351,3 +351,11 @@ def test_report_targets_are_the_same_for_every_model():
     assert pillow_pipeline.missed_targets(pillow_pipeline.targets_met(report)) is None
     report["quality"]["certified_positive"] = False
     assert pillow_pipeline.missed_targets(pillow_pipeline.targets_met(report)) == "misses the targets: not certified"
+
+
+def test_a_failed_run_leaves_no_folder_it_made():
+    out = os.path.join(OUT, "never_made")
+    if os.path.isdir(out):
+        os.rmdir(out)
+    r = run(out, os.path.join(SRC, "Testing", "Data", "bad", "garbage.vtu"))
+    assert r.returncode != 0 and not os.path.exists(out), r.stderr
