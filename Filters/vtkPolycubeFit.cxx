@@ -119,12 +119,11 @@ int vtkPolycubeFit::RequestData(
     for (size_t i = 0; i < run.stageSeconds.size(); ++i)
       seconds << (i ? ", " : "") << "\"" << run.stageSeconds[i].first << "\": " << run.stageSeconds[i].second;
     seconds << "}";
-    static const char* const stages[] = { "curves", "surfaces", "solids", "smooth" };
-    addString(solids, "Stage", stages[this->Until]);
+    addString(solids, "Stage", run.stageSeconds.back().first); // the last stage run
     addString(solids, "StageSeconds", seconds.str());
     addString(solids, "Log", run.fit.log);
     addString(solids, "Layout", layoutJson(run, static_cast<int>(topology.interfaces.size())));
-    const std::vector<int> classGrid = pillow::polycubeClassGrid(run.layout, mesh.vertices.rows(), options.fit);
+    const std::vector<int>& classGrid = run.topology.grid; // control points per direction class
     vtkNew<vtkIntArray> grid;
     grid->SetName("Grid");
     grid->SetNumberOfComponents(4);
