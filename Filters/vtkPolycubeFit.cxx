@@ -39,7 +39,7 @@ void addString(vtkDataObject* d, const char* name, const std::string& value)
 }
 
 // The layout as the report's `layout` object.
-std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces)
+std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces, bool given)
 {
   std::ostringstream j;
   j << "{\"kind\": \"polycube\", \"blocks\": " << run.layout.layout.numBlocks() << ", \"interfaces\": " << interfaces
@@ -49,7 +49,13 @@ std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces)
     const auto& cell = run.polycube.cells[c];
     j << (c ? ", " : "") << "[" << cell[0] << ", " << cell[1] << ", " << cell[2] << "]";
   }
-  j << "], \"why\": \"a polycube labelling was given\"}";
+  j << "], \"why\": \"";
+  if (given)
+    j << "a polycube labelling was given";
+  else
+    j << "found from the shape: the solid deformed towards a polycube in " << run.deformation.iterations
+      << " steps (normal deviation " << run.deformation.normalDeviation << "), its boundary labelled by the deformed normals";
+  j << "\"}";
   return j.str();
 }
 } // namespace
@@ -70,7 +76,7 @@ int vtkPolycubeFit::FillInputPortInformation(int port, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), port == 0 ? "vtkUnstructuredGrid" : "vtkPolyData");
   if (port == 1)
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1); // its absence is an error of ours, named
+    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1); // none: the polycube found from the shape
   return 1;
 }
 
@@ -82,15 +88,14 @@ int vtkPolycubeFit::RequestData(
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   try
   {
-    // 1. The tet mesh and the direction of each of its boundary triangles.
+    // 1. The tet mesh and the direction of each of its boundary triangles, where given.
     pillow::TetMesh mesh;
     std::string error;
     if (!input || !pillow::vtk::fromDataSet(input, mesh, error) || mesh.tets.rows() == 0)
       throw std::runtime_error(error.empty() ? "input 0 holds no tetrahedra" : error);
-    if (!labels)
-      throw std::runtime_error("input 1 must give the polycube labelling (a surface with cell data PatchId)");
     const pillow::TetBoundary boundary = pillow::boundaryOfTetMesh(mesh);
-    const std::vector<int> directions = pillow::vtk::boundaryLabelsFromSurface(labels, boundary);
+    const std::vector<int> directions =
+      labels ? pillow::vtk::boundaryLabelsFromSurface(labels, boundary) : std::vector<int>{}; // none: found
 
     // 2. The chain (Core's recipe).
     pillow::PolycubeChainOptions options;
@@ -122,7 +127,7 @@ int vtkPolycubeFit::RequestData(
     addString(solids, "Stage", run.stageSeconds.back().first); // the last stage run
     addString(solids, "StageSeconds", seconds.str());
     addString(solids, "Log", run.fit.log);
-    addString(solids, "Layout", layoutJson(run, static_cast<int>(topology.interfaces.size())));
+    addString(solids, "Layout", layoutJson(run, static_cast<int>(topology.interfaces.size()), labels != nullptr));
     const std::vector<int>& classGrid = run.topology.grid; // control points per direction class
     vtkNew<vtkIntArray> grid;
     grid->SetName("Grid");

@@ -1,10 +1,12 @@
 <ServerManagerConfiguration>
   <ProxyGroup name="filters">
     <SourceProxy name="PolycubeFit" class="vtkPolycubeFit" label="Polycube Fit">
-      <Documentation short_help="B-spline solids on a pillowed polycube from a polycube labelling of the boundary."
+      <Documentation short_help="B-spline solids on a pillowed polycube, of a given polycube labelling of the boundary or of one found from the shape."
         long_help="The whole fitting chain on a pillowed polycube: the polycube of a labelling of the boundary with the six directions, the map of the tet mesh onto it, its blocks, and the curves, faces, solids and smoothing stages on every block.">
         The charts of the labelling (connected regions of one direction, cell data PatchId 0..5:
-        -X +X -Y +Y -Z +Z on the Labels surface) become the faces of a polycube in the shape's
+        -X +X -Y +Y -Z +Z on the Labels surface; without Labels, found from the shape: the solid
+        deformed towards a polycube, its boundary labelled by the deformed normals, made compact
+        and repaired) become the faces of a polycube in the shape's
         proportions; every cell is a core block, every boundary square a frustum of a pillow
         layer along the whole boundary, so protrusions and long parts get blocks of their own.
         The tet mesh is mapped onto the polycube (boundary onto the charts' planes, harmonic
@@ -23,7 +25,7 @@
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
         <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
         <InputArrayDomain name="input_array" attribute_type="cell" number_of_components="1"/>
-        <Documentation>The mesh's boundary triangles (matched by point coordinates) with cell data PatchId: each triangle's direction, 0..5 for -X, +X, -Y, +Y, -Z, +Z.</Documentation>
+        <Documentation>Optional: the mesh's boundary triangles (matched by point coordinates) with cell data PatchId, each triangle's direction, 0..5 for -X, +X, -Y, +Y, -Z, +Z. Without it the labelling is found from the shape.</Documentation>
       </InputProperty>
       <IntVectorProperty name="Grid" command="SetGrid" number_of_elements="4" default_values="0 0 0 0">
         <Documentation>Control points per direction class: the first value for the cells' classes, the fourth across the pillow layer (the second and third unused). Zeros: from the mesh's density per block.</Documentation>

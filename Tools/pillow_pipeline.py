@@ -152,8 +152,8 @@ def run_parser():
                    help="surface with cell array PatchId 0..5 (the six patches; with --layout polycube, each "
                         "triangle's direction -X +X -Y +Y -Z +Z); default: automatic")
     s.add_argument("--layout", choices=["pillow", "polycube"], default="pillow",
-                   help="polycube: the pillowed polycube of the polycube labelling --patches gives, a block per "
-                        "cell and per boundary square")
+                   help="polycube: a pillowed polycube, a block per cell and per boundary square, of the "
+                        "labelling --patches gives or found from the shape")
     s.add_argument("--relocate-corners", choices=["auto", "always", "never"], default="auto",
                    help="slide patch corners to an even layout (auto: without where it fails)")
     s.add_argument("--segmentation-choice", choices=["least-crushed", "first"], default="least-crushed",
@@ -216,9 +216,6 @@ def parse_run_args(argv):
     if opts.patches and not os.path.isfile(opts.patches):
         raise PillowError("cannot read patches '%s': no such file" % opts.patches)
     if opts.layout == "polycube":
-        if not opts.patches:
-            raise PillowError("--layout polycube needs the polycube labelling: --patches FILE, a surface with cell "
-                              "array PatchId giving each triangle's direction (the automatic polycube is not built yet)")
         if opts.method != "pillow" or opts.until == "partition":
             raise PillowError("--layout polycube fits in one filter: it takes neither --method single nor "
                               "--until partition")
@@ -435,8 +432,8 @@ def _run_chain_into(opts, work):
         "knot_uniform_share": opts.knot_uniform_share,
     }
     if opts.layout == "polycube":
-        # The whole chain on the polycube of the given labelling, one filter (Core's recipe).
-        last, port = ns["PolycubeFit"](Input=mesh, Labels=patches, Until=STAGES.index(opts.until) - 1,
+        # The whole chain on the polycube of the given labelling or of one found, one filter (Core's recipe).
+        last, port = ns["PolycubeFit"](Input=mesh, **({"Labels": patches} if patches else {}), Until=STAGES.index(opts.until) - 1,
                                        **option_properties("PolycubeFit", opts)), 0
         timed("polycube", lambda: _update(last, messages, "polycube fit failed"))
         solids = last.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)

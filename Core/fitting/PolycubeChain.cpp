@@ -38,10 +38,21 @@ PolycubeChainRun runPolycubeChain(const TetMesh& mesh, const std::vector<int>& l
     clock = now;
   };
   const TetBoundary boundary = boundaryOfTetMesh(mesh);
-  run.polycube = polycubeFromLabels(boundary.surface, labels);
+  if (labels.empty())
+  {
+    AutomaticPolycube found = automaticPolycube(mesh, boundary, options.automatic);
+    run.labels = std::move(found.labels);
+    run.deformation = std::move(found.deformation);
+    run.polycube = std::move(found.polycube);
+  }
+  else
+  {
+    run.labels = labels;
+    run.polycube = polycubeFromLabels(boundary.surface, labels);
+  }
   run.layout = pillowPolycube(run.polycube.cells);
   lap("polycube");
-  run.map = parameterizeDomain(mesh, boundary, run.polycube.boundary, options.map);
+  run.map = parameterizeDomain(mesh, boundary, run.polycube.boundary, options.map, run.deformation.vertices);
   if (run.map.untangle.invertedAfter > 0)
     throw std::runtime_error("polycube map: " + std::to_string(run.map.untangle.invertedAfter) +
       " tets stay inverted in the map onto the polycube");

@@ -14,6 +14,7 @@
 #include "layout/PillowedPolycube.h"
 #include "parameterization/VolumeParameterization.h"
 #include "partition/PillowPartitionTypes.h"
+#include "segmentation/AutomaticPolycube.h"
 #include "segmentation/PolycubeFromLabels.h"
 
 #include <string>
@@ -38,11 +39,14 @@ struct PolycubeChainOptions
                                            // classes' control points; else from the mesh;
                                            // progress: of the fitting stages together
   VolumeParameterizationOptions map;
+  AutomaticPolycubeOptions automatic;      // where no labels are given
   PolycubeStage until = PolycubeStage::Smooth;
 };
 
 struct PolycubeChainRun
 {
+  std::vector<int> labels;                 // as given, or found (AutomaticPolycube.h)
+  PolycubeDeformation deformation;         // where found: the deformation that found them
   LabelledPolycube polycube;
   PillowedPolycube layout;
   VolumeParameterization map;
@@ -60,7 +64,7 @@ std::vector<int> polycubeClassGrid(const PillowedPolycube& polycube, Eigen::Inde
   const PillowFitOptions& options);
 
 /// mesh: positively oriented tets; labels: per triangle of boundaryOfTetMesh(mesh).surface,
-/// 0..5 (-X +X -Y +Y -Z +Z). Throws std::runtime_error with a one-line message where the
+/// 0..5 (-X +X -Y +Y -Z +Z), or empty: found from the shape (AutomaticPolycube.h). Throws std::runtime_error with a one-line message where the
 /// labelling gives no polycube, the map folds or no initial solids are valid.
 PolycubeChainRun runPolycubeChain(const TetMesh& mesh, const std::vector<int>& labels,
   const PolycubeChainOptions& options = {});

@@ -5,11 +5,13 @@
 namespace pillow
 {
 
-TetEdgeSplitter::TetEdgeSplitter(const TetMesh& mesh, const TetFaceLabels& labels)
+TetEdgeSplitter::TetEdgeSplitter(const TetMesh& mesh, const TetFaceLabels& labels, const Eigen::MatrixX3d& carried)
 {
   vertices_.resize(static_cast<size_t>(mesh.vertices.rows()));
   for (Eigen::Index v = 0; v < mesh.vertices.rows(); ++v)
     vertices_[v] = mesh.vertices.row(v).transpose();
+  for (Eigen::Index v = 0; v < carried.rows(); ++v)
+    carried_.push_back(carried.row(v).transpose());
   tets_.resize(static_cast<size_t>(mesh.tets.rows()));
   labels_.resize(tets_.size());
   vertexTets_.resize(vertices_.size());
@@ -46,6 +48,8 @@ int TetEdgeSplitter::split(int a, int b)
 {
   const int m = static_cast<int>(vertices_.size());
   vertices_.push_back(0.5 * (vertices_[a] + vertices_[b]));
+  if (!carried_.empty())
+    carried_.push_back(0.5 * (carried_[a] + carried_[b]));
   vertexTets_.emplace_back();
   for (int t : edgeTets(a, b))
   {
@@ -83,6 +87,8 @@ int TetEdgeSplitter::splitFace(int a, int b, int c)
     return -1;
   const int m = static_cast<int>(vertices_.size());
   vertices_.push_back((vertices_[a] + vertices_[b] + vertices_[c]) / 3.0);
+  if (!carried_.empty())
+    carried_.push_back((carried_[a] + carried_[b] + carried_[c]) / 3.0);
   vertexTets_.emplace_back();
   for (int t : around)
   {
@@ -131,6 +137,14 @@ TetMesh TetEdgeSplitter::mesh() const
   for (size_t t = 0; t < tets_.size(); ++t)
     for (int k = 0; k < 4; ++k)
       out.tets(static_cast<Eigen::Index>(t), k) = tets_[t][k];
+  return out;
+}
+
+Eigen::MatrixX3d TetEdgeSplitter::carried() const
+{
+  Eigen::MatrixX3d out(static_cast<Eigen::Index>(carried_.size()), 3);
+  for (size_t v = 0; v < carried_.size(); ++v)
+    out.row(static_cast<Eigen::Index>(v)) = carried_[v].transpose();
   return out;
 }
 

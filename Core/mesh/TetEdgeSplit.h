@@ -19,7 +19,9 @@ using TetFaceLabels = Eigen::Matrix<int, Eigen::Dynamic, 4, Eigen::RowMajor>; //
 class TetEdgeSplitter
 {
 public:
-  TetEdgeSplitter(const TetMesh& mesh, const TetFaceLabels& labels);
+  /// carried: per vertex a second position (the physical one, where mesh places its vertices
+  /// elsewhere), split as the vertices are; empty: none.
+  TetEdgeSplitter(const TetMesh& mesh, const TetFaceLabels& labels, const Eigen::MatrixX3d& carried = {});
 
   /// Whether a, b span an edge; if so `labels` gets the labels (>= 0) of the faces at the edge
   /// (two for a boundary edge of a closed mesh, none for an interior edge).
@@ -39,12 +41,15 @@ public:
   int vertexCount() const { return static_cast<int>(vertices_.size()); }
   int tetCount() const { return static_cast<int>(tets_.size()); }
   TetMesh mesh() const;
+  /// The carried positions, one row per vertex of mesh() (empty if none were given).
+  Eigen::MatrixX3d carried() const;
   TetFaceLabels faceLabels() const;
 
 private:
   std::vector<int> edgeTets(int a, int b) const;
 
   std::vector<Eigen::Vector3d> vertices_;
+  std::vector<Eigen::Vector3d> carried_;
   std::vector<std::array<int, 4>> tets_;
   std::vector<std::array<int, 4>> labels_;
   std::vector<std::vector<int>> vertexTets_;

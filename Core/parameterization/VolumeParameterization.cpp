@@ -1,10 +1,9 @@
 #include "parameterization/VolumeParameterization.h"
 
+#include "mesh/GradientFit.h"
 #include "mesh/TetEdgeSplit.h"
 #include "parameterization/StretchMinimizingMap.h"
 
-#include <Eigen/Sparse>
-#include <Eigen/IterativeLinearSolvers>
 
 #include <algorithm>
 #include <bitset>
@@ -248,68 +247,6 @@ std::array<double, 2> mapBoundary(const TetMesh& mesh, const TetFaceLabels& labe
   return stretch;
 }
 
-// Discrete harmonic map of the inner vertices with the boundary fixed: the P1 finite-element
-// Laplacian (cotangent weights), SPD on the inner vertices for any mesh of positive tets.
-void harmonicInterior(const TetMesh& mesh, const std::vector<char>& boundary, Eigen::MatrixX3d& u)
-{
-  const int nv = static_cast<int>(mesh.vertices.rows());
-  std::vector<int> unknown(nv, -1);
-  int n = 0;
-  for (int v = 0; v < nv; ++v)
-    if (!boundary[v])
-      unknown[v] = n++;
-  if (n == 0)
-    return;
-  std::vector<Eigen::Triplet<double>> entries;
-  Eigen::MatrixX3d rhs = Eigen::MatrixX3d::Zero(n, 3);
-  for (Eigen::Index t = 0; t < mesh.tets.rows(); ++t)
-  {
-    Eigen::Matrix3d e;
-    for (int k = 0; k < 3; ++k)
-      e.col(k) = (mesh.vertices.row(mesh.tets(t, k + 1)) - mesh.vertices.row(mesh.tets(t, 0))).transpose();
-    const double vol = e.determinant() / 6.0;
-    Eigen::Matrix<double, 4, 3> grad; // gradients of the barycentric coordinates
-    grad.bottomRows<3>() = e.inverse();
-    grad.row(0) = -grad.bottomRows<3>().colwise().sum();
-    const Eigen::Matrix4d k = vol * grad * grad.transpose();
-    for (int i = 0; i < 4; ++i)
-    {
-      const int vi = mesh.tets(t, i);
-      if (unknown[vi] < 0)
-        continue;
-      for (int j = 0; j < 4; ++j)
-      {
-        const int vj = mesh.tets(t, j);
-        if (unknown[vj] >= 0)
-          entries.emplace_back(unknown[vi], unknown[vj], k(i, j));
-        else
-          rhs.row(unknown[vi]) -= k(i, j) * u.row(vj);
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> a(n, n);
-  a.setFromTriplets(entries.begin(), entries.end());
-  // Conjugate gradients with an incomplete Cholesky preconditioner: a direct 3D factorization
-  // fills in far more (seconds at 10^5 tets); the tolerance keeps linear precision (1e-9).
-  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
-    Eigen::IncompleteCholesky<double>> cg;
-  cg.setTolerance(1e-13);
-  cg.setMaxIterations(std::max(1000, n));
-  cg.compute(a);
-  if (cg.info() != Eigen::Success)
-    throw std::runtime_error("volume parameterization: harmonic system is not positive definite");
-  Eigen::MatrixX3d sol(n, 3);
-  for (int c = 0; c < 3; ++c)
-  {
-    sol.col(c) = cg.solve(rhs.col(c));
-    if (cg.info() != Eigen::Success)
-      throw std::runtime_error("volume parameterization: the harmonic solve did not converge");
-  }
-  for (int v = 0; v < nv; ++v)
-    if (unknown[v] >= 0)
-      u.row(v) = sol.row(unknown[v]);
-}
-
 // What untangling may move (mask[v]: the patches at v): inner vertices freely; with slide,
 // patch vertices within their cube face and edge-chain vertices along their cube edge (a
 // fixed boundary map can force tets near a concave patch edge to fold); corners never.
@@ -391,7 +328,7 @@ namespace
 // harmonicOnly: stop after the harmonic map, measured (crushedVolumeShare).
 VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& boundary,
   const DomainBoundary& domain, const VolumeParameterizationOptions& options, bool persistent,
-  bool harmonicOnly = false)
+  bool harmonicOnly = false, const Eigen::MatrixX3d& physical = {})
 {
   const auto nf = boundary.surface.triangles.rows();
   if (static_cast<Eigen::Index>(domain.squareOfTriangle.size()) != nf)
@@ -426,7 +363,7 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
           mask[mesh.tets(t, kTetFaces[k][c])] |= 1u << label[labels(t, k)];
 
   VolumeParameterization out;
-  TetEdgeSplitter splitter(mesh, labels);
+  TetEdgeSplitter splitter(mesh, labels, physical);
   if (options.splitConstrainedEdges)
   {
     out.splitEdges = splitConstrainedEdges(splitter, mask, label);
@@ -527,6 +464,8 @@ VolumeParameterization parameterizeWith(const TetMesh& mesh, const TetBoundary& 
       out.distortionLowered = true;
     }
   }
+  if (physical.rows() > 0)
+    out.mesh.vertices = splitter.carried();
   out.boundary = boundaryOfTetMesh(out.mesh);
   out.patchOfTriangle.resize(static_cast<size_t>(out.boundary.surface.triangles.rows()));
   for (Eigen::Index f = 0; f < out.boundary.surface.triangles.rows(); ++f)
@@ -542,8 +481,16 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
 }
 
 VolumeParameterization parameterizeDomain(const TetMesh& mesh, const TetBoundary& boundary,
-  const DomainBoundary& domain, const VolumeParameterizationOptions& options)
+  const DomainBoundary& domain, const VolumeParameterizationOptions& options, const Eigen::MatrixX3d& shape)
 {
+  TetMesh shaped;
+  if (shape.rows() > 0)
+  {
+    shaped.vertices = shape;
+    shaped.tets = mesh.tets;
+  }
+  const TetMesh& from = shape.rows() > 0 ? shaped : mesh;
+  const Eigen::MatrixX3d physical = shape.rows() > 0 ? mesh.vertices : Eigen::MatrixX3d();
   // The stretch-minimized boundary map asks more of the harmonic interior, and untangling can
   // fail where it succeeds with the mean-value map (ref. [20]); the persistent untangling
   // costs far more, most of all where it fails (MEASUREMENTS.md, stretch-rounds). So the
@@ -565,7 +512,7 @@ VolumeParameterization parameterizeDomain(const TetMesh& mesh, const TetBoundary
   double firstCrushed = 0;
   for (size_t t = 0; t < tries.size(); ++t)
   {
-    VolumeParameterization p = parameterizeWith(mesh, boundary, domain, *tries[t].first, tries[t].second);
+    VolumeParameterization p = parameterizeWith(from, boundary, domain, *tries[t].first, tries[t].second, false, physical);
     p.persistentRetry = tries[t].second;
     p.meanValueFallback = tries[t].first == &meanValue;
     if (t == 0)

@@ -127,8 +127,13 @@ VolumeParameterization parameterizeVolume(const TetMesh& mesh, const TetBoundary
 
 /// The same onto any domain bounded by axis-aligned squares (DomainBoundary.h: a polycube's),
 /// the options' volume shares taken of the domain's volume; patchOfTriangle then holds squares.
+/// shape: per mesh vertex the positions the map is computed from (chords, face maps, harmonic
+/// weights, reference tets), where the mesh deformed towards the domain makes the map nearly
+/// affine (PolycubeDeformation.h); the result's mesh keeps the physical positions. Empty: the
+/// mesh's own.
 VolumeParameterization parameterizeDomain(const TetMesh& mesh, const TetBoundary& boundary,
-  const DomainBoundary& domain, const VolumeParameterizationOptions& options = {});
+  const DomainBoundary& domain, const VolumeParameterizationOptions& options = {},
+  const Eigen::MatrixX3d& shape = {});
 
 /// VolumeParameterization::crushedShare of parameterizeVolume's first try, without the
 /// untangling: what the harmonic map makes of a segmentation, for choosing among several.

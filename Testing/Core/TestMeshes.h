@@ -13,6 +13,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <algorithm>
 #include <map>
 #include <numeric>
 #include <vector>
@@ -57,6 +58,38 @@ inline TetMesh polycubeTetMesh(const std::vector<std::array<int, 3>>& cells, int
     for (int k = 0; k < 4; ++k)
       m.tets(static_cast<Eigen::Index>(t), k) = tets[t][k];
   return m;
+}
+
+/// The least of the cells' images under the 48 symmetries of the cube, each moved to start at 0:
+/// equal for two polycubes that differ by a rotation, reflection and translation.
+inline std::vector<std::array<int, 3>> canonicalCells(const std::vector<std::array<int, 3>>& cells)
+{
+  std::vector<std::array<int, 3>> best;
+  std::array<int, 3> axes{ 0, 1, 2 };
+  do
+    for (int signs = 0; signs < 8; ++signs)
+    {
+      std::vector<std::array<int, 3>> image;
+      for (const auto& c : cells)
+      {
+        std::array<int, 3> x;
+        for (int k = 0; k < 3; ++k)
+          x[k] = (signs >> k & 1) ? -c[axes[k]] : c[axes[k]];
+        image.push_back(x);
+      }
+      std::array<int, 3> lo = image.front();
+      for (const auto& x : image)
+        for (int k = 0; k < 3; ++k)
+          lo[k] = std::min(lo[k], x[k]);
+      for (auto& x : image)
+        for (int k = 0; k < 3; ++k)
+          x[k] -= lo[k];
+      std::sort(image.begin(), image.end());
+      if (best.empty() || image < best)
+        best = image;
+    }
+  while (std::next_permutation(axes.begin(), axes.end()));
+  return best;
 }
 
 /// 0, 1, ..., n − 1: the rows of a point array that holds one entity's control points alone.

@@ -57,19 +57,24 @@ struct PolycubeChain
 };
 
 // The shape: the polycube's tet mesh (n cells per unit) placed by `place`; its labels the
-// directions of the polycube's faces, from which a polycube is found: `found`, its cells in the
-// proportions of the placed shape.
-PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place, const PolycubeCells& expected)
+// directions of the polycube's faces, from which a polycube is found: `expected`, its cells in
+// the proportions of the placed shape. fromShape: the labels found from the shape alone
+// (AutomaticPolycube.h), its polycube `expected` up to the cube's symmetries.
+PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place, const PolycubeCells& expected,
+  bool fromShape = false)
 {
   const TetMesh reference = test::polycubeTetMesh(cells, n);
-  const std::vector<int> labels = directionLabels(boundaryOfTetMesh(reference));
+  const std::vector<int> labels = fromShape ? std::vector<int>{} : directionLabels(boundaryOfTetMesh(reference));
   const TetMesh solid = test::placedMesh(reference, place);
   PolycubeChainOptions o;
   o.fit.maxIterations = 40;
   o.fit.grid = { 6, 0, 0, 6 };
   const PolycubeChainRun run = runPolycubeChain(solid, labels, o);
   using CellSet = std::set<std::array<int, 3>>;
-  EXPECT_EQ(CellSet(run.polycube.cells.begin(), run.polycube.cells.end()), CellSet(expected.begin(), expected.end()));
+  if (fromShape)
+    EXPECT_EQ(test::canonicalCells(run.polycube.cells), test::canonicalCells(expected));
+  else
+    EXPECT_EQ(CellSet(run.polycube.cells.begin(), run.polycube.cells.end()), CellSet(expected.begin(), expected.end()));
   PolycubeChain c;
   c.map = run.map;
   c.mappedVolume = test::tetMeshVolume(c.map.cubeCoords, c.map.mesh);
@@ -95,8 +100,8 @@ PolycubeChain runChain(const PolycubeCells& cells, int n, const Map& place, cons
 }
 
 // volumeShare: how far the solids' volume may lie from the mesh's, whose chords cut into a
-// rounded surface.
-void expectGoodChain(const PolycubeChain& c, double cells, int blocks, double volumeShare)
+// rounded surface; fitMax: the largest distance of a sample from the solids, of the diagonal.
+void expectGoodChain(const PolycubeChain& c, double cells, int blocks, double volumeShare, double fitMax = 1e-2)
 {
   EXPECT_EQ(c.blocks, blocks);
   EXPECT_EQ(c.map.untangle.invertedAfter, 0);
@@ -105,7 +110,7 @@ void expectGoodChain(const PolycubeChain& c, double cells, int blocks, double vo
   EXPECT_TRUE(c.quality.certifiedPositive);
   EXPECT_GT(c.quality.minScaledJacobian, 0.1);
   EXPECT_LT(c.fitRms, 2e-3);
-  EXPECT_LT(c.fitMax, 1e-2);
+  EXPECT_LT(c.fitMax, fitMax);
   EXPECT_NEAR(c.solidVolume, c.meshVolume, volumeShare * c.meshVolume);
 }
 } // namespace
@@ -134,6 +139,25 @@ TEST(PolycubeChain, BallWithAFingerFromItsLabels)
     return Eigen::Vector3d(x[0] < 1 ? x[0] : 1 + 1.2 * (x[0] - 1), 0.5 + r * round * q[0], 0.5 + r * round * q[1]);
   }, { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } });
   expectGoodChain(c, 4, 22, 0.02);
+}
+
+// The ball with its finger turned by 35 degrees at the root: from the shape alone, the finger
+// turned back onto the ball's axis by the deformation, the same 4 cells in a row, the chain as
+// good as from the labels but for the largest distance (1.7 % of the diagonal, at the root).
+TEST(PolycubeChain, BallWithATurnedFingerFromItsShape)
+{
+  const PolycubeChain c = runChain({ { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 } }, 5, [](const Eigen::Vector3d& x) {
+    const double t = std::clamp((x[0] - 0.8) / 0.6, 0.0, 1.0), s = t * t * (3 - 2 * t); // ball -> finger
+    const double r = 1.0 - (2.0 / 3.0) * s;
+    const Eigen::Vector2d q(x[1] - 0.5, x[2] - 0.5);
+    const double round = 1.0 - 0.35 * (1 - s) * q.squaredNorm();
+    const Eigen::Vector3d straight(x[0] < 1 ? x[0] : 1 + 1.2 * (x[0] - 1), 0.5 + r * round * q[0], 0.5 + r * round * q[1]);
+    const double turn = std::clamp(straight[0] - 1.0, 0.0, 0.5) / 0.5 * 35 * M_PI / 180; // about z at the root
+    const Eigen::Vector2d d(straight[0] - 1.0, straight[1] - 0.5);
+    return Eigen::Vector3d(1.0 + std::cos(turn) * d[0] - std::sin(turn) * d[1],
+      0.5 + std::sin(turn) * d[0] + std::cos(turn) * d[1], straight[2]);
+  }, { { 0, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { 3, 0, 0 } }, true);
+  expectGoodChain(c, 4, 22, 0.02, 0.02); // the turned root bends the blocks along the finger
 }
 
 // A palm with a finger: 9 cells and a chain of two on the middle one, the palm's top chart a
