@@ -3,7 +3,9 @@ jacobian.png): a ball with a long finger (pillow_test_meshes.ball_with_finger_in
 polycube labelling through TetGenMesh's pass-through of a tet mesh, PolycubeFit, ScaledJacobian
 and the writer. The polycube found has the shape's proportions (4 cells: 4 cores, 18 frusta);
 the solids are certified and meet the targets; solids.xml and partition.vtm hold every block;
-a second run writes the same solids.xml byte for byte."""
+a second run writes the same solids.xml byte for byte. Without the labelling, the polycube found
+from the shape alone (the deformation towards a polycube) is the same 4 cells in a row, and the
+solids meet the targets too."""
 import json
 import os
 import sys
@@ -19,9 +21,9 @@ os.makedirs(out, exist_ok=True)
 mesh, labels = ball_with_finger_inputs(out)
 
 
-def run(name):
-    return pp.run_chain(pp.parse_run_args([mesh, "-o", os.path.join(out, name), "--layout", "polycube",
-                                           "--patches", labels]))
+def run(name, labelled=True):
+    return pp.run_chain(pp.parse_run_args([mesh, "-o", os.path.join(out, name), "--layout", "polycube"]
+                                          + (["--patches", labels] if labelled else [])))
 
 
 def check(cond, what):
@@ -57,6 +59,14 @@ check(curves["quality"]["certified_positive"] and curves["g1_kink_by_stage"].key
 run("b")
 same = open(os.path.join(out, "a", "solids.xml"), "rb").read() == open(os.path.join(out, "b", "solids.xml"), "rb").read()
 check(same, "a second run writes another solids.xml")
+found = run("found", labelled=False)
+fl = found["layout"]
+check(fl["why"].startswith("found from the shape") and fl["blocks"] == 22 and len(fl["cells"]) == 4
+      and len([k for k in range(3) if len({c[k] for c in fl["cells"]}) > 1]) == 1, "found layout %s" % fl)
+check(found["quality"]["certified_positive"] and found["targets"]["all"], "found: targets %s" % found["targets"])
+print("polycube run from the shape: fit %.4f %%, vol %.4f %%, bnd %.4f %%, min SJ %.3f, %s s" % (
+    100 * found["fitting_error_rms_rel"], 100 * found["volume_rel_error"],
+    100 * found["boundary_distance_rel"]["max"], found["quality"]["min_scaled_jacobian"], found["total_seconds"]))
 print("polycube run: %d blocks, fit %.4f %%, vol %.4f %%, bnd %.4f %%, min SJ %.3f, %s s" % (
     layout["blocks"], 100 * r["fitting_error_rms_rel"], 100 * r["volume_rel_error"],
     100 * r["boundary_distance_rel"]["max"], q["min_scaled_jacobian"], r["total_seconds"]))

@@ -1,6 +1,5 @@
-"""`pillow run --layout polycube` refuses to start without the polycube labelling it is built
-from, or to stop where its one filter cannot: one line, non-zero exit (the run itself:
-render_run_polycube.py, under Xvfb)."""
+"""`pillow run --layout polycube` refuses to stop where its one filter cannot: one line, non-zero
+exit (the runs, from a labelling and from the shape alone: render_run_polycube.py, under Xvfb)."""
 import os
 import subprocess
 
@@ -9,17 +8,6 @@ from pillow_test_meshes import ball_with_finger_inputs
 SRC = os.environ["PILLOW_SOURCE_DIR"]
 OUT = os.path.join(os.environ["PILLOW_TEST_OUT"], "run_polycube")
 os.makedirs(OUT, exist_ok=True)
-
-
-def test_polycube_layout_needs_its_labelling():
-    mesh, _ = ball_with_finger_inputs(OUT)
-    cmd = ["pvbatch", os.path.join(SRC, "Tools", "run.py"), mesh, "--layout", "polycube", "-o",
-           os.path.join(OUT, "unlabelled")]
-    r = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
-    assert r.returncode != 0
-    lines = [line for line in r.stderr.splitlines() if line.strip()]
-    assert len(lines) == 1 and "--layout polycube needs the polycube labelling" in lines[0], r.stderr
-    assert not os.path.exists(os.path.join(OUT, "unlabelled", "solids.xml"))
 
 
 def test_polycube_layout_refuses_what_it_cannot_stop_at():
