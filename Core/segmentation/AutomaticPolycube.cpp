@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <numeric>
 #include <set>
 #include <stdexcept>
@@ -14,6 +15,7 @@ namespace pillow
 namespace
 {
 constexpr double kOpposite = 1e3; // opposite directions never meet along an edge of a polycube
+constexpr double kWholeChartShares = 5; // a chart at a defect merged whole: up to 5 small-chart shares
 
 struct LabelProblem
 {
@@ -85,107 +87,209 @@ void compactLabels(const LabelProblem& p, double smoothness, std::vector<int>& l
   }
 }
 
-// The label a set of triangles may take from its neighbours' labels: none opposite to a
-// neighbour's, the least data cost; -1 where there are no neighbours.
-int neighbourLabel(const LabelProblem& p, const std::vector<int>& tris, const std::set<int>& neighbours)
+// The label a set of triangles may take: one of its neighbours' labels opposite to none of
+// them (a merge), else a label opposite to none of them (a chart of its own), the least data
+// cost first; -1 where every label is opposite to a neighbour's.
+int clashFreeLabel(const LabelProblem& p, const std::vector<int>& tris, const std::set<int>& neighbours)
 {
-  int best = -1;
-  double bestCost = 0.0, bestClash = 0.0;
-  for (int l : neighbours)
-  {
-    double c = 0.0;
-    for (int t : tris)
-      c += p.cost[t][l];
-    const double clash = static_cast<double>(std::count_if(neighbours.begin(), neighbours.end(),
-      [&](int o) { return opposite(o, l); }));
-    if (best < 0 || clash < bestClash || (clash == bestClash && c < bestCost))
+  const auto clashes = [&](int l) {
+    return std::any_of(neighbours.begin(), neighbours.end(), [&](int o) { return opposite(o, l); });
+  };
+  const auto cheapest = [&](bool merge) {
+    int best = -1;
+    double bestCost = 0.0;
+    for (int l = 0; l < 6; ++l)
     {
-      best = l;
-      bestCost = c;
-      bestClash = clash;
+      if (clashes(l) || (merge && !neighbours.count(l)))
+        continue;
+      double c = 0.0;
+      for (int t : tris)
+        c += p.cost[t][l];
+      if (best < 0 || c < bestCost)
+      {
+        best = l;
+        bestCost = c;
+      }
     }
-  }
-  return best;
+    return best;
+  };
+  const int merged = cheapest(true);
+  return merged >= 0 ? merged : cheapest(false);
 }
 
-// One repair: the smallest chart below the share merged into a neighbour, else the smallest
-// chart at a vertex where other than three charts of three axes meet. False when none is left.
-bool repairOnce(const LabelProblem& p, double smallShare, std::vector<int>& label)
+struct Charts
 {
-  int charts = 0;
-  const std::vector<int> chart = labelComponents(p.topo, label, charts);
-  std::vector<double> chartArea(charts, 0.0);
-  std::vector<std::vector<int>> members(charts);
+  std::vector<int> of;                 // per triangle
+  std::vector<double> area;            // per chart
+  std::vector<std::vector<int>> members;
+};
+
+Charts chartsOf(const LabelProblem& p, const std::vector<int>& label)
+{
+  Charts c;
+  int count = 0;
+  c.of = labelComponents(p.topo, label, count);
+  c.area.assign(count, 0.0);
+  c.members.resize(count);
   for (size_t t = 0; t < label.size(); ++t)
   {
-    chartArea[chart[t]] += p.area[t];
-    members[chart[t]].push_back(static_cast<int>(t));
+    c.area[c.of[t]] += p.area[t];
+    c.members[c.of[t]].push_back(static_cast<int>(t));
   }
-  const double total = std::accumulate(chartArea.begin(), chartArea.end(), 0.0);
+  return c;
+}
+
+// Whether the labels around vertex v meet as on a polycube: one label, or two or three of as
+// many axes, each one run around v (the fan's edges at v change label as often as there are
+// labels).
+bool meetsAsOnPolycube(const LabelProblem& p, const std::vector<int>& label, int v)
+{
+  std::set<int> labels, axes;
+  int changes = 0;
+  for (const int* t = p.topo.vertexTriangles.begin(v); t != p.topo.vertexTriangles.end(v); ++t)
+  {
+    labels.insert(label[*t]);
+    axes.insert(label[*t] / 2);
+    for (int k = 0; k < 3; ++k) // the fan edge leaving v in this triangle
+      if (p.s.triangles(*t, k) == v && label[p.topo.across(*t, k)] != label[*t])
+        ++changes;
+  }
+  const int n = static_cast<int>(labels.size());
+  return n == 1 || (n <= 3 && static_cast<int>(axes.size()) == n && changes == n);
+}
+
+// What the repairs lower: vertices not meeting as on a polycube and edges between opposite
+// directions, counted at the corners and edges of the triangles tris.
+int localDefects(const LabelProblem& p, const std::vector<int>& label, const std::vector<int>& tris)
+{
+  std::set<int> vertices;
+  int defects = 0;
+  for (int t : tris)
+    for (int k = 0; k < 3; ++k)
+    {
+      vertices.insert(p.s.triangles(t, k));
+      defects += opposite(label[t], label[p.topo.across(t, k)]);
+    }
+  for (int v : vertices)
+    defects += !meetsAsOnPolycube(p, label, v);
+  return defects;
+}
+
+// Relabels tris (all of chart `own`) by clashFreeLabel of the labels across their edges, kept
+// where the defects around them drop (merge: do not rise, and the label is a neighbour's, so a
+// chart is gone): every kept repair lowers a bounded count, the repairs end.
+bool relabel(const LabelProblem& p, const Charts& c, const std::vector<int>& tris, int own, bool merge,
+  std::vector<int>& label)
+{
+  std::set<int> neighbours;
+  for (int t : tris)
+    for (int k = 0; k < 3; ++k)
+      if (const int o = p.topo.across(t, k); c.of[o] != own)
+        neighbours.insert(label[o]);
+  const int l = clashFreeLabel(p, tris, neighbours);
+  if (l < 0 || l == label[tris.front()] || (merge && !neighbours.count(l)))
+    return false;
+  const int before = localDefects(p, label, tris);
+  std::vector<int> old;
+  for (int t : tris)
+  {
+    old.push_back(label[t]);
+    label[t] = l;
+  }
+  const int after = localDefects(p, label, tris);
+  if (merge ? after <= before : after < before)
+    return true;
+  for (size_t i = 0; i < tris.size(); ++i)
+    label[tris[i]] = old[i];
+  return false;
+}
+
+// One repair, the first of: the smallest chart below the share merged into a neighbour; the
+// triangle of the smaller chart at an edge between opposite directions; the smallest chart's
+// triangles at a vertex where the labels do not meet as on a polycube. False when none is left
+// (or none lowers the defects).
+bool repairOnce(const LabelProblem& p, double smallShare, std::vector<int>& label)
+{
+  const Charts c = chartsOf(p, label);
+  const int charts = static_cast<int>(c.area.size());
+  const double total = std::accumulate(c.area.begin(), c.area.end(), 0.0);
   std::vector<int> order(charts);
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return chartArea[a] < chartArea[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return c.area[a] < c.area[b]; });
+  // Charts with one neighbour (an island: its boundary a loop without a corner) are no face.
+  std::vector<std::set<int>> neighbourCharts(charts);
+  for (size_t t = 0; t < label.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (const int o = p.topo.across(static_cast<Eigen::Index>(t), k); c.of[o] != c.of[t])
+        neighbourCharts[c.of[t]].insert(c.of[o]);
+  for (int ch : order)
+    if (charts > 1 && (c.area[ch] < smallShare * total || neighbourCharts[ch].size() == 1) &&
+      relabel(p, c, c.members[ch], ch, true, label))
+      return true;
 
-  const auto relabel = [&](const std::vector<int>& tris, int c) {
-    std::set<int> neighbours;
-    for (int t : tris)
-      for (int k = 0; k < 3; ++k)
-        if (const int o = p.topo.across(t, k); chart[o] != c)
-          neighbours.insert(label[o]);
-    const int l = neighbourLabel(p, tris, neighbours);
-    if (l < 0)
-      return false;
-    for (int t : tris)
-      label[t] = l;
-    return true;
-  };
-  if (charts > 1 && chartArea[order[0]] < smallShare * total)
-    return relabel(members[order[0]], order[0]);
+  const auto nf = static_cast<Eigen::Index>(label.size());
+  for (Eigen::Index t = 0; t < nf; ++t)
+    for (int k = 0; k < 3; ++k)
+      if (const int o = p.topo.across(t, k); opposite(label[t], label[o]))
+      {
+        const int small = c.area[c.of[t]] <= c.area[c.of[o]] ? static_cast<int>(t) : o;
+        if (relabel(p, c, { small }, c.of[small], false, label))
+          return true;
+      }
 
-  // Vertices where the charts do not meet as at a polycube corner: the smallest chart there
-  // gives up its triangles at the vertex.
-  const auto nv = p.s.vertices.rows();
-  int worstChart = -1;
-  std::vector<int> worstFan;
-  for (Eigen::Index v = 0; v < nv; ++v)
+  // Per chart at such a vertex its triangles there, the smallest chart first.
+  std::vector<std::pair<int, std::vector<int>>> fans;
+  for (int v = 0; v < static_cast<int>(p.s.vertices.rows()); ++v)
   {
-    std::set<int> around;
-    std::set<int> axes;
-    for (const int* t = p.topo.vertexTriangles.begin(static_cast<int>(v)); t != p.topo.vertexTriangles.end(static_cast<int>(v)); ++t)
-    {
-      around.insert(chart[*t]);
-      axes.insert(label[*t] / 2);
-    }
-    if (around.size() <= 2 && axes.size() == around.size())
+    if (meetsAsOnPolycube(p, label, v))
       continue;
-    if (around.size() == 3 && axes.size() == 3)
-      continue;
-    const int smallest = *std::min_element(around.begin(), around.end(),
-      [&](int a, int b) { return chartArea[a] < chartArea[b]; });
-    if (worstChart < 0 || chartArea[smallest] < chartArea[worstChart])
-    {
-      worstChart = smallest;
-      worstFan.clear();
-      for (const int* t = p.topo.vertexTriangles.begin(static_cast<int>(v)); t != p.topo.vertexTriangles.end(static_cast<int>(v)); ++t)
-        if (chart[*t] == smallest)
-          worstFan.push_back(*t);
-    }
+    std::map<int, std::vector<int>> byChart;
+    for (const int* t = p.topo.vertexTriangles.begin(v); t != p.topo.vertexTriangles.end(v); ++t)
+      byChart[c.of[*t]].push_back(*t);
+    for (auto& [ch, tris] : byChart)
+      fans.emplace_back(ch, std::move(tris));
   }
-  return worstChart >= 0 && relabel(worstFan, worstChart);
+  std::stable_sort(fans.begin(), fans.end(), [&](const auto& a, const auto& b) { return c.area[a.first] < c.area[b.first]; });
+  for (const auto& [ch, tris] : fans)
+    if (relabel(p, c, tris, ch, false, label))
+      return true;
+  // Where no fan's relabelling lowers the defects: a chart there merged whole, if small.
+  for (const auto& [ch, tris] : fans)
+    if (c.area[ch] < kWholeChartShares * smallShare * total && relabel(p, c, c.members[ch], ch, true, label))
+      return true;
+  return false;
 }
 } // namespace
 
-std::vector<int> polycubeLabelsOfDeformed(const TriMesh& deformed, const AutomaticPolycubeOptions& options)
+std::vector<int> repairPolycubeLabels(const TriMesh& surface, std::vector<int> label,
+  const AutomaticPolycubeOptions& options)
 {
-  const LabelProblem p(deformed);
-  std::vector<int> label(p.cost.size());
-  for (size_t t = 0; t < label.size(); ++t)
-    label[t] = static_cast<int>(std::min_element(p.cost[t].begin(), p.cost[t].end()) - p.cost[t].begin());
+  const LabelProblem p(surface);
   compactLabels(p, options.smoothness, label);
   for (int round = 0; round < options.repairRounds && repairOnce(p, options.smallChartShare, label); ++round)
   {
   }
   return label;
+}
+
+std::vector<int> nearestDirectionLabels(const TriMesh& s)
+{
+  std::vector<int> label(static_cast<size_t>(s.triangles.rows()));
+  for (Eigen::Index t = 0; t < s.triangles.rows(); ++t)
+  {
+    const Eigen::Vector3d a = s.vertices.row(s.triangles(t, 0));
+    const Eigen::Vector3d n =
+      (Eigen::Vector3d(s.vertices.row(s.triangles(t, 1))) - a).cross(Eigen::Vector3d(s.vertices.row(s.triangles(t, 2))) - a);
+    Eigen::Index d = 0;
+    n.cwiseAbs().maxCoeff(&d);
+    label[t] = static_cast<int>(2 * d + (n[d] > 0));
+  }
+  return label;
+}
+
+std::vector<int> polycubeLabelsOfDeformed(const TriMesh& deformed, const AutomaticPolycubeOptions& options)
+{
+  return repairPolycubeLabels(deformed, nearestDirectionLabels(deformed), options);
 }
 
 AutomaticPolycube automaticPolycube(const TetMesh& mesh, const TetBoundary& boundary,

@@ -61,3 +61,32 @@ TEST(AutomaticPolycube, FindsTheLOfATurnedArm)
   EXPECT_EQ(a.polycube.boundary.squareLabel.size(), 8u);
   EXPECT_EQ(test::canonicalCells(a.polycube.cells), test::canonicalCells(l));
 }
+
+// The labels of a box's own normals with stray labels put in — the opposite direction inside a
+// face, a third direction at an edge — come back as the box's six faces.
+TEST(AutomaticPolycube, UndoesStrayLabels)
+{
+  const TetBoundary b = boundaryOfTetMesh(test::polycubeTetMesh({ { 0, 0, 0 }, { 1, 0, 0 } }, 4));
+  const TriMesh& s = b.surface;
+  const std::vector<int> truth = nearestDirectionLabels(s);
+  const LabelledPolycube clean = polycubeFromLabels(s, truth);
+  ASSERT_EQ(clean.cells.size(), 2u);
+  int island = -1, stray = -1;
+  for (Eigen::Index t = 0; t < s.triangles.rows() && (island < 0 || stray < 0); ++t)
+  {
+    const Eigen::Vector3d c = (s.vertices.row(s.triangles(t, 0)) + s.vertices.row(s.triangles(t, 1)) +
+                                s.vertices.row(s.triangles(t, 2))).transpose() / 3.0;
+    if (island < 0 && truth[t] == 3 && std::abs(c[0] - 1.0) < 0.3 && std::abs(c[2] - 0.5) < 0.2)
+      island = static_cast<int>(t);
+    if (stray < 0 && truth[t] == 5 && c[1] < 0.2 && c[0] > 1.2)
+      stray = static_cast<int>(t);
+  }
+  ASSERT_GE(island, 0);
+  ASSERT_GE(stray, 0);
+  std::vector<int> perturbed = truth;
+  perturbed[island] = 2; // -Y inside the +Y face
+  perturbed[stray] = 0;  // -X on the +Z face's edge with -Y
+  EXPECT_THROW(polycubeFromLabels(s, perturbed), std::runtime_error);
+  const std::vector<int> repaired = repairPolycubeLabels(s, perturbed, {});
+  EXPECT_EQ(repaired, truth);
+}

@@ -29,21 +29,7 @@ using Map = std::function<Eigen::Vector3d(const Eigen::Vector3d&)>;
 
 // Per boundary triangle of a tet mesh of the polycube itself, the direction its outward normal
 // points to: the polycube labelling the shape placed from it keeps.
-std::vector<int> directionLabels(const TetBoundary& b)
-{
-  std::vector<int> label;
-  for (Eigen::Index t = 0; t < b.surface.triangles.rows(); ++t)
-  {
-    const Eigen::Vector3d a = b.surface.vertices.row(b.surface.triangles(t, 0)),
-                          e1 = b.surface.vertices.row(b.surface.triangles(t, 1)).transpose() - a,
-                          e2 = b.surface.vertices.row(b.surface.triangles(t, 2)).transpose() - a;
-    const Eigen::Vector3d n = e1.cross(e2);
-    int d = 0;
-    n.cwiseAbs().maxCoeff(&d);
-    label.push_back(2 * d + (n[d] > 0));
-  }
-  return label;
-}
+std::vector<int> directionLabels(const TetBoundary& b) { return nearestDirectionLabels(b.surface); }
 
 struct PolycubeChain
 {
