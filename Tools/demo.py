@@ -12,24 +12,20 @@ TOOLS = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, TOOLS)
 
 import pillow_pipeline as pp  # noqa: E402
+import pillow_progress  # noqa: E402
 
-SAMPLE = os.path.join(os.path.dirname(TOOLS), "Data", "sample_ellipsoid.stl")
+SAMPLE = os.path.join(os.path.dirname(TOOLS), "Data", "sample_ellipsoid_1280.stl")
 
 
 def main(argv):
     parser = argparse.ArgumentParser(prog="pillow demo")
     parser.add_argument("--out", required=True)
     opts = parser.parse_args(argv)
-    run = pp.parse_run_args([SAMPLE, "-o", opts.out, "--grid", "6,6,6,4"])
+    run = pp.parse_run_args([SAMPLE, "-o", opts.out, "--grid", "6,6,6,4"], prog="demo")
     report = pp.run_chain(run)
     q = report["quality"]
-    print("pillow demo: %s, %d Bézier elements, fitting error %.2g of the diagonal, min scaled "
-          "Jacobian %.4f, mean %.3f, %s, %.0f s; files in %s"
-          % (report["model"], q["elements"], report["fitting_error_rms_rel"], q["min_scaled_jacobian"],
-             q["avg_scaled_jacobian"], "certified det J > 0" if q["certified_positive"] else "NOT certified",
-             report["total_seconds"], opts.out))
-    missed = pp.missed_targets(report["targets"])
-    print("pillow demo: " + (missed or "meets every target (fit, volume, boundary distance, min SJ, certified)"))
+    run.progress.say(pillow_progress.summary(report, opts.out))
+    run.progress.say(pillow_progress.targets(report["targets"]))
     return 0 if q["certified_positive"] else 1
 
 

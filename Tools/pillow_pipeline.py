@@ -16,6 +16,8 @@ import tempfile
 import textwrap
 import time
 
+import pillow_progress
+
 STAGES = ["partition", "curves", "surfaces", "solids", "smooth"]
 # --weights keys: the paper's symbols (Table 3) or their spelled-out names.
 WEIGHT_KEYS = {
@@ -125,6 +127,8 @@ def run_parser():
                 formatter_class=_DefaultsShown)
     p.add_argument("mesh", metavar="MESH", help="tet mesh or closed surface (.vtu .vtk .stl .ply .obj .vtp ...)")
     p.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder DIR")
+    p.add_argument("-q", "--quiet", action="store_true", default=None,
+                   help="no progress lines (one per stage) and no summary on stdout")
     a = p.add_argument_group("fitting")
     a.add_argument("--grid", type=str, default=None, metavar="M,N,K,L",
                    help="M,N,K,L control points (core M×N×K, pillow layers L); default from the mesh size")
@@ -176,7 +180,8 @@ def run_parser():
     return p
 
 
-def parse_run_args(argv):
+def parse_run_args(argv, prog="run"):
+    """run's options; `prog` names the command in the progress lines (run, demo)."""
     p = run_parser()
     if "-h" in argv or "--help" in argv:
         raise HelpRequested(p.format_help())
@@ -185,6 +190,7 @@ def parse_run_args(argv):
     except SystemExit:
         raise PillowError("bad arguments: " + " ".join(argv))
     opts.argv = ["run"] + list(argv)
+    opts.progress = pillow_progress.Progress(prog, bool(opts.quiet))
     if not 0 <= opts.stretch_rounds <= 100:
         raise PillowError("--stretch-rounds must be in 0..100, got %d" % opts.stretch_rounds)
     if not 0 <= opts.distortion_iterations <= 100000:
@@ -328,6 +334,11 @@ def _field(data, name, default=None):
     return [arr.GetComponent(0, c) for c in range(arr.GetNumberOfComponents())]
 
 
+def _solids_of(proxy):
+    """A fitting filter's solids: block 0 of its first output."""
+    return proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
+
+
 def peak_rss_mb():
     return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
@@ -377,15 +388,20 @@ def _run_chain_into(opts, work):
     stage_seconds = {}
     model = os.path.splitext(os.path.basename(opts.mesh))[0]
 
-    def timed(name, fn):
+    def timed(name, fn, key=None):
+        """Runs stage `name`, adds its seconds; its progress line with key(its result)."""
         start = time.time()
         try:
-            return fn()
+            result = fn()
         finally:
             stage_seconds[name] = round(stage_seconds.get(name, 0) + time.time() - start, 3)
+        if key is not None:
+            opts.progress.stage(name, time.time() - start, key(result))
+        return result
 
     reader = _open(pv, opts.mesh, "")
-    info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh))
+    info = timed("read", lambda: _update(reader, messages, "cannot read '%s'" % opts.mesh),
+                 lambda i: "%d points, %d cells" % (i.GetNumberOfPoints(), i.GetNumberOfCells()))
     mesh = reader
     patches = None
     if opts.patches:
@@ -396,7 +412,8 @@ def _run_chain_into(opts, work):
         # and relaxation to its Boundary output, the mesh's boundary.
         mesh = ns["TetGenMesh"](Input=reader, **option_properties("TetGenMesh", opts),
                                 **({"Patches": patches} if patches else {}))
-        timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"))
+        timed("tetgen", lambda: _update(mesh, messages, "tetrahedralization failed"),
+              lambda i: "%d tets, %d vertices" % (i.GetNumberOfCells(), i.GetNumberOfPoints()))
         if patches:
             patches = pv.OutputPort(mesh, 1)
     # The stages after PillowStart's curves.
@@ -416,9 +433,12 @@ def _run_chain_into(opts, work):
         faces = solids.GetFieldData().GetArray("HeldFaces")
         held[stage] = [int(faces.GetTuple1(i)) for i in range(faces.GetNumberOfTuples())] if faces else []
 
+    def fit_key(proxy):
+        return lambda _: pillow_progress.fit_key(_solids_of(proxy), _field)
+
     def run_stage(stage, proxy):
-        timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage))
-        record_stage(stage, proxy.GetClientSideObject().GetOutputDataObject(0).GetBlock(0))
+        timed(stage, lambda: _update(proxy, messages, "%s stage failed" % stage), fit_key(proxy))
+        record_stage(stage, _solids_of(proxy))
         return proxy
 
     report = {
@@ -438,8 +458,8 @@ def _run_chain_into(opts, work):
         # The whole chain on the polycube of the given labelling, one filter (Core's recipe).
         last, port = ns["PolycubeFit"](Input=mesh, Labels=patches, Until=STAGES.index(opts.until) - 1,
                                        **option_properties("PolycubeFit", opts)), 0
-        timed("polycube", lambda: _update(last, messages, "polycube fit failed"))
-        solids = last.GetClientSideObject().GetOutputDataObject(0).GetBlock(0)
+        timed("polycube", lambda: _update(last, messages, "polycube fit failed"), fit_key(last))
+        solids = _solids_of(last)
         report["layout"] = _field_json(solids, "Layout", None)
         record_stage(opts.until, solids)
     else:
@@ -458,9 +478,13 @@ def _run_chain_into(opts, work):
         # The partition's stages (summed over its attempts) and the rest, the curves stage's.
         blocks = partition.GetClientSideObject().GetOutputDataObject(0)
         stage_seconds["partition"] = round(sum(_field(blocks, "Seconds_" + s, 0) for s in PARTITION_STAGES), 3)
+        opts.progress.stage("partition", stage_seconds["partition"], "%d blocks, %d tets" % (
+            blocks.GetNumberOfBlocks(), partition.GetDataInformation(0).GetNumberOfCells()))
         if fits_pillow:
             stage_seconds["curves"] = round(time.time() - wall - stage_seconds["partition"], 3)
-            record_stage("curves", partition.GetClientSideObject().GetOutputDataObject(3).GetBlock(0))
+            curves = partition.GetClientSideObject().GetOutputDataObject(3).GetBlock(0)
+            opts.progress.stage("curves", stage_seconds["curves"], pillow_progress.fit_key(curves, _field))
+            record_stage("curves", curves)
         pv.SaveData(os.path.join(work, "partition.vtm"), proxy=partition)
 
         report.update({
@@ -484,7 +508,7 @@ def _run_chain_into(opts, work):
         if opts.method == "single":
             last, port = ns["SingleSolidFit"](Input=pv.OutputPort(partition, 1),
                                               **option_properties("SingleSolidFit", opts)), 0
-            timed("single", lambda: _update(last, messages, "single-solid fit failed"))
+            timed("single", lambda: _update(last, messages, "single-solid fit failed"), fit_key(last))
         elif opts.until != "curves":
             for stage, proxy_name, weights in chain:
                 last = run_stage(stage, stage_proxy(stage, proxy_name, weights, pv.OutputPort(last, port)))
@@ -492,7 +516,8 @@ def _run_chain_into(opts, work):
                 if stage == opts.until:
                     break
     sj = ns["ScaledJacobian"](Input=pv.OutputPort(last, port))
-    timed("quality", lambda: _update(sj, messages, "quality analysis failed"))
+    timed("quality", lambda: _update(sj, messages, "quality analysis failed"),
+          lambda i: pillow_progress.quality_key(_table_row(sm.Fetch(sj, idx=1))))
 
     # The input's volume (tets, or the surface TetGen meshed), for the solids' volume error.
     integral = pv.IntegrateVariables(Input=mesh)
@@ -538,10 +563,12 @@ def _run_chain_into(opts, work):
     if report["grid"] is not None:
         report["grid"] = [int(g) for g in report["grid"]]
 
-    timed("write", lambda: _write_vtu(sm.Fetch(sj, idx=0), os.path.join(work, "solids.vtu")))
+    timed("write", lambda: _write_vtu(sm.Fetch(sj, idx=0), os.path.join(work, "solids.vtu")),
+          lambda _: "solids.vtu, partition.vtm")
     try:
         import pillow_render
-        timed("render", lambda: pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png")))
+        timed("render", lambda: pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png")),
+              lambda _: "jacobian.png")
     except Exception as e:  # a picture must not hide the numbers; say it
         print("pillow: warning: jacobian.png not rendered (%s)" % e, file=sys.stderr)
     certified = report["quality"]["certified_positive"]

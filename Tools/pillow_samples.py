@@ -125,3 +125,33 @@ def source_script(kind):
     return ("import sys\nsys.path.insert(0, %r)\nimport pillow_samples\n"
             "self.GetOutputDataObject(0).ShallowCopy(pillow_samples.multiblock(%r))\n"
             % (os.path.dirname(os.path.abspath(__file__)), kind))
+
+
+def ellipsoid_surface(path, subdivisions=3, axes=(1.5, 1.0, 0.8)):
+    """The demo's input (Data/sample_ellipsoid_1280.stl): an icosahedron subdivided `subdivisions`
+    times (20·4^n triangles of even size), its points projected onto the ellipsoid of semi-axes
+    `axes`, facing outward; a binary STL."""
+    from vtkmodules.vtkFiltersCore import vtkReverseSense
+    from vtkmodules.vtkFiltersModeling import vtkLoopSubdivisionFilter
+    from vtkmodules.vtkFiltersSources import vtkPlatonicSolidSource
+    from vtkmodules.vtkIOGeometry import vtkSTLWriter
+    solid = vtkPlatonicSolidSource()
+    solid.SetSolidTypeToIcosahedron()
+    loop = vtkLoopSubdivisionFilter()
+    loop.SetInputConnection(solid.GetOutputPort())
+    loop.SetNumberOfSubdivisions(subdivisions)
+    loop.Update()
+    surface = loop.GetOutput()
+    points = surface.GetPoints()
+    for i in range(points.GetNumberOfPoints()):
+        x = points.GetPoint(i)
+        r = math.sqrt(sum(c * c for c in x))
+        points.SetPoint(i, *[a * c / r for a, c in zip(axes, x)])
+    outward = vtkReverseSense()  # the subdivided icosahedron's triangles face inward
+    outward.SetInputData(surface)
+    writer = vtkSTLWriter()
+    writer.SetInputConnection(outward.GetOutputPort())
+    writer.SetFileName(path)
+    writer.SetFileTypeToBinary()
+    if not writer.Write():
+        raise OSError("cannot write '%s'" % path)

@@ -12,6 +12,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
 import pillow_pipeline as pp  # noqa: E402
+import pillow_progress  # noqa: E402
 
 
 def main(argv):
@@ -26,9 +27,12 @@ def main(argv):
         report = pp.run_chain(opts)
     except Exception as e:  # noqa: BLE001 (one line, not a traceback, whatever went wrong)
         return pp.fail(str(e) if isinstance(e, pp.PillowError) else "internal error: %r" % e)
-    missed = pp.missed_targets(report.get("targets", {}))
-    if report.get("status") == "ok" and missed:
-        print("pillow: warning: " + missed, file=sys.stderr)
+    if "targets" in report:  # not after --until partition: no solids, no targets
+        opts.progress.say(pillow_progress.summary(report, opts.out))  # as demo (not --quiet)
+        opts.progress.say(pillow_progress.targets(report["targets"]))
+        missed = pp.missed_targets(report["targets"])
+        if report.get("status") == "ok" and missed:
+            print("pillow: warning: " + missed, file=sys.stderr)
     return 0 if report.get("status") == "ok" else 1
 
 

@@ -2,6 +2,8 @@
 contract file, certified, with the fitting error, boundary distance and quality of the small
 ellipsoid (pvbatch under Xvfb: it renders jacobian.png; its script namespace has numpy's max,
 hence sorted(), math and sets below)."""
+import contextlib
+import io
 import json
 import math
 import os
@@ -19,7 +21,11 @@ def check(cond, what):
         sys.exit(1)
 
 
-check(demo.main(["--out", out]) == 0, "demo exit status")
+printed = io.StringIO()
+with contextlib.redirect_stdout(printed):
+    status = demo.main(["--out", out])
+sys.stdout.write(printed.getvalue())
+check(status == 0, "demo exit status")
 for name in ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png"):
     check(os.path.getsize(os.path.join(out, name)) > 0, name)
 with open(os.path.join(out, "report.json")) as f:
@@ -38,12 +44,27 @@ check(s["choice"] == "least-crushed" and s["candidate"] == 0 and s["candidates_m
       "segmentation %s" % s)
 check(r["fitting_error_rms_rel"] < 0.01, "fitting error %s" % r["fitting_error_rms_rel"])
 check(0.8 < q["avg_scaled_jacobian"] <= 1.0, "mean SJ %s" % q["avg_scaled_jacobian"])
-# The two-sided boundary distance: the coarse sample polyhedron (74 vertices) against the smooth
-# solids: mesh to solid 1.2 %, solid to mesh 2.9 % of the diagonal when this was written.
 b = r["boundary_distance_rel"]
 check(0 < b["solid_to_mesh_rms"] < b["solid_to_mesh_max"] and 0 < b["mesh_to_solid_max"]
-      and b["max"] == sorted([b["mesh_to_solid_max"], b["solid_to_mesh_max"]])[-1] < 0.05,
+      and b["max"] == sorted([b["mesh_to_solid_max"], b["solid_to_mesh_max"]])[-1] < 0.02,
       "boundary distance %s" % b)
+# The sample (1280 even triangles) is fine enough for the README's targets: the demo meets them.
+check(r["targets"]["all"] and r["volume_rel_error"] < 0.01, "targets %s" % r["targets"])
+# Its stdout: a line per stage as it ends, then the summary and the targets it met.
+lines = printed.getvalue().splitlines()
+stages = [line.split()[2] for line in lines[:-2]]
+check(stages == ["read", "tetgen", "partition", "curves", "surfaces", "solids", "smooth", "quality",
+                 "write", "render"], "stage lines %s" % lines)
+check([line for line in lines if not line.startswith("pillow demo: ")] == [], "prefixes %s" % lines)
+check(lines[stages.index("tetgen")].endswith("s  %d tets, %d vertices" % (r["input_tets"], r["input_vertices"])),
+      "tetgen line %s" % lines[1])
+check(lines[stages.index("quality")].endswith("min scaled Jacobian %.4f, certified det J > 0"
+                                             % q["min_scaled_jacobian"]), "quality line %s" % lines)
+check(lines[stages.index("smooth")].endswith("fitting error %.2f%% of the diagonal" % (100 * r["fitting_error_rms_rel"])),
+      "smooth line %s" % lines)
+check(" 81 Bézier elements, " in lines[-2] and lines[-2].endswith("files in " + out), "summary %s" % lines[-2])
+check(lines[-1].startswith("pillow demo: meets fit ") and lines[-1].endswith(", certified")
+      and "misses" not in lines[-1], "targets line %s" % lines[-1])
 # Where the mesh side's max is reached: an outer vertex of the partition (its outer triangles are
 # the input's boundary the distance is measured against).
 from vtkmodules.vtkIOXML import vtkXMLMultiBlockDataReader  # noqa: E402
