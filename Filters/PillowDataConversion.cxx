@@ -22,8 +22,12 @@
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStaticCleanUnstructuredGrid.h>
 #include <vtkStructuredGrid.h>
 #include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <limits>
 
 namespace pillow
 {
@@ -338,6 +342,39 @@ void addScaledJacobian(vtkUnstructuredGrid* ug)
   }
   ug->GetPointData()->AddArray(sj);
   ug->GetPointData()->SetActiveScalars("ScaledJacobian");
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> mergeSharedNodes(vtkUnstructuredGrid* ug)
+{
+  vtkNew<vtkStaticCleanUnstructuredGrid> clean;
+  clean->SetInputData(ug);
+  clean->ToleranceIsAbsoluteOff();
+  clean->SetTolerance(1e-9);
+  clean->RemoveUnusedPointsOff();
+  clean->ProduceMergeMapOn();
+  clean->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  clean->Update();
+  auto out = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  out->ShallowCopy(clean->GetOutput());
+  vtkDataArray* map = out->GetFieldData()->GetArray("PointMergeMap");
+  vtkDataArray* sj = ug->GetPointData()->GetArray("ScaledJacobian");
+  if (map && sj)
+  {
+    vtkNew<vtkDoubleArray> least;
+    least->SetName("ScaledJacobian");
+    least->SetNumberOfTuples(out->GetNumberOfPoints());
+    least->Fill(std::numeric_limits<double>::infinity());
+    for (vtkIdType i = 0; i < map->GetNumberOfTuples(); ++i)
+    {
+      const auto to = static_cast<vtkIdType>(map->GetTuple1(i));
+      least->SetValue(to, std::min(least->GetValue(to), sj->GetTuple1(i)));
+    }
+    out->GetPointData()->RemoveArray("ScaledJacobian");
+    out->GetPointData()->AddArray(least);
+    out->GetPointData()->SetActiveScalars("ScaledJacobian");
+  }
+  out->GetFieldData()->RemoveArray("PointMergeMap");
+  return out;
 }
 
 void addBoundaryDistance(vtkDataObject* d, const TwoSidedDistance& distance, double seconds)

@@ -56,6 +56,12 @@ vtkSmartPointer<vtkPolyData> toKnotLines(const std::vector<BSplineSolid>& patche
 /// points of other cells (or of cells without HigherOrderDegrees) get 0.
 void addScaledJacobian(vtkUnstructuredGrid* bezierHexahedra);
 
+/// The grid with coincident points merged (relative tolerance 1e-9 of its bounds), so that
+/// neighbouring Bézier cells share their nodes and a surface filter finds the outer boundary
+/// only; point data ScaledJacobian (addScaledJacobian) becomes the least of the merged points'
+/// values (it jumps across patch interfaces), the other point data comes from one of them.
+vtkSmartPointer<vtkUnstructuredGrid> mergeSharedNodes(vtkUnstructuredGrid* bezierHexahedra);
+
 /// The fit filters' boundary-distance field data on d: BoundaryDistanceMeshToSolid,
 /// BoundaryDistanceSolidToMesh, BoundaryDistanceSolidToMeshRMS (over the input's diagonal),
 /// BoundaryDistanceMeshToSolidAt and BoundaryDistanceSolidToMeshAt (3 components: where each

@@ -2,6 +2,7 @@
 
 #include "io/GismoXml.h"
 #include "PillowDataConversion.h"
+#include "PillowUpstream.h"
 
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
@@ -16,6 +17,7 @@ vtkStandardNewMacro(vtkGismoReader);
 
 vtkGismoReader::vtkGismoReader()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfInputPorts(0);
 }
 
@@ -75,7 +77,7 @@ int vtkGismoReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfo
   output->Initialize();
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro("GismoReader: no FileName set");
+    vtkErrorMacro("no FileName set");
     return 1;
   }
   this->UpdateProgress(0.0);
@@ -86,7 +88,7 @@ int vtkGismoReader::RequestData(vtkInformation*, vtkInformationVector**, vtkInfo
   }
   catch (const std::exception& e)
   {
-    vtkErrorMacro("GismoReader: " << e.what());
+    vtkErrorMacro(<< e.what());
     return 1;
   }
   this->UpdateProgress(0.8);

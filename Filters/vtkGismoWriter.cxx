@@ -2,6 +2,7 @@
 
 #include "io/GismoXml.h"
 #include "PillowDataConversion.h"
+#include "PillowUpstream.h"
 
 #include <vtkDataObject.h>
 #include <vtkDemandDrivenPipeline.h>
@@ -46,7 +47,9 @@ vtkTypeBool vtkGismoWriter::ProcessRequest(
 {
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
   {
-    this->Succeeded = this->WriteData(vtkDataObject::GetData(inputVector[0], 0));
+    // The stage above failed and said why: nothing written, no second error.
+    this->Succeeded = !pillow::vtk::passEmptyInput(this, inputVector, outputVector) &&
+      this->WriteData(vtkDataObject::GetData(inputVector[0], 0));
     return 1;
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);
@@ -56,14 +59,14 @@ bool vtkGismoWriter::WriteData(vtkDataObject* input)
 {
   if (!this->FileName || !*this->FileName)
   {
-    vtkErrorMacro("GismoWriter: no FileName set");
+    vtkErrorMacro("no FileName set");
     return false;
   }
   std::vector<pillow::BSplineSolid> patches;
   std::string error;
   if (!input || !pillow::vtk::fromDataObject(input, patches, error))
   {
-    vtkErrorMacro("GismoWriter: " << this->FileName << ": " << (input ? error : std::string("no input")));
+    vtkErrorMacro(<< this->FileName << ": " << (input ? error : std::string("no input")));
     return false;
   }
   this->UpdateProgress(0.2);
@@ -75,7 +78,7 @@ bool vtkGismoWriter::WriteData(vtkDataObject* input)
   {
     // writeGismoXml names the file itself; formatting errors do not.
     const std::string what = e.what();
-    vtkErrorMacro("GismoWriter: " << (what.rfind(this->FileName, 0) == 0 ? what : this->FileName + (": " + what)));
+    vtkErrorMacro(<< (what.rfind(this->FileName, 0) == 0 ? what : this->FileName + (": " + what)));
     return false;
   }
   this->UpdateProgress(1.0);

@@ -6,6 +6,7 @@
 #include "analysis/BoundaryDistance.h"
 #include "analysis/FitMetrics.h"
 #include "fitting/PillowFitting.h"
+#include "PillowUpstream.h"
 
 #include <vtkCompositeDataSet.h>
 #include <vtkDataArray.h>
@@ -145,6 +146,7 @@ pillow::SurfaceStageRecord surfaceStage(vtkDataObject* d, int faces)
 
 vtkPillowFitFilter::vtkPillowFitFilter()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
   const pillow::PillowFitOptions o;
@@ -162,6 +164,8 @@ int vtkPillowFitFilter::FillInputPortInformation(int, vtkInformation* info)
 int vtkPillowFitFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkMultiBlockDataSet* input = vtkMultiBlockDataSet::GetData(inputVector[0]);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   const std::string stage = this->GetStageName();

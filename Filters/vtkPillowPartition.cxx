@@ -7,6 +7,7 @@
 #include "PillowMeshConversion.h"
 #include "PillowPartitionData.h"
 #include "segmentation/ChainStraightening.h"
+#include "PillowUpstream.h"
 
 #include <vtkCellData.h>
 #include <vtkDataSet.h>
@@ -61,6 +62,7 @@ void addField(vtkDataObject* data, const char* name, T value)
 
 vtkPillowPartition::vtkPillowPartition()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(3);
   const pillow::PartitionOptions o;
@@ -181,12 +183,14 @@ std::string vtkPillowPartition::FailureText(const std::vector<pillow::PartitionA
   std::vector<std::string> messages;
   for (const pillow::PartitionAttemptError& e : errors)
     messages.push_back(e.message);
-  return "PillowPartition: " + pillow::attemptsFailedMessage(messages);
+  return pillow::attemptsFailedMessage(messages); // vtkErrorMacro names the filter
 }
 
 int vtkPillowPartition::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkDataSet* input = vtkDataSet::GetData(inputVector[0], 0);
   vtkPolyData* patches = vtkPolyData::GetData(inputVector[1], 0);
   vtkMultiBlockDataSet* blocks = vtkMultiBlockDataSet::GetData(outputVector, 0);
@@ -199,7 +203,7 @@ int vtkPillowPartition::RequestData(
   auto start = Clock::now();
   std::vector<std::pair<std::string, double>> stages;
   auto stage = [&](const std::string& name, double seconds, double progress) {
-    vtkLogF(INFO, "PillowPartition: %s %.3f s", name.c_str(), seconds);
+    vtkLogF(TRACE, "PillowPartition: %s %.3f s", name.c_str(), seconds); // also field data Seconds_*
     this->UpdateProgress(progress);
   };
   auto lap = [&](const char* name, double progress) {

@@ -113,11 +113,11 @@ pillow::PartitionAcceptance vtkPillowStart::GetAcceptance(const pillow::TetBound
 void vtkPillowStart::DisplayNote(const pillow::PartitionNote& note)
 {
   // As `pillow run` words them: a chosen segmentation rejected is a warning, the corners'
-  // fallback goes to the log only.
+  // fallback goes to the log only (at trace level: the recipe's routine second try).
   if (note.kind == pillow::PartitionNote::FirstSegmentation)
     vtkWarningMacro(<< note.text);
   else if (note.kind == pillow::PartitionNote::CornersAsLabelled)
-    vtkLogF(INFO, "PillowStart: %s", note.text.c_str());
+    vtkLogF(TRACE, "PillowStart: %s", note.text.c_str());
   else
     this->Superclass::DisplayNote(note);
 }

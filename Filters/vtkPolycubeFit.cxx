@@ -8,6 +8,7 @@
 #include "analysis/FitMetrics.h"
 #include "fitting/PolycubeChain.h"
 #include "mesh/BoundarySurface.h"
+#include "PillowUpstream.h"
 
 #include <vtkCompositeDataSet.h>
 #include <vtkFieldData.h>
@@ -56,6 +57,7 @@ std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces)
 
 vtkPolycubeFit::vtkPolycubeFit()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(1);
   const pillow::PillowFitOptions o;
@@ -77,6 +79,8 @@ int vtkPolycubeFit::FillInputPortInformation(int port, vtkInformation* info)
 int vtkPolycubeFit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkPolyData* labels = vtkPolyData::GetData(inputVector[1]);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);

@@ -2,7 +2,9 @@
 
 #include "analysis/Quality.h"
 #include "PillowDataConversion.h"
+#include "PillowUpstream.h"
 
+#include <vtkCellData.h>
 #include <vtkDataObject.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -66,11 +68,36 @@ void fillStatistics(vtkTable* table, const pillow::QualityReport& q)
   addColumn<vtkIntArray>(table, "Elements", q.elements);
   addColumn<vtkIntArray>(table, "UncertifiedElements", q.uncertifiedElements);
   addColumn<vtkIntArray>(table, "NegativeElements", q.negativeElements);
+  vtkNew<vtkDoubleArray> histogram; // shares of the volume per SJ bin over [-1, 1]
+  histogram->SetName("ScaledJacobianHistogram");
+  histogram->SetNumberOfComponents(static_cast<int>(q.scaledJacobianHistogram.size()));
+  histogram->InsertNextTypedTuple(q.scaledJacobianHistogram.data());
+  table->AddColumn(histogram);
+}
+
+// Per cell (one per Bézier element, in assessQuality's order): its least scaled Jacobian and
+// whether det J > 0 is proven on it, so Threshold finds the worst elements.
+void addElementQuality(vtkUnstructuredGrid* grid, const pillow::QualityReport& q)
+{
+  if (static_cast<vtkIdType>(q.elementMinScaledJacobian.size()) != grid->GetNumberOfCells())
+    return;
+  vtkNew<vtkDoubleArray> least;
+  least->SetName("MinScaledJacobian");
+  vtkNew<vtkIntArray> certified;
+  certified->SetName("Certified");
+  for (size_t e = 0; e < q.elementMinScaledJacobian.size(); ++e)
+  {
+    least->InsertNextValue(q.elementMinScaledJacobian[e]);
+    certified->InsertNextValue(q.elementCertified[e]);
+  }
+  grid->GetCellData()->AddArray(least);
+  grid->GetCellData()->AddArray(certified);
 }
 } // namespace
 
 vtkScaledJacobian::vtkScaledJacobian()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfOutputPorts(3);
   const pillow::QualityOptions o;
   this->MaxSubdivision = o.maxSubdivision;
@@ -95,6 +122,8 @@ int vtkScaledJacobian::FillOutputPortInformation(int port, vtkInformation* info)
 int vtkScaledJacobian::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
@@ -116,13 +145,14 @@ int vtkScaledJacobian::RequestData(
   std::string error;
   if (!input || !pillow::vtk::fromDataObject(input, patches, error))
   {
-    vtkErrorMacro("ScaledJacobian: " << (input ? error : std::string("no input")));
+    vtkErrorMacro(<< (input ? error : std::string("no input")));
     return 1;
   }
   this->UpdateProgress(0.05);
 
   grid->ShallowCopy(pillow::vtk::toBezierHexahedra(patches));
   pillow::vtk::addScaledJacobian(grid);
+  grid->ShallowCopy(pillow::vtk::mergeSharedNodes(grid));
   knotLines->ShallowCopy(pillow::vtk::toKnotLines(patches, this->KnotLinePoints));
   this->UpdateProgress(0.2);
 
@@ -138,12 +168,13 @@ int vtkScaledJacobian::RequestData(
   {
     grid->Initialize();
     knotLines->Initialize();
-    vtkErrorMacro("ScaledJacobian: quality assessment failed: " << e.what());
+    vtkErrorMacro("quality assessment failed: " << e.what());
     return 1;
   }
   this->UpdateProgress(0.95);
 
   fillStatistics(table, quality);
+  addElementQuality(grid, quality);
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
     grid->GetFieldData()->AddArray(table->GetColumn(c));
   this->UpdateProgress(1.0);

@@ -2,8 +2,10 @@
 // §6 Tables 1–2 statistics) as a VTK filter.
 //  input  : B-spline solids, a vtkMultiBlockDataSet of control nets or one control net
 //           (see PillowDataConversion.h).
-//  output 0: the solids as exact Bézier hexahedra (cell data HigherOrderDegrees, PatchId;
-//           point data ScaledJacobian at every Bézier node) with the statistics as field data.
+//  output 0: the solids as exact Bézier hexahedra sharing their nodes (mergeSharedNodes) with
+//           cell data HigherOrderDegrees, PatchId, MinScaledJacobian and Certified (per
+//           element), point data ScaledJacobian at every Bézier node (the least of the cells
+//           meeting there) and the statistics as field data.
 //  output 1: a one-row vtkTable of the statistics (pillow::assessQuality, Core/Quality.h).
 //  output 2: the knot lines (element edges) of the solids as vtkPolyData polylines, exact at
 //           KnotLinePoints points per element edge (Core/KnotLines.h, toKnotLines).

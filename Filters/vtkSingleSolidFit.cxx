@@ -7,6 +7,7 @@
 #include "analysis/FitMetrics.h"
 #include "fitting/LeastSquaresFit.h"
 #include "fitting/PillowFitting.h"
+#include "PillowUpstream.h"
 
 #include <vtkCompositeDataSet.h>
 #include <vtkDoubleArray.h>
@@ -30,6 +31,7 @@ vtkStandardNewMacro(vtkSingleSolidFit);
 
 vtkSingleSolidFit::vtkSingleSolidFit()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(1);
   const pillow::PillowFitOptions o;
@@ -47,6 +49,8 @@ int vtkSingleSolidFit::FillInputPortInformation(int, vtkInformation* info)
 int vtkSingleSolidFit::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkUnstructuredGrid* input = vtkUnstructuredGrid::GetData(inputVector[0]);
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   vtkDataArray* cube = input ? input->GetPointData()->GetArray("CubeCoords") : nullptr;

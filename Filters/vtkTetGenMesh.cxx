@@ -5,6 +5,7 @@
 #include "mesh/TriangleLabels.h"
 #include "PillowMeshConversion.h"
 #include "PillowTetGen.h"
+#include "PillowUpstream.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCellData.h>
@@ -12,6 +13,7 @@
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkOutputWindow.h>
@@ -29,6 +31,7 @@ vtkStandardNewMacro(vtkTetGenMesh);
 
 vtkTetGenMesh::vtkTetGenMesh()
 {
+  pillow::vtk::markEmptyOutputs(this);
   this->SetNumberOfInputPorts(2);
   this->SetNumberOfOutputPorts(2);
   const pillow::TetGenOptions tetgen;
@@ -60,6 +63,8 @@ int vtkTetGenMesh::FillOutputPortInformation(int port, vtkInformation* info)
 int vtkTetGenMesh::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0]);
   vtkPolyData* patches = vtkPolyData::GetData(inputVector[1]);
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector, 0);
@@ -68,6 +73,7 @@ int vtkTetGenMesh::RequestData(
   boundaryOut->Initialize();
   std::string error;
   pillow::ValidationResult check;
+  std::string meshed; // TetGen's switches and counts
   vtkSmartPointer<vtkUnstructuredGrid> result;
 
   if (auto* poly = vtkPolyData::SafeDownCast(input))
@@ -143,9 +149,9 @@ int vtkTetGenMesh::RequestData(
       vtkErrorMacro(<< "TetGen's mesh is not valid: " << tets.message);
       return 1;
     }
-    check.notes.push_back("TetGen (" + pillow::tetgenSwitches(options, clean) + "): " +
+    meshed = "TetGen (" + pillow::tetgenSwitches(options, clean) + "): " +
       std::to_string(mesh.tets.rows()) + " tets, " + std::to_string(mesh.vertices.rows()) +
-      " vertices");
+      " vertices";
     result = pillow::vtk::toUnstructuredGrid(mesh);
     // TetGen keeps the surface as the boundary (no Steiner points on it), so these are the
     // mesh's boundary triangles at the mesh's points: PillowPartition's Patches match them.
@@ -188,6 +194,13 @@ int vtkTetGenMesh::RequestData(
   {
     notes->InsertNextValue(note);
     vtkOutputWindowDisplayText(("TetGenMesh: " + note + "\n").c_str());
+  }
+  // What TetGen made is routine (a caller prints its counts): logged at trace level only. The
+  // repairs above changed the input, so they are shown.
+  if (!meshed.empty())
+  {
+    notes->InsertNextValue(meshed);
+    vtkLogF(TRACE, "TetGenMesh: %s", meshed.c_str());
   }
   output->GetFieldData()->AddArray(notes);
   this->UpdateProgress(1.0);

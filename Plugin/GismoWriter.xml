@@ -28,7 +28,7 @@
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1"
-        default_values="1e-9">
+        default_values="1e-9" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           Two patch sides form an interface when their four corner control points coincide

@@ -61,7 +61,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="RelocateCorners" command="SetRelocateCorners"
-        number_of_elements="1" default_values="2">
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Never" />
           <Entry value="1" text="Always" />
@@ -81,7 +81,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="ChooseSegmentation" command="SetChooseSegmentation"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Automatic segmentation: where the first segmentation's harmonic map crushes over 5% of
@@ -96,7 +96,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="SplitConstrainedEdges" command="SetSplitConstrainedEdges"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Split at their midpoints the edges no valid cube map can have: inner edges with both
@@ -108,7 +108,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="SlideBoundary" command="SetSlideBoundary"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Let untangling slide boundary vertices within their cube face and patch-curve
@@ -119,7 +119,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="GlobalUntangle" command="SetGlobalUntangle"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Where local untangling leaves tets inverted, untangle all free vertices at once
@@ -130,7 +130,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="RefineRounds" command="SetRefineRounds"
-        number_of_elements="1" default_values="8">
+        number_of_elements="1" default_values="8" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="50" />
         <Documentation>
           Where untangling stalls, split the inner edges of the tets left inverted (their
@@ -139,7 +139,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="PersistentUntangle" command="SetPersistentUntangle"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Where untangling and refinement leave tets inverted, run them all again, keeping each
@@ -150,7 +150,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="SnapToCutPlanes" command="SetSnapToCutPlanes"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Never" />
           <Entry value="1" text="Where BlockCoords fold" />
@@ -166,7 +166,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="StretchRounds" command="SetStretchRounds"
-        number_of_elements="1" default_values="10">
+        number_of_elements="1" default_values="10" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100" />
         <Documentation>
           Rounds of stretch-minimizing reweighting (Yoshizawa et al. 2004) of each patch's
@@ -179,7 +179,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="DistortionIterations" command="SetDistortionIterations"
-        number_of_elements="1" default_values="300">
+        number_of_elements="1" default_values="300" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="100000" />
         <Documentation>
           L-BFGS iterations lowering the distortion of the untangled map: all free vertices at
@@ -192,7 +192,7 @@
       </IntVectorProperty>
 
       <DoubleVectorProperty name="DistortionAbove" command="SetDistortionAbove"
-        number_of_elements="1" default_values="0.005">
+        number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1" />
         <Documentation>
           Lower the distortion only where the harmonic map crushes at least this share of the
@@ -203,7 +203,7 @@
       </DoubleVectorProperty>
 
       <IntVectorProperty name="MaxUntangleSweeps" command="SetMaxUntangleSweeps"
-        number_of_elements="1" default_values="200">
+        number_of_elements="1" default_values="200" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="10000" />
         <Documentation>
           How many sweeps over the vertices of inverted tets the untangler may make to remove the
@@ -215,7 +215,7 @@
       <OutputPort name="Parameterized Mesh" index="1" />
       <OutputPort name="Patches" index="2" />
       <Hints>
-        <ShowInMenu category="Trivariate Splines" />
+        <ShowInMenu category="Trivariate Splines: All Filters" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

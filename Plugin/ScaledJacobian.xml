@@ -6,8 +6,11 @@
         long_help="Converts B-spline solids to exact Bézier hexahedra coloured by the scaled Jacobian and computes the quality statistics.">
         Input: B-spline solids (a multiblock of control nets, or one control net, with field
         arrays Degrees, KnotsU/V/W, PatchId). Output 0: the solids as exact Bézier hexahedra
-        (VTK_BEZIER_HEXAHEDRON) with point data ScaledJacobian (det J / (|H_u| |H_v| |H_w|) at
-        every Bézier node), cell data PatchId and the statistics as field data. Output 1: a
+        (VTK_BEZIER_HEXAHEDRON) sharing their nodes, so Extract Surface gives the outer boundary,
+        with point data ScaledJacobian (det J / (|H_u| |H_v| |H_w|) at every Bézier node, the
+        least of the cells meeting there), cell data PatchId, MinScaledJacobian (each element's
+        least scaled Jacobian: Threshold it to find the worst elements) and Certified (1 where
+        det J &gt; 0 is proven on the element), and the statistics as field data. Output 1: a
         one-row table of MinScaledJacobian (the least value found, attained),
         MinScaledJacobianLower (a certified bound, at most QualityOptions::scaledJacobianGap
         below it), where it is
@@ -15,7 +18,8 @@
         MinScaledJacobianAt: the patch's parameters), AvgScaledJacobian (volume-weighted),
         LowSJVolumeRatio (share of volume with scaled Jacobian in (0, 0.2], by quadrature), Volume,
         CertifiedPositive (det J &gt; 0 proven on every Bézier element), Elements,
-        UncertifiedElements and NegativeElements. Output 2: the knot lines of the solids (the
+        UncertifiedElements, NegativeElements and ScaledJacobianHistogram (the shares of the
+        volume with scaled Jacobian in 40 bins of width 0.05 over [-1, 1], by quadrature). Output 2: the knot lines of the solids (the
         edges of their Bézier elements, each once per solid) as polylines evaluated exactly at
         KnotLinePoints points per element edge, with cell data PatchId, Direction (0, 1, 2 for
         u, v, w) and BezierCells (the ids of the output 0 cells sharing the edge, -1 for none).
@@ -37,7 +41,7 @@
       </InputProperty>
 
       <IntVectorProperty name="MaxSubdivision" command="SetMaxSubdivision"
-        number_of_elements="1" default_values="6">
+        number_of_elements="1" default_values="6" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="12" />
         <Documentation>
           How many times a Bézier element may be split (de Casteljau) while proving that
@@ -47,7 +51,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="GaussPoints" command="SetGaussPoints"
-        number_of_elements="1" default_values="4">
+        number_of_elements="1" default_values="4" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10" />
         <Documentation>
           Gauss–Legendre points per parameter direction and Bézier element used to integrate
@@ -57,7 +61,7 @@
       </IntVectorProperty>
 
       <IntVectorProperty name="KnotLinePoints" command="SetKnotLinePoints"
-        number_of_elements="1" default_values="16">
+        number_of_elements="1" default_values="16" panel_visibility="advanced">
         <IntRangeDomain name="range" min="2" max="64" />
         <Documentation>
           Points per element edge of the knot lines (output Knot Lines), evaluated exactly on
@@ -69,7 +73,7 @@
       <OutputPort name="Statistics" index="1" />
       <OutputPort name="Knot Lines" index="2" />
       <Hints>
-        <ShowInMenu category="Trivariate Splines" />
+        <ShowInMenu category="Trivariate Splines: All Filters" />
         <!-- Point data ScaledJacobian is the active scalars, so ParaView colours by it on
              Apply. Curved display needs the representation's Nonlinear Subdivision Level >= 2
              (advanced property; no proxy hint sets it). -->

@@ -52,7 +52,7 @@
         </Hints>
       </InputProperty>
       <DoubleVectorProperty name="MaxRadiusEdgeRatio" command="SetMaxRadiusEdgeRatio"
-        number_of_elements="1" default_values="1.5">
+        number_of_elements="1" default_values="1.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10" />
         <Documentation>
           Quality bound of TetGen (switch -q): the largest allowed ratio of a tet's
@@ -62,7 +62,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MinDihedralAngle" command="SetMinDihedralAngle"
-        number_of_elements="1" default_values="0">
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="18" />
         <Documentation>
           Smallest allowed dihedral angle in degrees (TetGen -q ratio/angle), used with the
@@ -71,7 +71,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaxVolume" command="SetMaxVolume" number_of_elements="1"
-        default_values="0">
+        default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" />
         <Documentation>
           Largest allowed tet volume (TetGen -a), in the units of the input cubed. 0 chooses it
@@ -80,7 +80,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="ShortEdgeShare" command="SetShortEdgeShare" number_of_elements="1"
-        default_values="0">
+        default_values="0" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.5" />
         <Documentation>
           With Repair on: edges shorter than this share of the mean edge length are collapsed to
@@ -93,7 +93,7 @@
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="SurfaceRelaxation" command="SetSurfaceRelaxation"
-        number_of_elements="1" default_values="1">
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Never" />
           <Entry value="1" text="Where needles" />
@@ -110,7 +110,7 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Repair" command="SetRepair" number_of_elements="1"
-        default_values="1">
+        default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool" />
         <Documentation>
           Repair the surface before meshing (merge duplicated vertices, drop degenerate and
@@ -121,7 +121,7 @@
       <OutputPort name="Mesh" index="0" />
       <OutputPort name="Boundary" index="1" />
       <Hints>
-        <ShowInMenu category="Trivariate Splines" />
+        <ShowInMenu category="Trivariate Splines: All Filters" />
       </Hints>
     </SourceProxy>
   </ProxyGroup>

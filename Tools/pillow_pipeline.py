@@ -547,6 +547,8 @@ def _run_chain_into(opts, work):
             "volume": quality.get("Volume"),
             "elements": int(quality.get("Elements", 0)),
         },
+        "scaled_jacobian_histogram": {"from": -1.0, "bin_width": 0.05,
+                                      "volume_share": quality.get("ScaledJacobianHistogram")},
         "input_volume": input_volume,
         "volume_rel_error": (abs(quality.get("Volume") - input_volume) / input_volume
                              if input_volume and quality.get("Volume") is not None else None),
@@ -567,7 +569,7 @@ def _run_chain_into(opts, work):
           lambda _: "solids.vtu, partition.vtm")
     try:
         import pillow_render
-        timed("render", lambda: pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png")),
+        timed("render", lambda: pillow_render.render_jacobian(sj, os.path.join(work, "jacobian.png"), title=model),
               lambda _: "jacobian.png")
     except Exception as e:  # a picture must not hide the numbers; say it
         print("pillow: warning: jacobian.png not rendered (%s)" % e, file=sys.stderr)
@@ -579,6 +581,7 @@ def _run_chain_into(opts, work):
     report["peak_rss_mb"] = round(peak_rss_mb(), 1)
     report["targets"] = targets_met(report)
     report["provenance"] = provenance(opts)
+    _draw_charts(report, work)
     if certified:
         writer = ns["GismoWriter"](Input=pv.OutputPort(last, port), FileName=os.path.join(work, "solids.xml"))
         writer.UpdatePipeline()
@@ -646,7 +649,20 @@ def provenance(opts):
             "time": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
 
 
-RESULT_FILES = ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png")
+RESULT_FILES = ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png",
+                "jacobian_histogram.png", "stage_seconds.png")
+
+
+def _draw_charts(report, work):
+    """The histogram of the scaled Jacobian by volume and the stages' times, as PNGs
+    (pillow_charts); like jacobian.png, a chart that fails is a warning, not a failed run."""
+    import pillow_charts
+    for name, chart in (("jacobian_histogram.png", pillow_charts.volume_histogram),
+                        ("stage_seconds.png", pillow_charts.stage_times)):
+        try:
+            chart(report, os.path.join(work, name))
+        except Exception as e:  # noqa: BLE001
+            print("pillow: warning: %s not drawn (%s)" % (name, e), file=sys.stderr)
 
 
 def remove_results(out, keep=()):

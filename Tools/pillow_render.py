@@ -6,9 +6,9 @@ with point data ScaledJacobian; output 2, the knot lines). One octant (towards t
 removed by a crinkle clip, which keeps whole curved cells so the picture stays exact; the cells
 are drawn curved (NonlinearSubdivisionLevel 3) with the element edges of the kept cells — the
 iso-parametric lines of the solids, evaluated exactly by the filter — a colour bar, and a camera
-fixed by the data bounds. Only the outer faces of the kept cells are drawn (outer_faces): the
-cells have points of their own, so the surface of the representation would tessellate all six
-faces of every cell, hidden ones too, which was most of the render time.
+fixed by the data bounds, under a title and the numbers (caption: min and mean SJ, the
+certificate). Only the outer faces of the kept cells are drawn (outer_faces), found by their
+corners' coordinates, so also for cells with points of their own.
 """
 import math
 import os
@@ -55,8 +55,7 @@ _HEX_FACES = ((0, 4, 7, 3), (1, 2, 6, 5), (0, 1, 5, 4), (3, 7, 6, 2), (0, 3, 2, 
 
 def outer_faces(cut, grid):
     """Fills grid with the outer faces of the Bézier hexahedra of cut, the faces whose corner
-    points no other cell has, as Bézier quadrilaterals on the cells' own points: ScaledJacobian
-    may jump between cells, so merging the points to find the faces would change the colours."""
+    coordinates no other cell has, as Bézier quadrilaterals on the cut's points."""
     import numpy as np
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonCore import vtkIntArray
@@ -93,9 +92,19 @@ def _script(function):
             " self.GetOutputDataObject(0))\n" % (os.path.dirname(os.path.abspath(__file__)), function))
 
 
-def render_jacobian(proxy, path, size=SIZE):
-    """Renders the cut-away of proxy's output 0 into the PNG file path."""
+def caption(statistics):
+    """The picture's numbers from ScaledJacobian's statistics (output 1, one row)."""
+    value = lambda name: statistics.GetColumnByName(name).GetVariantValue(0).ToDouble()
+    return "min scaled Jacobian %.3f, mean %.3f, %d elements, %s" % (
+        value("MinScaledJacobian"), value("AvgScaledJacobian"), int(value("Elements")),
+        "det J > 0 certified on every element" if value("CertifiedPositive") else "NOT certified")
+
+
+def render_jacobian(proxy, path, size=SIZE, title="B-spline solids"):
+    """Renders the cut-away of proxy's output 0 into the PNG file path, under a title and the
+    numbers (caption)."""
     import paraview.simple as pv
+    from paraview import servermanager as sm
 
     info = proxy.GetDataInformation(0)
     bounds = info.GetBounds()
@@ -144,6 +153,13 @@ def render_jacobian(proxy, path, size=SIZE):
     bar.ScalarBarLength = 0.7
     solid.SetScalarBarVisibility(view, True)
 
+    heading = pv.Text(Text="%s: scaled Jacobian\n%s" % (title, caption(sm.Fetch(proxy, idx=1))))
+    label = pv.Show(heading, view)
+    label.WindowLocation = "Upper Center"
+    label.Color = [0.0, 0.0, 0.0]
+    label.FontSize = 16
+    label.Justification = "Center"
+
     lines = pv.Show(edges, view)
     lines.ColorArrayName = [None, ""]
     lines.AmbientColor = lines.DiffuseColor = [0.05, 0.05, 0.05]
@@ -156,6 +172,6 @@ def render_jacobian(proxy, path, size=SIZE):
     view.CameraViewAngle = 30.0
     pv.Render(view)
     pv.SaveScreenshot(path, view, ImageResolution=list(size), TransparentBackground=0)
-    for p in (outer, edges, clip, ids):
+    for p in (heading, outer, edges, clip, ids):
         pv.Delete(p)
     pv.Delete(view)

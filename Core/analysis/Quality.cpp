@@ -44,7 +44,14 @@ struct ElementResult
   double weightedLowSJ = 0; // Gauss: sum w |det J| over SJ in (0, 0.2]
   double volume = 0;        // exact where the sign is certified, else weightedDet
   ElementCertificate cert;
+  std::array<double, QualityReport::kScaledJacobianBins> histogram{}; // Gauss: sum w per SJ bin
 };
+
+int histogramBin(double sj)
+{
+  constexpr int bins = QualityReport::kScaledJacobianBins;
+  return std::clamp(static_cast<int>(std::floor((sj + 1.0) * 0.5 * bins)), 0, bins - 1);
+}
 
 // Bernstein basis values of degree n at the points t: rows points, columns functions.
 Eigen::MatrixXd bernsteinTable(int n, const std::vector<double>& t)
@@ -159,6 +166,7 @@ ElementResult assessElement(const PatchContext& pc, int flatElement, const Gauss
         sample(sj, Eigen::Vector3d(gauss.nodes[q0], gauss.nodes[q1], gauss.nodes[q2]));
         r.weightedDet += w;
         r.weightedSJ += w * sj;
+        r.histogram[static_cast<size_t>(histogramBin(sj))] += w;
         if (sj > 0 && sj <= 0.2)
           r.weightedLowSJ += w;
       }
@@ -245,8 +253,15 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
   double weightedDet = 0, weightedSJ = 0, weightedLow = 0;
   std::vector<ElementScaledJacobian> elements;
   elements.reserve(results.size());
+  q.scaledJacobianHistogram.assign(QualityReport::kScaledJacobianBins, 0.0);
+  q.elementMinScaledJacobian.reserve(results.size());
+  q.elementCertified.reserve(results.size());
   for (const ElementResult& r : results)
   {
+    for (size_t k = 0; k < r.histogram.size(); ++k)
+      q.scaledJacobianHistogram[k] += r.histogram[k];
+    q.elementMinScaledJacobian.push_back(r.sj.sampled);
+    q.elementCertified.push_back(r.cert.sign == JacobianSign::Positive ? 1 : 0);
     q.sampledMinScaledJacobian = std::min(q.sampledMinScaledJacobian, r.sj.sampled);
     elements.push_back(r.sj);
     q.jacobianLowerBound = std::min(q.jacobianLowerBound, r.cert.lowerBound);
@@ -264,6 +279,8 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
   // low-SJ share is Table 1's ratio of the volume with SJ in (0, 0.2].
   q.avgScaledJacobian = weightedDet > 0 ? weightedSJ / weightedDet : 0.0;
   q.lowSJVolumeRatio = weightedDet > 0 ? weightedLow / weightedDet : 0.0;
+  for (double& share : q.scaledJacobianHistogram)
+    share = weightedDet > 0 ? share / weightedDet : 0.0;
   q.certifiedPositive = q.uncertifiedElements == 0;
 
   const auto start = std::chrono::steady_clock::now();
@@ -277,6 +294,12 @@ QualityReport assessQuality(const std::vector<BSplineSolid>& patches, const Qual
   q.minScaledJacobianPatch = m.patch;
   q.minScaledJacobianElement = m.element;
   q.minScaledJacobianAt = m.at;
+  // The search's minimum lies inside its element, below that element's samples.
+  const std::array<int, 3> n = { ctx[m.patch].ops[0].numElements(), ctx[m.patch].ops[1].numElements(),
+    ctx[m.patch].ops[2].numElements() };
+  double& worst = q.elementMinScaledJacobian[static_cast<size_t>(firstElement[m.patch] + m.element[0] +
+    n[0] * (m.element[1] + n[1] * m.element[2]))];
+  worst = std::min(worst, m.best);
   q.scaledJacobianRefinedElements = m.refinedElements;
   q.scaledJacobianBoxes = m.boxes;
   q.sampling = "min_scaled_jacobian: the least value found and min_scaled_jacobian_lower a "

@@ -48,6 +48,14 @@ struct QualityReport
   std::string sampling;          // how the minimum and the statistics were found
   double jacobianLowerBound = 0; // certified: det J >= this everywhere (min over all elements)
   int maxCertificateDepth = 0;   // deepest subdivision the certificate needed
+  // Per Bézier element, patches in order and element index 0 fastest within a patch (the cells
+  // of the ScaledJacobian filter), so a viewer can find the worst elements:
+  std::vector<double> elementMinScaledJacobian; // the least SJ found on it (minScaledJacobian on its element)
+  std::vector<int> elementCertified;            // 1 where det J > 0 is proven on it
+  // Shares of the volume by scaled Jacobian (Gauss quadrature, as avgScaledJacobian): bin k holds
+  // SJ in [-1 + k w, -1 + (k + 1) w), w = 2 / kScaledJacobianBins, the last one SJ = 1 too.
+  static constexpr int kScaledJacobianBins = 40;
+  std::vector<double> scaledJacobianHistogram;
 };
 
 /// Quality of a set of solids (every Bézier element of every patch, in parallel; the result does

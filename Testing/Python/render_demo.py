@@ -97,4 +97,17 @@ diag = math.dist([sorted(c)[0] for c in zip(*outer)], [sorted(c)[-1] for c in zi
 check(abs(farthest / diag - b["mesh_to_solid_max"]) < 1e-12 * b["mesh_to_solid_max"],
       "BoundaryDistance max %g over diagonal %g, report %g" % (farthest, diag, b["mesh_to_solid_max"]))
 check(r["boundary_distance_seconds"] > 0, "boundary distance seconds %s" % r["boundary_distance_seconds"])
+# README.md documents every field of the report, and of its objects.
+with open(os.path.join(os.environ["PILLOW_SOURCE_DIR"], "README.md"), encoding="utf-8") as f:
+    readme = f.read()
+fields = list(r) + [k for o in ("quality", "distortion", "segmentation", "layout", "boundary_distance_rel",
+                                "provenance", "scaled_jacobian_histogram") for k in r[o]]
+check([k for k in fields if "`%s`" % k not in readme] == [], "fields not in README.md: %s"
+      % [k for k in fields if "`%s`" % k not in readme])
+# Beside jacobian.png, the histogram and the stages' times; the histogram's shares sum to 1.
+for name in ("jacobian_histogram.png", "stage_seconds.png"):
+    check(os.path.getsize(os.path.join(out, name)) > 10000, name)
+h = r["scaled_jacobian_histogram"]
+check(len(h["volume_share"]) == 40 and abs(sum(h["volume_share"]) - 1) < 1e-9
+      and sum(h["volume_share"][:22]) == 0, "histogram %s" % h)  # min SJ 0.29: no share below 0.1
 print("demo ok:", r["fitting_error_rms_rel"], q["avg_scaled_jacobian"], b["max"])

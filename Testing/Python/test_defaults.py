@@ -21,7 +21,7 @@ import pillow_pipeline as pp  # noqa: E402
 LoadPlugin(os.environ["PILLOW_PLUGIN"], remote=False, ns=globals())
 
 # run's options that are no filter property.
-NOT_PROPERTIES = {"mesh", "out", "method", "until", "weights", "patches", "layout"}
+NOT_PROPERTIES = {"mesh", "out", "method", "until", "weights", "patches", "layout", "quiet"}
 
 
 def declared():

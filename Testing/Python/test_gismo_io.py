@@ -114,7 +114,7 @@ def test_bad_file_gives_an_error_and_an_empty_output(capfd, content, problem):
     assert r.GetDataInformation().GetNumberOfPoints() == 0
     assert sm.Fetch(r).GetNumberOfBlocks() == 0
     err = capfd.readouterr().err
-    assert "GismoReader: " + path + ": " in err
+    assert "vtkGismoReader (" in err and "): " + path + ": " in err
     assert problem in err
 
 
@@ -126,7 +126,8 @@ def test_writer_rejects_input_without_control_nets(capfd):
                               Script="self.GetOutput().SetDimensions(2, 2, 2)")
     GismoWriter(Input=bare, FileName=out).UpdatePipeline()  # noqa: F821
     assert not os.path.exists(out) and not os.path.exists(out + ".tmp")
-    assert "GismoWriter: " + out + ": control net has no field array 'Degrees'" in capfd.readouterr().err
+    err = capfd.readouterr().err
+    assert "vtkGismoWriter (" in err and "): " + out + ": control net has no field array 'Degrees'" in err
 
 
 def cli(*args):

@@ -109,8 +109,14 @@ def test_pillowed_unit_cube(origin):
     assert grid.GetNumberOfCells() == 7
     assert grid.GetCellType(0) == 79  # VTK_BEZIER_HEXAHEDRON
     assert grid.GetCellData().GetArray("PatchId").GetRange() == (0.0, 6.0)
+    # The cells share their nodes; each node takes the least SJ of the cells meeting there: every
+    # core corner is also a frustum's, where the frustum's SJ is 1/sqrt(3). The core's 1 is its
+    # cell's MinScaledJacobian.
     lo, hi = grid.GetPointData().GetArray("ScaledJacobian").GetRange()
-    assert (lo, hi) == (pytest.approx(1 / math.sqrt(3), abs=1e-12), pytest.approx(1.0, abs=1e-12))
+    assert (grid.GetNumberOfPoints(), lo, hi) == (16, pytest.approx(1 / math.sqrt(3), abs=1e-12),
+                                                  pytest.approx(1 / math.sqrt(3), abs=1e-12))
+    assert grid.GetCellData().GetArray("MinScaledJacobian").GetRange() == (pytest.approx(1 / math.sqrt(3), abs=1e-9),
+                                                                           pytest.approx(1.0, abs=1e-12))
     assert grid.GetFieldData().GetArray("CertifiedPositive").GetTuple1(0) == 1
 
 
