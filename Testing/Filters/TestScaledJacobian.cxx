@@ -122,8 +122,9 @@ TEST(ScaledJacobian, PillowedUnitCube)
   EXPECT_EQ(stat(run.table, "UncertifiedElements"), 0);
   EXPECT_EQ(stat(run.table, "NegativeElements"), 0);
 
-  // Output 0: the same statistics as field data, 7 Bézier cells, SJ at the 56 nodes.
+  // Output 0: the same statistics as field data, 7 Bézier cells sharing their 16 nodes.
   EXPECT_EQ(run.grid->GetNumberOfCells(), 7);
+  EXPECT_EQ(run.grid->GetNumberOfPoints(), 16);
   EXPECT_NEAR(fieldStat(run.grid, "MinScaledJacobian"), 1 / std::sqrt(3.0), 1e-9);
   EXPECT_LE(fieldStat(run.grid, "MinScaledJacobianLower"), 1 / std::sqrt(3.0) + 1e-12);
   EXPECT_EQ(fieldStat(run.grid, "CertifiedPositive"), 1);
@@ -133,8 +134,20 @@ TEST(ScaledJacobian, PillowedUnitCube)
   ASSERT_NE(sj, nullptr);
   double range[2];
   sj->GetRange(range);
+  // Every node is a frustum's, and takes the least SJ of the cells there: the frusta's 1/sqrt(3).
   EXPECT_NEAR(range[0], 1 / std::sqrt(3.0), 1e-14);
-  EXPECT_NEAR(range[1], 1.0, 1e-14);
+  EXPECT_NEAR(range[1], 1 / std::sqrt(3.0), 1e-14);
+  // Per element: the core's 1, each frustum's 1/sqrt(3); all certified.
+  vtkDataArray* least = run.grid->GetCellData()->GetArray("MinScaledJacobian");
+  vtkDataArray* certified = run.grid->GetCellData()->GetArray("Certified");
+  ASSERT_NE(least, nullptr);
+  ASSERT_NE(certified, nullptr);
+  EXPECT_NEAR(least->GetTuple1(0), 1.0, 1e-12);
+  for (vtkIdType c = 1; c < 7; ++c)
+    EXPECT_NEAR(least->GetTuple1(c), 1 / std::sqrt(3.0), 1e-9) << c;
+  certified->GetRange(range);
+  EXPECT_EQ(range[0], 1);
+  EXPECT_EQ(range[1], 1);
 }
 
 // The core block alone, given as one control net (not a multiblock): the cube [1/3,2/3]^3.
