@@ -16,10 +16,10 @@
         below it), where it is
         (MinScaledJacobianPatch, MinScaledJacobianElement: element index per direction,
         MinScaledJacobianAt: the patch's parameters), AvgScaledJacobian (volume-weighted),
-        LowSJVolumeRatio (share of volume with scaled Jacobian in (0, 0.2], by quadrature), Volume,
+        LowSJVolumeRatio (share of volume with 0 &lt; scaled Jacobian &lt;= 0.2, by quadrature), Volume,
         CertifiedPositive (det J &gt; 0 proven on every Bézier element), Elements,
         UncertifiedElements, NegativeElements and ScaledJacobianHistogram (the shares of the
-        volume with scaled Jacobian in 40 bins of width 0.05 over [-1, 1], by quadrature). Output 2: the knot lines of the solids (the
+        volume with scaled Jacobian in 40 bins of width 0.05 from -1 to 1, by quadrature). Output 2: the knot lines of the solids (the
         edges of their Bézier elements, each once per solid) as polylines evaluated exactly at
         KnotLinePoints points per element edge, with cell data PatchId, Direction (0, 1, 2 for
         u, v, w) and BezierCells (the ids of the output 0 cells sharing the edge, -1 for none).

@@ -111,3 +111,28 @@ def test_tetgen_counts_are_not_printed():
     assert r.returncode == 0, r.stderr
     assert "TetGen (" not in r.stderr and r.stdout.count("TetGen (") == 1, r.stdout + r.stderr
     assert "NOTE TetGen (pYzQq1.5a" in r.stdout  # kept in the field data InputNotes
+
+
+def test_help_pages_are_built_where_the_help_tools_are():
+    """The GUI's "?" pages: with Qt's help tools (Plugin/CMakeLists.txt) one page per proxy,
+    holding its documentation; without them none, and the build says nothing."""
+    import glob
+    import xml.etree.ElementTree as ET
+    build = os.path.dirname(os.path.dirname(os.environ["PILLOW_TEST_OUT"]))
+    with open(os.path.join(build, "CMakeCache.txt")) as f:
+        cache = f.read()
+    pages = os.path.join(build, "Plugin", "paraview_help")
+    tools = "Qt5Help_DIR:PATH=/" in cache and "PILLOW_XMLPATTERNS:FILEPATH=/" in cache
+    if not tools:
+        assert not os.path.exists(os.path.join(pages, "PillowSplines.qch"))
+        return
+    assert os.path.getsize(os.path.join(pages, "PillowSplines.qch")) > 10000
+    for path in glob.glob(os.path.join(SRC, "Plugin", "*.xml")):
+        for group in ET.parse(path).getroot().iter("ProxyGroup"):
+            for proxy in group:
+                page = os.path.join(pages, "%s.%s.html" % (group.get("name"), proxy.get("name")))
+                with open(page, encoding="utf-8") as f:
+                    text = " ".join(f.read().split())
+                doc = proxy.find("Documentation")  # the page's brief: long_help, else short_help
+                brief = " ".join((doc.get("long_help") or doc.get("short_help", "")).split())
+                assert brief.replace(">", "&gt;")[:40] in text, (page, brief)
