@@ -6,6 +6,7 @@
 
 #include <vtkCellData.h>
 #include <vtkDataObject.h>
+#include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -13,6 +14,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
@@ -29,6 +31,7 @@ namespace
 constexpr int kMaxSubdivisionRange[2] = { 0, 12 };
 constexpr int kGaussPointsRange[2] = { 1, 10 };
 constexpr int kKnotLinePointsRange[2] = { 2, 64 };
+constexpr int kSurfaceSubdivisionRange[2] = { 0, 6 };
 
 template <typename ArrayT, typename T>
 void addColumn(vtkTable* table, const char* name, T value)
@@ -98,7 +101,7 @@ void addElementQuality(vtkUnstructuredGrid* grid, const pillow::QualityReport& q
 vtkScaledJacobian::vtkScaledJacobian()
 {
   pillow::vtk::markEmptyOutputs(this);
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(4);
   const pillow::QualityOptions o;
   this->MaxSubdivision = o.maxSubdivision;
   this->GaussPoints = o.gaussPoints;
@@ -114,7 +117,7 @@ int vtkScaledJacobian::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkScaledJacobian::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  static const char* const types[3] = { "vtkUnstructuredGrid", "vtkTable", "vtkPolyData" };
+  static const char* const types[4] = { "vtkUnstructuredGrid", "vtkTable", "vtkPolyData", "vtkPolyData" };
   info->Set(vtkDataObject::DATA_TYPE_NAME(), types[port]);
   return 1;
 }
@@ -128,6 +131,7 @@ int vtkScaledJacobian::RequestData(
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   vtkPolyData* knotLines = vtkPolyData::GetData(outputVector, 2);
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 3);
 
   const auto outOfRange = [this](const char* name, int value, const int(&range)[2])
   {
@@ -138,7 +142,8 @@ int vtkScaledJacobian::RequestData(
   };
   if (outOfRange("MaxSubdivision", this->MaxSubdivision, kMaxSubdivisionRange) ||
     outOfRange("GaussPoints", this->GaussPoints, kGaussPointsRange) ||
-    outOfRange("KnotLinePoints", this->KnotLinePoints, kKnotLinePointsRange))
+    outOfRange("KnotLinePoints", this->KnotLinePoints, kKnotLinePointsRange) ||
+    outOfRange("SurfaceSubdivision", this->SurfaceSubdivision, kSurfaceSubdivisionRange))
     return 1;
 
   std::vector<pillow::BSplineSolid> patches;
@@ -153,6 +158,13 @@ int vtkScaledJacobian::RequestData(
   grid->ShallowCopy(pillow::vtk::toBezierHexahedra(patches));
   pillow::vtk::addScaledJacobian(grid);
   grid->ShallowCopy(pillow::vtk::mergeSharedNodes(grid));
+  // The shared nodes make the surface filter find the outer faces only.
+  vtkNew<vtkDataSetSurfaceFilter> outer;
+  outer->SetInputData(grid);
+  outer->SetNonlinearSubdivisionLevel(this->SurfaceSubdivision);
+  outer->Update();
+  surface->ShallowCopy(outer->GetOutput());
+  surface->GetPointData()->SetActiveScalars("ScaledJacobian");
   knotLines->ShallowCopy(pillow::vtk::toKnotLines(patches, this->KnotLinePoints));
   this->UpdateProgress(0.2);
 
@@ -168,6 +180,7 @@ int vtkScaledJacobian::RequestData(
   {
     grid->Initialize();
     knotLines->Initialize();
+    surface->Initialize();
     vtkErrorMacro("quality assessment failed: " << e.what());
     return 1;
   }
@@ -187,4 +200,5 @@ void vtkScaledJacobian::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxSubdivision: " << this->MaxSubdivision << "\n";
   os << indent << "GaussPoints: " << this->GaussPoints << "\n";
   os << indent << "KnotLinePoints: " << this->KnotLinePoints << "\n";
+  os << indent << "SurfaceSubdivision: " << this->SurfaceSubdivision << "\n";
 }

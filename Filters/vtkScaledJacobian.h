@@ -9,6 +9,9 @@
 //  output 1: a one-row vtkTable of the statistics (pillow::assessQuality, Core/Quality.h).
 //  output 2: the knot lines (element edges) of the solids as vtkPolyData polylines, exact at
 //           KnotLinePoints points per element edge (Core/KnotLines.h, toKnotLines).
+//  output 3: the outer boundary of output 0 tessellated SurfaceSubdivision times per face, with
+//           its point data ScaledJacobian: what ParaView shows by default, the curved solids
+//           (output 0's display is flat until its Nonlinear Subdivision Level is raised).
 #ifndef vtkScaledJacobian_h
 #define vtkScaledJacobian_h
 
@@ -32,6 +35,10 @@ public:
   vtkSetMacro(GaussPoints, int);
   vtkGetMacro(GaussPoints, int);
 
+  /// Subdivisions of each outer Bézier face in output 3 (0..6; 0: flat quads).
+  vtkSetMacro(SurfaceSubdivision, int);
+  vtkGetMacro(SurfaceSubdivision, int);
+
   /// Points per element edge of the knot lines, output 2 (2..64).
   vtkSetMacro(KnotLinePoints, int);
   vtkGetMacro(KnotLinePoints, int);
@@ -47,6 +54,7 @@ protected:
   int MaxSubdivision;     // pillow::QualityOptions{}
   int GaussPoints;        // pillow::QualityOptions{}
   int KnotLinePoints = 16; // this filter's own: output 2 only
+  int SurfaceSubdivision = 3; // this filter's own: output 3 only (as run's picture draws them)
 
 private:
   vtkScaledJacobian(const vtkScaledJacobian&) = delete;

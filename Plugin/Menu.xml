@@ -84,7 +84,8 @@
       </Documentation>
       <Hints>
         <ShowInMenu category="Trivariate Splines" />
-        <RepresentationType view="RenderView" type="Surface" port="0" />
+        <RepresentationType view="RenderView" type="Outline" port="0" />
+        <RepresentationType view="RenderView" type="Surface" port="3" />
         <View type="SpreadSheetView" port="1" />
       </Hints>
     </SourceProxy>

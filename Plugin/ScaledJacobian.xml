@@ -23,6 +23,9 @@
         edges of their Bézier elements, each once per solid) as polylines evaluated exactly at
         KnotLinePoints points per element edge, with cell data PatchId, Direction (0, 1, 2 for
         u, v, w) and BezierCells (the ids of the output 0 cells sharing the edge, -1 for none).
+        Output 3 (Curved Surface): the outer boundary of output 0, each Bézier face tessellated
+        SurfaceSubdivision times, coloured by ScaledJacobian: the curved solids, shown on Apply
+        (output 0 is shown as its outline; raise its Nonlinear Subdivision Level to see it curved).
       </Documentation>
 
       <InputProperty name="Input" command="SetInputConnection">
@@ -69,15 +72,27 @@
         </Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="SurfaceSubdivision" command="SetSurfaceSubdivision"
+        number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="6" />
+        <Documentation>
+          How many times each outer Bézier face of output Curved Surface is subdivided (as the
+          display's Nonlinear Subdivision Level): more draws the curved solids finer.
+        </Documentation>
+      </IntVectorProperty>
+
       <OutputPort name="Bezier Hexahedra" index="0" />
       <OutputPort name="Statistics" index="1" />
       <OutputPort name="Knot Lines" index="2" />
+      <OutputPort name="Curved Surface" index="3" />
       <Hints>
         <ShowInMenu category="Trivariate Splines: All Filters" />
         <!-- Point data ScaledJacobian is the active scalars, so ParaView colours by it on
-             Apply. Curved display needs the representation's Nonlinear Subdivision Level >= 2
-             (advanced property; no proxy hint sets it). -->
-        <RepresentationType view="RenderView" type="Surface" port="0" />
+             Apply. No proxy hint sets a display's Nonlinear Subdivision Level, which output 0
+             needs at 2 or more to be drawn curved: output 3 is the curved surface, shown as a
+             surface, and output 0 as its outline. -->
+        <RepresentationType view="RenderView" type="Outline" port="0" />
+        <RepresentationType view="RenderView" type="Surface" port="3" />
         <View type="SpreadSheetView" port="1" />
       </Hints>
     </SourceProxy>

@@ -223,7 +223,7 @@ TEST(ScaledJacobian, DefaultsAndPrintSelf)
   EXPECT_EQ(filter->GetMaxSubdivision(), 6);
   EXPECT_EQ(filter->GetGaussPoints(), 4);
   EXPECT_EQ(filter->GetKnotLinePoints(), 16);
-  EXPECT_EQ(filter->GetNumberOfOutputPorts(), 3);
+  EXPECT_EQ(filter->GetNumberOfOutputPorts(), 4);
   filter->SetMaxSubdivision(3);
   std::ostringstream os;
   filter->Print(os);

@@ -65,7 +65,8 @@ def test_scaled_jacobian_properties_and_outputs():
     assert sj.MaxSubdivision == 6
     assert sj.GaussPoints == 4
     assert sj.KnotLinePoints == 16
-    assert sj.SMProxy.GetNumberOfOutputPorts() == 3
+    assert sj.SMProxy.GetNumberOfOutputPorts() == 4
+    assert sj.SurfaceSubdivision == 3
     assert sj.GetDataInformation(2).GetDataSetTypeAsString() == "vtkPolyData"
 
 

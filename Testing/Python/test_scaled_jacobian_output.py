@@ -1,6 +1,7 @@
 """ScaledJacobian's Bézier output as a ParaView user meets it: the cells share their nodes, so
 Extract Surface gives the outer boundary only; cell data MinScaledJacobian and Certified per
-element, so Threshold finds the worst elements."""
+element, so Threshold finds the worst elements; output 3, the curved outer surface ParaView
+shows on Apply."""
 import math
 import os
 
@@ -56,3 +57,17 @@ def test_sample_solids_surface_and_worst_element():
     assert grid.GetCellData().GetArray("PatchId").GetValue(lowest) == row["MinScaledJacobianPatch"].GetTuple1(0)
     certified = grid.GetCellData().GetArray("Certified")
     assert sum(certified.GetValue(c) for c in range(cells)) == cells
+
+
+def test_curved_surface_is_the_outer_boundary_subdivided():
+    sj = ScaledJacobian(Input=solids(os.path.join(SRC, "Data", "sample_solids.xml")))  # noqa: F821
+    curved = sm.Fetch(sj, idx=3)
+    # The same tessellation as the display's Nonlinear Subdivision Level 3 on output 0.
+    expected = sm.Fetch(ExtractSurface(Input=sj, NonlinearSubdivisionLevel=3)).GetNumberOfCells()
+    assert curved.GetNumberOfCells() == expected > 54 * 64
+    lo, hi = curved.GetPointData().GetScalars().GetRange()
+    table = sm.Fetch(sj, idx=1)
+    assert curved.GetPointData().GetScalars().GetName() == "ScaledJacobian"
+    assert table.GetColumnByName("MinScaledJacobian").GetValue(0) - 1e-9 <= lo < hi <= 1
+    sj.SurfaceSubdivision = 0
+    assert sm.Fetch(sj, idx=3).GetNumberOfCells() == 54
