@@ -123,7 +123,8 @@ def run_parser():
     p = _Parser(prog="pillow run", add_help=False,
                 usage="pillow run MESH -o DIR [options]",
                 description="The whole PillowSplines chain on a tet mesh or closed surface; writes "
-                            "DIR/solids.xml, solids.vtu, partition.vtm, report.json, jacobian.png.",
+                            "DIR/solids.xml, solids.vtu, partition.vtm, report.json, jacobian.png, "
+                            "jacobian_histogram.png, stage_seconds.png, and prints a line per stage.",
                 formatter_class=_DefaultsShown)
     p.add_argument("mesh", metavar="MESH", help="tet mesh or closed surface (.vtu .vtk .stl .ply .obj .vtp ...)")
     p.add_argument("-o", "--out", required=True, metavar="DIR", help="output folder DIR")

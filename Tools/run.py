@@ -1,7 +1,9 @@
 """`./pillow run MESH -o DIR [options]`: the whole PillowSplines chain through ParaView.
 
 Runs under pvbatch with the plugin (env PILLOW_PLUGIN). Writes DIR/partition.vtm,
-DIR/solids.xml, DIR/solids.vtu, DIR/report.json and DIR/jacobian.png (see the contract).
+DIR/solids.xml, DIR/solids.vtu, DIR/report.json and DIR/jacobian.png (see the contract), and
+beside it jacobian_histogram.png and stage_seconds.png. Prints a line per stage as it ends, a
+summary and the targets met (pillow_progress; --quiet: none of them).
 `-h`/`--help` prints the options and their defaults. Any failure: one line "pillow: ..." on
 stderr, a non-zero exit, and no result file in DIR (a result not certified valid leaves only
 report.json, with status "invalid").
