@@ -2,8 +2,11 @@
 
 #include "analysis/Quality.h"
 #include "PillowDataConversion.h"
+#include "PillowUpstream.h"
 
+#include <vtkCellData.h>
 #include <vtkDataObject.h>
+#include <vtkDataSetSurfaceFilter.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -11,6 +14,7 @@
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
@@ -27,6 +31,7 @@ namespace
 constexpr int kMaxSubdivisionRange[2] = { 0, 12 };
 constexpr int kGaussPointsRange[2] = { 1, 10 };
 constexpr int kKnotLinePointsRange[2] = { 2, 64 };
+constexpr int kSurfaceSubdivisionRange[2] = { 0, 6 };
 
 template <typename ArrayT, typename T>
 void addColumn(vtkTable* table, const char* name, T value)
@@ -66,12 +71,37 @@ void fillStatistics(vtkTable* table, const pillow::QualityReport& q)
   addColumn<vtkIntArray>(table, "Elements", q.elements);
   addColumn<vtkIntArray>(table, "UncertifiedElements", q.uncertifiedElements);
   addColumn<vtkIntArray>(table, "NegativeElements", q.negativeElements);
+  vtkNew<vtkDoubleArray> histogram; // shares of the volume per SJ bin over [-1, 1]
+  histogram->SetName("ScaledJacobianHistogram");
+  histogram->SetNumberOfComponents(static_cast<int>(q.scaledJacobianHistogram.size()));
+  histogram->InsertNextTypedTuple(q.scaledJacobianHistogram.data());
+  table->AddColumn(histogram);
+}
+
+// Per cell (one per Bézier element, in assessQuality's order): its least scaled Jacobian and
+// whether det J > 0 is proven on it, so Threshold finds the worst elements.
+void addElementQuality(vtkUnstructuredGrid* grid, const pillow::QualityReport& q)
+{
+  if (static_cast<vtkIdType>(q.elementMinScaledJacobian.size()) != grid->GetNumberOfCells())
+    return;
+  vtkNew<vtkDoubleArray> least;
+  least->SetName("MinScaledJacobian");
+  vtkNew<vtkIntArray> certified;
+  certified->SetName("Certified");
+  for (size_t e = 0; e < q.elementMinScaledJacobian.size(); ++e)
+  {
+    least->InsertNextValue(q.elementMinScaledJacobian[e]);
+    certified->InsertNextValue(q.elementCertified[e]);
+  }
+  grid->GetCellData()->AddArray(least);
+  grid->GetCellData()->AddArray(certified);
 }
 } // namespace
 
 vtkScaledJacobian::vtkScaledJacobian()
 {
-  this->SetNumberOfOutputPorts(3);
+  pillow::vtk::markEmptyOutputs(this);
+  this->SetNumberOfOutputPorts(4);
   const pillow::QualityOptions o;
   this->MaxSubdivision = o.maxSubdivision;
   this->GaussPoints = o.gaussPoints;
@@ -87,7 +117,7 @@ int vtkScaledJacobian::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkScaledJacobian::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  static const char* const types[3] = { "vtkUnstructuredGrid", "vtkTable", "vtkPolyData" };
+  static const char* const types[4] = { "vtkUnstructuredGrid", "vtkTable", "vtkPolyData", "vtkPolyData" };
   info->Set(vtkDataObject::DATA_TYPE_NAME(), types[port]);
   return 1;
 }
@@ -95,10 +125,13 @@ int vtkScaledJacobian::FillOutputPortInformation(int port, vtkInformation* info)
 int vtkScaledJacobian::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  if (pillow::vtk::passEmptyInput(this, inputVector, outputVector))
+    return 1; // the stage above failed and said why
   vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
   vtkUnstructuredGrid* grid = vtkUnstructuredGrid::GetData(outputVector, 0);
   vtkTable* table = vtkTable::GetData(outputVector, 1);
   vtkPolyData* knotLines = vtkPolyData::GetData(outputVector, 2);
+  vtkPolyData* surface = vtkPolyData::GetData(outputVector, 3);
 
   const auto outOfRange = [this](const char* name, int value, const int(&range)[2])
   {
@@ -109,20 +142,29 @@ int vtkScaledJacobian::RequestData(
   };
   if (outOfRange("MaxSubdivision", this->MaxSubdivision, kMaxSubdivisionRange) ||
     outOfRange("GaussPoints", this->GaussPoints, kGaussPointsRange) ||
-    outOfRange("KnotLinePoints", this->KnotLinePoints, kKnotLinePointsRange))
+    outOfRange("KnotLinePoints", this->KnotLinePoints, kKnotLinePointsRange) ||
+    outOfRange("SurfaceSubdivision", this->SurfaceSubdivision, kSurfaceSubdivisionRange))
     return 1;
 
   std::vector<pillow::BSplineSolid> patches;
   std::string error;
   if (!input || !pillow::vtk::fromDataObject(input, patches, error))
   {
-    vtkErrorMacro("ScaledJacobian: " << (input ? error : std::string("no input")));
+    vtkErrorMacro(<< (input ? error : std::string("no input")));
     return 1;
   }
   this->UpdateProgress(0.05);
 
   grid->ShallowCopy(pillow::vtk::toBezierHexahedra(patches));
   pillow::vtk::addScaledJacobian(grid);
+  grid->ShallowCopy(pillow::vtk::mergeSharedNodes(grid));
+  // The shared nodes make the surface filter find the outer faces only.
+  vtkNew<vtkDataSetSurfaceFilter> outer;
+  outer->SetInputData(grid);
+  outer->SetNonlinearSubdivisionLevel(this->SurfaceSubdivision);
+  outer->Update();
+  surface->ShallowCopy(outer->GetOutput());
+  surface->GetPointData()->SetActiveScalars("ScaledJacobian");
   knotLines->ShallowCopy(pillow::vtk::toKnotLines(patches, this->KnotLinePoints));
   this->UpdateProgress(0.2);
 
@@ -138,12 +180,14 @@ int vtkScaledJacobian::RequestData(
   {
     grid->Initialize();
     knotLines->Initialize();
-    vtkErrorMacro("ScaledJacobian: quality assessment failed: " << e.what());
+    surface->Initialize();
+    vtkErrorMacro("quality assessment failed: " << e.what());
     return 1;
   }
   this->UpdateProgress(0.95);
 
   fillStatistics(table, quality);
+  addElementQuality(grid, quality);
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
     grid->GetFieldData()->AddArray(table->GetColumn(c));
   this->UpdateProgress(1.0);
@@ -156,4 +200,5 @@ void vtkScaledJacobian::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MaxSubdivision: " << this->MaxSubdivision << "\n";
   os << indent << "GaussPoints: " << this->GaussPoints << "\n";
   os << indent << "KnotLinePoints: " << this->KnotLinePoints << "\n";
+  os << indent << "SurfaceSubdivision: " << this->SurfaceSubdivision << "\n";
 }
