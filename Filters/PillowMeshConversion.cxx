@@ -133,6 +133,15 @@ bool patchIdsFromPolyData(vtkPolyData* poly, TriMesh& mesh, std::vector<int>& pa
   return false;
 }
 
+void checkRunMemory(vtkDataSet* data, RunSize size)
+{
+  size.vertices = data ? static_cast<double>(data->GetNumberOfPoints()) : 0;
+  size.tets = data ? static_cast<double>(data->GetNumberOfCells()) : 0;
+  const std::string shortfall = runMemoryShortfall(size);
+  if (!shortfall.empty())
+    throw std::runtime_error(shortfall);
+}
+
 bool fromDataSet(vtkDataSet* data, TetMesh& mesh, std::string& error)
 {
   const vtkIdType n = data ? data->GetNumberOfCells() : 0;

@@ -4,6 +4,7 @@
 // Point data is not converted; vertex i of the core mesh is point i of the VTK data set.
 #pragma once
 
+#include "fitting/RunMemory.h"
 #include "mesh/BoundarySurface.h"
 #include "mesh/TetMesh.h"
 
@@ -28,6 +29,11 @@ bool fromPolyData(vtkPolyData* poly, TriMesh& mesh, std::string& error);
 /// The tets of a data set; false and a reason (naming the first other cell type) when it has
 /// cells that are not tetrahedra. An empty data set converts to an empty mesh.
 bool fromDataSet(vtkDataSet* data, TetMesh& mesh, std::string& error);
+
+/// Throws std::runtime_error with Core's one line (fitting/RunMemory.h) where a run of `size`
+/// on `data` (its points and cells put in) needs more memory than this machine has: the
+/// filters call it before any work.
+void checkRunMemory(vtkDataSet* data, RunSize size);
 
 /// The triangles of a patch surface and their cell array PatchId (one component, one value
 /// per cell, so every cell must be a triangle); false and a reason prefixed "patch surface: ".

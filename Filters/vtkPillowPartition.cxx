@@ -212,6 +212,7 @@ int vtkPillowPartition::RequestData(
 
   try
   {
+    pillow::vtk::checkRunMemory(input, this->GetRunSize());
     pillow::TetMesh raw, mesh;
     std::string error;
     if (!input || !pillow::vtk::fromDataSet(input, raw, error))
@@ -274,6 +275,13 @@ int vtkPillowPartition::RequestData(
     vtkErrorMacro(<< text);
   }
   return 1;
+}
+
+pillow::RunSize vtkPillowPartition::GetRunSize()
+{
+  pillow::RunSize size;
+  size.blocks = 0;
+  return size;
 }
 
 void vtkPillowPartition::PrintSelf(ostream& os, vtkIndent indent)

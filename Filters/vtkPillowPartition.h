@@ -38,6 +38,7 @@ struct PartitionAttemptError;
 struct PartitionNote;
 struct PartitionOptions;
 struct PartitionRun;
+struct RunSize;
 struct TetBoundary;
 }
 
@@ -143,6 +144,8 @@ protected:
   /// the recipe retries on (none here), how a note is shown, the one error line of failed
   /// attempts (an input error comes as one attempt's), and that stage's outputs.
   virtual pillow::PartitionAcceptance GetAcceptance(const pillow::TetBoundary& boundary);
+  // The run this filter starts, for the memory check before its work: the partition only.
+  virtual pillow::RunSize GetRunSize();
   virtual void DisplayNote(const pillow::PartitionNote& note);
   virtual std::string FailureText(const std::vector<pillow::PartitionAttemptError>& errors);
   virtual void WriteLaterStage(vtkFieldData* /*stageSeconds*/, vtkInformationVector* /*outputVector*/) {}

@@ -1,5 +1,6 @@
 #include "vtkPillowStart.h"
 
+#include "fitting/RunMemory.h"
 #include "partition/PartitionRecipe.h"
 #include "vtkCurveFit.h"
 
@@ -108,6 +109,19 @@ pillow::PartitionAcceptance vtkPillowStart::GetAcceptance(const pillow::TetBound
             if (!solids || solids->GetNumberOfElements(vtkDataObject::POINT) == 0)
               throw std::runtime_error("empty output");
           } };
+}
+
+pillow::RunSize vtkPillowStart::GetRunSize()
+{
+  pillow::RunSize size = this->Superclass::GetRunSize();
+  if (this->FitCurves && this->CurvesStage)
+  {
+    const int* grid = this->CurvesStage->GetGrid();
+    size.grid = { grid[0], grid[1], grid[2], grid[3] };
+    size.degree = this->CurvesStage->GetDegree();
+    size.blocks = 7;
+  }
+  return size;
 }
 
 void vtkPillowStart::DisplayNote(const pillow::PartitionNote& note)

@@ -46,6 +46,7 @@ protected:
   int FillOutputPortInformation(int port, vtkInformation* info) override;
 
   pillow::PartitionAcceptance GetAcceptance(const pillow::TetBoundary& boundary) override;
+  pillow::RunSize GetRunSize() override; // the curves stage's grid and degree, seven solids
   void DisplayNote(const pillow::PartitionNote& note) override;
   std::string FailureText(const std::vector<pillow::PartitionAttemptError>& errors) override;
   void WriteLaterStage(vtkFieldData* stageSeconds, vtkInformationVector* outputVector) override;

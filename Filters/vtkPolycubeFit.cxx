@@ -82,7 +82,13 @@ int vtkPolycubeFit::RequestData(
   vtkMultiBlockDataSet* output = vtkMultiBlockDataSet::GetData(outputVector);
   try
   {
-    // 1. The tet mesh and the direction of each of its boundary triangles.
+    // 1. The tet mesh and the direction of each of its boundary triangles, the memory the
+    // run needs checked first (the labelling's blocks unknown yet: as the pillow's seven).
+    pillow::RunSize size;
+    for (int d = 0; d < 4; ++d)
+      size.grid[d] = this->Grid[d];
+    size.degree = this->Degree;
+    pillow::vtk::checkRunMemory(input, size);
     pillow::TetMesh mesh;
     std::string error;
     if (!input || !pillow::vtk::fromDataSet(input, mesh, error) || mesh.tets.rows() == 0)

@@ -70,6 +70,11 @@ int vtkSingleSolidFit::RequestData(
     const std::array<pillow::KnotVector, 3> basis = { pillow::KnotVector::uniformClamped(this->Degree, sizes[0]),
       pillow::KnotVector::uniformClamped(this->Degree, sizes[1]),
       pillow::KnotVector::uniformClamped(this->Degree, sizes[2]) };
+    pillow::RunSize size;
+    size.grid = grid;
+    size.degree = this->Degree;
+    size.blocks = 1;
+    pillow::vtk::checkRunMemory(input, size);
     // The tets for the boundary distance, their vertices the points to fit.
     pillow::TetMesh mesh;
     std::string error;

@@ -1,14 +1,18 @@
 // pillow-cli: plain C++ commands of the `pillow` script that need no ParaView.
 //   pillow-cli check SOLIDS.xml [--mesh MESH]   prints the contract's `quality` JSON object.
+//   pillow-cli fits MESH [--grid M,N,K,L] [--degree D] [--blocks B]   `run`'s check before it
+//     reads MESH: silent where the file's header is sound and the run fits into memory.
 // Bad input: one line "pillow: <file>: <problem>" on stderr and exit code 2.
 #include "analysis/BoundaryDistance.h"
 #include "analysis/Quality.h"
 #include "base/JsonText.h"
 #include "io/GismoXml.h"
+#include "io/MeshFileHeader.h"
 #ifdef PILLOW_CLI_MESH
 #include "pillow_mesh_file.h"
 #endif
 
+#include <cstdio>
 #include <cstring>
 #include <iostream>
 #include <stdexcept>
@@ -130,11 +134,39 @@ int check(int argc, char** argv)
   }
 }
 
+// `run`'s sizes against the memory (fitting/RunMemory.h) and the mesh file's header, before
+// pvbatch reads it; the options as run checked them.
+int fits(int argc, char** argv)
+{
+  if (argc < 3)
+    return usage("fits needs a mesh file");
+  pillow::RunSize run;
+  for (int i = 3; i + 1 < argc; i += 2)
+  {
+    const std::string key = argv[i], value = argv[i + 1];
+    std::array<int, 4>& g = run.grid;
+    char end = 0;
+    if (key == "--grid" && std::sscanf(value.c_str(), "%d,%d,%d,%d%c", &g[0], &g[1], &g[2], &g[3], &end) == 4)
+      continue;
+    if (key == "--degree" && std::sscanf(value.c_str(), "%d%c", &run.degree, &end) == 1)
+      continue;
+    if (key == "--blocks" && std::sscanf(value.c_str(), "%d%c", &run.blocks, &end) == 1)
+      continue;
+    return usage("fits: unexpected argument '" + key + " " + value + "'");
+  }
+  if (argc % 2 == 0)
+    return usage(std::string("fits: unexpected argument '") + argv[argc - 1] + "'");
+  const std::string problem = pillow::meshFileShortfall(argv[2], run);
+  return problem.empty() ? 0 : fail(argv[2], problem);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   if (argc >= 2 && std::strcmp(argv[1], "check") == 0)
     return check(argc, argv);
+  if (argc >= 2 && std::strcmp(argv[1], "fits") == 0)
+    return fits(argc, argv);
   return usage(argc < 2 ? "no command" : std::string("unknown command '") + argv[1] + "'");
 }

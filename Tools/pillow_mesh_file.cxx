@@ -1,5 +1,6 @@
 #include "pillow_mesh_file.h"
 
+#include "io/MeshFileHeader.h"
 #include "mesh/BoundarySurface.h"
 #include "mesh/MeshValidation.h"
 #include "mesh/SurfaceRepair.h"
@@ -134,6 +135,11 @@ bool readMeshBoundary(const std::string& path, TriMesh& boundary, std::string& e
     error = "cannot read the file";
     return false;
   }
+  RunSize meshOnly;
+  meshOnly.blocks = 0;
+  error = meshFileShortfall(path, meshOnly);
+  if (!error.empty())
+    return false;
   const vtkSmartPointer<vtkDataSet> data = readDataSet(path, error);
   if (!data)
   {

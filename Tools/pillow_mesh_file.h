@@ -10,7 +10,8 @@
 namespace pillow
 {
 
-/// false and a one-line reason when the file cannot be read or is not a valid input mesh.
+/// false and a one-line reason when the file cannot be read or is not a valid input mesh (its
+/// header checked first: io/MeshFileHeader.h).
 bool readMeshBoundary(const std::string& path, TriMesh& boundary, std::string& error);
 
 } // namespace pillow

@@ -6,7 +6,6 @@ the curves cannot start) -> SurfaceFit -> TBSFit -> SmoothFair -> ScaledJacobian
 Used by run.py (./pillow run), demo.py and bench.py.
 """
 import argparse
-import glob
 import json
 import os
 import resource
@@ -15,6 +14,8 @@ import sys
 import tempfile
 import textwrap
 import time
+
+from pillow_outdir import RESULT_FILES, remove_results, run_into  # noqa: F401 (bench.py's)
 
 STAGES = ["partition", "curves", "surfaces", "solids", "smooth"]
 # --weights keys: the paper's symbols (Table 3) or their spelled-out names.
@@ -345,28 +346,31 @@ def _open(pv, path, what):
 
 
 def run_chain(opts):
-    """Runs the chain, writes the contract files into opts.out, returns the report dict.
-    The files are written into a hidden folder of opts.out first and moved in when the run
-    ends, so that a run that fails or crashes half-way leaves nothing that looks like a result."""
-    created = not os.path.isdir(opts.out)
-    os.makedirs(opts.out, exist_ok=True)
-    remove_results(opts.out)
-    work = tempfile.mkdtemp(prefix=".pillow-run-", dir=opts.out)
-    try:
-        report = _run_chain_into(opts, work)
-        for name in sorted(os.listdir(work)):
-            os.replace(os.path.join(work, name), os.path.join(opts.out, name))
-        return report
-    except BaseException:
-        shutil.rmtree(work, ignore_errors=True)
-        if created and not os.listdir(opts.out):  # a failed run leaves no folder it made
-            os.rmdir(opts.out)
-        raise
-    finally:
-        shutil.rmtree(work, ignore_errors=True)
+    """Runs the chain, writes the contract files into opts.out, returns the report dict. The
+    files are written into a hidden folder of opts.out first and moved in when the run ends, so
+    that a run that fails, crashes or is killed half-way leaves nothing that looks like a
+    result (pillow_outdir)."""
+    return run_into(opts.out, lambda work: _run_chain_into(opts, work))
+
+
+def check_size(opts):
+    """Refuses at once, in one line, a mesh file whose header a reader must not trust or a run
+    too large for this machine's memory (Core's estimate: `pillow-cli fits`, RunMemory.h)."""
+    import subprocess
+    cli = os.path.join(os.environ.get("PILLOW_BIN", ""), "pillow-cli")
+    if not os.path.isfile(cli):
+        return  # the filters check the sizes again, with the mesh read
+    blocks = 0 if opts.until == "partition" else 1 if opts.method == "single" else 7
+    cmd = [cli, "fits", opts.mesh, "--degree", str(opts.degree), "--blocks", str(blocks)]
+    if opts.grid:
+        cmd += ["--grid", ",".join(map(str, opts.grid))]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise PillowError((r.stderr.strip().splitlines() or ["size check failed"])[-1].replace("pillow: ", "", 1))
 
 
 def _run_chain_into(opts, work):
+    check_size(opts)
     import paraview.simple as pv
     from paraview import servermanager as sm
 
@@ -617,23 +621,6 @@ def provenance(opts):
     return {"commit": commit, "input": os.path.abspath(opts.mesh), "input_sha256": digest.hexdigest(),
             "command_line": " ".join(getattr(opts, "argv", [])),
             "time": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")}
-
-
-RESULT_FILES = ("solids.xml", "solids.vtu", "partition.vtm", "report.json", "jacobian.png")
-
-
-def remove_results(out, keep=()):
-    """Deletes the result files of a run from out (partition.vtm with its folder of pieces) and
-    the work folders of crashed runs."""
-    for work in glob.glob(os.path.join(out, ".pillow-run-*")):
-        shutil.rmtree(work, ignore_errors=True)
-    for name in RESULT_FILES:
-        path = os.path.join(out, name)
-        if name not in keep and os.path.exists(path):
-            os.remove(path)
-    pieces = os.path.join(out, "partition")
-    if "partition.vtm" not in keep and os.path.isdir(pieces):
-        shutil.rmtree(pieces)
 
 
 def _table_row(table):

@@ -76,6 +76,33 @@ int toInt(std::string_view tok, int line, const std::string& where)
   return static_cast<int>(v);
 }
 
+// What a file may hold, so that reading it and checking its solids take bounded memory and
+// time: the certified checks of an element cost about degree^6 (degree 24: seconds, 40: a
+// minute per element); knots within ±1e50 and intervals of at least 1e-50, so that parameter
+// spans and the derivatives over them stay finite (coefficients too large for det J make it
+// non-finite, which no certificate accepts). The document: at most 1 GB and a million elements
+// (a hundred thousand patches).
+constexpr int maxDegree = 10;
+constexpr double maxMagnitude = 1e50;
+constexpr double minInterval = 1e-50;
+const XmlLimits gismoLimits{ std::size_t(1) << 30, 64, 1000000 };
+
+std::string shortNumber(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
+double boundedDouble(std::string_view tok, int line, const std::string& where)
+{
+  const double v = toDouble(tok, line, where);
+  if (std::abs(v) > maxMagnitude)
+    fail(line, where + ": " + shortNumber(v) + " is beyond ±" + shortNumber(maxMagnitude) +
+        " (its parameter spans would overflow)");
+  return v;
+}
+
 int intAttribute(const XmlElement& el, const char* key)
 {
   const std::string* v = el.attribute(key);
@@ -107,10 +134,10 @@ KnotVector readKnotVector(const XmlElement& kvEl, const std::string& ctx)
 {
   KnotVector kv;
   kv.degree = intAttribute(kvEl, "degree");
-  if (kv.degree < 1)
-    fail(kvEl.line, ctx + ": degree " + std::to_string(kv.degree) + " (must be at least 1)");
+  if (kv.degree < 1 || kv.degree > maxDegree)
+    fail(kvEl.line, ctx + ": degree " + std::to_string(kv.degree) + " (must be 1.." + std::to_string(maxDegree) + ")");
   for (std::string_view tok : splitWhitespace(kvEl.text))
-    kv.knots.push_back(toDouble(tok, kvEl.line, ctx));
+    kv.knots.push_back(boundedDouble(tok, kvEl.line, ctx));
   const int p = kv.degree;
   if (static_cast<long long>(kv.knots.size()) < 2LL * (p + 1))
     fail(kvEl.line, ctx + ": " + std::to_string(kv.knots.size()) + " knots, degree " +
@@ -120,6 +147,10 @@ KnotVector readKnotVector(const XmlElement& kvEl, const std::string& ctx)
       fail(kvEl.line, ctx + ": knots decrease (knot " + std::to_string(i) + ")");
   if (!(kv.back() > kv.front()))
     fail(kvEl.line, ctx + ": empty parameter interval");
+  for (size_t i = 1; i < kv.knots.size(); ++i)
+    if (kv.knots[i] > kv.knots[i - 1] && kv.knots[i] - kv.knots[i - 1] < minInterval)
+      fail(kvEl.line, ctx + ": knot interval " + shortNumber(kv.knots[i] - kv.knots[i - 1]) + " shorter than " +
+          shortNumber(minInterval) + " (derivatives over it would overflow)");
   for (int i = 0; i <= p; ++i)
     if (kv.knots[i] != kv.knots.front() || kv.knots[kv.knots.size() - 1 - i] != kv.knots.back())
       fail(kvEl.line, ctx + ": knot vector not clamped (first and last knots must repeat degree+1 times)");
@@ -363,7 +394,7 @@ void appendNumber(std::string& out, double v)
 
 MultiPatch parseGismoXml(const std::string& text)
 {
-  const XmlElement root = parseXml(text);
+  const XmlElement root = parseXml(text, gismoLimits);
   if (root.name != "xml")
     fail(root.line, "root element is <" + root.name + ">, expected <xml> (G+Smo XML)");
   std::map<int, const XmlElement*> geometries;
@@ -395,16 +426,23 @@ MultiPatch parseGismoXml(const std::string& text)
 
 MultiPatch readGismoXml(const std::string& path)
 {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in)
     throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad())
+  // Its size before reading it: an oversized file is refused without its bytes in memory.
+  const std::streamoff size = in.tellg();
+  if (size < 0 || static_cast<std::size_t>(size) > gismoLimits.maxBytes)
+    throw std::runtime_error(path + ": " + (size < 0 ? std::string("cannot tell its size") :
+        std::to_string(size) + " bytes, more than the " + std::to_string(gismoLimits.maxBytes) +
+        " a solids file may have"));
+  std::string text(static_cast<std::size_t>(size), '\0');
+  in.seekg(0);
+  in.read(text.data(), size);
+  if (in.gcount() != size)
     throw std::runtime_error(path + ": read error");
   try
   {
-    return parseGismoXml(buf.str());
+    return parseGismoXml(text);
   }
   catch (const std::runtime_error& e)
   {

@@ -159,3 +159,38 @@ def test_quality_and_fitting_error_do_not_depend_on_units_or_position(scale, shi
     rms, mx, _ = expected_error(1.1, N)
     assert q["fitting_error_rms_rel"] == pytest.approx(rms, rel=1e-6)
     assert q["fitting_error_max_rel"] == pytest.approx(mx, rel=1e-6)
+
+
+HOSTILE_TET = ('<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">0 0 0 1 0 0 0 1 0 0 0 1'
+               '</DataArray></Points><Cells><DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 3'
+               '</DataArray><DataArray type="Int64" Name="offsets" format="ascii">4</DataArray>'
+               '<DataArray type="UInt8" Name="types" format="ascii">10</DataArray></Cells>')
+
+
+def hostile_vtu(piece, body=HOSTILE_TET, prolog=""):
+    return ('<?xml version="1.0"?>\n%s<VTKFile type="UnstructuredGrid" version="1.0"><UnstructuredGrid>'
+            '<Piece %s>%s</Piece></UnstructuredGrid></VTKFile>\n' % (prolog, piece, body))
+
+
+# Files that made VTK's readers crash (deep nesting: a stack overflow; a vertex count of
+# billions: std::length_error) or ask for gigabytes: refused from their headers, in one line.
+@pytest.mark.parametrize("name,text,problem", [
+    ("deep.vtu", hostile_vtu('NumberOfPoints="4" NumberOfCells="1"', "<a>" * 200000), "XML nested deeper than 32 levels"),
+    ("laughs.vtu", hostile_vtu('NumberOfPoints="4" NumberOfCells="1"', prolog='<!DOCTYPE l [<!ENTITY l0 "lol">'
+                               + "".join('<!ENTITY l%d "%s">' % (i, ("&l%d;" % (i - 1)) * 10) for i in range(1, 10))
+                               + "]>"), "XML document type declarations (DTD, entities) are not read"),
+    ("points.vtu", hostile_vtu('NumberOfPoints="1000000000" NumberOfCells="1"'),
+     "declares 1000000000 points, more than its "),
+    ("vertices.ply", "ply\nformat ascii 1.0\nelement vertex 4000000000\nproperty float x\nproperty float y\n"
+                     "property float z\nend_header\n0 0 0\n", "declares 4000000000 vertices, more than its "),
+    ("cells.vtk", "# vtk DataFile Version 3.0\nx\nASCII\nDATASET UNSTRUCTURED_GRID\nPOINTS 4 float\n"
+                  "0 0 0 1 0 0 0 1 0 0 0 1\nCELLS 1500000000 7500000000\n4 0 1 2 3\n", "declares 1500000000 cells"),
+], ids=lambda v: v if isinstance(v, str) and len(v) < 16 else "")
+def test_hostile_mesh_file_gives_one_line(name, text, problem):
+    path = os.path.join(OUT, "hostile_" + name)
+    with open(path, "w") as f:
+        f.write(text)
+    r = check("--mesh", path)
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.startswith("pillow: %s: " % path) and r.stderr.count("\n") == 1, r.stderr
+    assert problem in r.stderr, r.stderr

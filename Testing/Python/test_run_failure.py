@@ -353,6 +353,24 @@ def test_report_targets_are_the_same_for_every_model():
     assert pillow_pipeline.missed_targets(pillow_pipeline.targets_met(report)) == "misses the targets: not certified"
 
 
+def test_a_run_too_large_for_the_machine_stops_at_once_in_one_line():
+    # Core's estimate (RunMemory.h) against MemAvailable, before the mesh is read; so is a mesh
+    # file whose header VTK's readers must not trust (here: nesting that overflowed their stack).
+    out = stale_results("too_large")
+    mesh = small_cube_mesh()
+    r = run(out, mesh, "--grid", "200,200,200,8")
+    assert r.returncode == 2 and r.stderr.count("\n") == 1, r.stderr
+    assert re.fullmatch(r"pillow: %s: too large for this machine: the run needs about 272\.8 GB of memory \(48 tets, "
+                        r"27 vertices, grid 200,200,200,8 of degree 3: 9920000 control points\), [0-9.]+ GB are "
+                        r"available\n" % re.escape(mesh), r.stderr), r.stderr
+    assert results_in(out) == [] and work_folders_in(out) == []
+    deep = os.path.join(OUT, "deep.vtu")
+    with open(mesh) as f, open(deep, "w") as g:
+        g.write(f.read().replace("<UnstructuredGrid>", "<UnstructuredGrid>" + "<a>" * 100000, 1))
+    r = run(out, deep)
+    assert (r.returncode, r.stderr) == (2, "pillow: %s: XML nested deeper than 32 levels\n" % deep)
+
+
 def test_a_failed_run_leaves_no_folder_it_made():
     out = os.path.join(OUT, "never_made")
     if os.path.isdir(out):
