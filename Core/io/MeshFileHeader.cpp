@@ -173,6 +173,8 @@ MeshFileCounts legacyCounts(std::istream& in, double bytes)
   std::string line;
   while (std::getline(in, line))
   {
+    if (line.empty() || !std::isupper(static_cast<unsigned char>(line[0])))
+      continue; // a line of numbers
     std::istringstream words(line);
     std::string key, n, size;
     words >> key >> n >> size;
