@@ -38,12 +38,12 @@ TEST(RunMemory, ControlPointsOfTheLayouts)
 TEST(RunMemory, EstimateBoundsTheMeasuredPeaks)
 {
   // Peak resident memory (MiB) of `pillow run` on this kind of machine: the sample ellipsoid
-  // (TetGen's 11,007 tets) at two grids, the shared model igea at its default grid, Kuhn-split
+  // (TetGen's 11,007 tets) at two grids, the shared models igea and hand at their default grids, Kuhn-split
   // cubes of 48,000 (to the solids stage, at two grids), 384,000 and 2,058,000 tets. The estimate may exceed a peak by two fifths (it
   // grows faster with the grid than the peaks do), never fall short of it by more than 5 %.
   struct Measured { double tets, vertices; std::array<int, 4> grid; double peakMiB; };
   const Measured runs[] = { { 11007, 1776, { 6, 6, 6, 4 }, 542.8 }, { 11007, 1776, { 14, 14, 14, 8 }, 799.7 },
-    { 66338, 14684, { 14, 14, 14, 8 }, 847.5 }, { 48000, 9261, { 14, 14, 14, 8 }, 876.2 }, { 48000, 9261, { 20, 20, 20, 8 }, 958.9 },
+    { 66338, 14684, { 14, 14, 14, 8 }, 847.5 }, { 29998, 7234, { 11, 11, 11, 6 }, 672.9 }, { 48000, 9261, { 14, 14, 14, 8 }, 876.2 }, { 48000, 9261, { 20, 20, 20, 8 }, 958.9 },
     { 384000, 68921, { 6, 6, 6, 4 }, 675.1 },
     { 2058000, 357911, { 6, 6, 6, 4 }, 1617.9 } };
   for (const Measured& m : runs)
