@@ -40,7 +40,7 @@ void addString(vtkDataObject* d, const char* name, const std::string& value)
 }
 
 // The layout as the report's `layout` object.
-std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces, bool given)
+std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces)
 {
   std::ostringstream j;
   j << "{\"kind\": \"polycube\", \"blocks\": " << run.layout.layout.numBlocks() << ", \"interfaces\": " << interfaces
@@ -51,7 +51,7 @@ std::string layoutJson(const pillow::PolycubeChainRun& run, int interfaces, bool
     j << (c ? ", " : "") << "[" << cell[0] << ", " << cell[1] << ", " << cell[2] << "]";
   }
   j << "], \"why\": \"";
-  if (given)
+  if (run.deformation.vertices.rows() == 0) // no deformation: the labels were given
     j << "a polycube labelling was given";
   else
     j << "found from the shape: the solid deformed towards a polycube in " << run.deformation.iterations
@@ -137,7 +137,7 @@ int vtkPolycubeFit::RequestData(
     addString(solids, "Stage", run.stageSeconds.back().first); // the last stage run
     addString(solids, "StageSeconds", seconds.str());
     addString(solids, "Log", run.fit.log);
-    addString(solids, "Layout", layoutJson(run, static_cast<int>(topology.interfaces.size()), labels != nullptr));
+    addString(solids, "Layout", layoutJson(run, static_cast<int>(topology.interfaces.size())));
     const std::vector<int>& classGrid = run.topology.grid; // control points per direction class
     vtkNew<vtkIntArray> grid;
     grid->SetName("Grid");

@@ -41,15 +41,11 @@ PolycubeChainRun runPolycubeChain(const TetMesh& mesh, const std::vector<int>& l
   if (labels.empty())
   {
     AutomaticPolycube found = automaticPolycube(mesh, boundary, options.automatic);
-    run.labels = std::move(found.labels);
     run.deformation = std::move(found.deformation);
     run.polycube = std::move(found.polycube);
   }
   else
-  {
-    run.labels = labels;
     run.polycube = polycubeFromLabels(boundary.surface, labels);
-  }
   run.layout = pillowPolycube(run.polycube.cells);
   lap("polycube");
   run.map = parameterizeDomain(mesh, boundary, run.polycube.boundary, options.map, run.deformation.vertices);

@@ -45,7 +45,6 @@ struct PolycubeChainOptions
 
 struct PolycubeChainRun
 {
-  std::vector<int> labels;                 // as given, or found (AutomaticPolycube.h)
   PolycubeDeformation deformation;         // where found: the deformation that found them
   LabelledPolycube polycube;
   PillowedPolycube layout;

@@ -180,6 +180,7 @@ PolycubeDeformation deformTowardsPolycube(const TetMesh& mesh, const TetBoundary
     // The step, halved where it would invert too many tets or the solve fails.
     TetMesh next = current;
     bool taken = false;
+    int inverted = 0;
     for (int halving = 0; halving < 4 && !taken; ++halving, step *= 0.5)
     {
       std::vector<Eigen::Matrix3d> target(turn.size());
@@ -199,7 +200,8 @@ PolycubeDeformation deformTowardsPolycube(const TetMesh& mesh, const TetBoundary
         continue; // the deformed tets too distorted for the solve
       }
       next.vertices.rowwise() += (current.vertices.colwise().mean() - next.vertices.colwise().mean());
-      taken = invertedTets(next) <= invertedLimit;
+      inverted = invertedTets(next);
+      taken = inverted <= invertedLimit;
     }
     if (!taken)
       break;
@@ -208,7 +210,7 @@ PolycubeDeformation deformTowardsPolycube(const TetMesh& mesh, const TetBoundary
     const double deviation = measure(current);
     if (deviation < best.normalDeviation)
     {
-      best = { current.vertices, it, deviation, invertedTets(current) };
+      best = { current.vertices, it, deviation, inverted };
       sinceBest = 0;
     }
     else
